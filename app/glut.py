@@ -89,7 +89,7 @@ def solid_sphere(radius: float = 1.0, slices: int = 16, stacks: int = 16) -> Mes
         draws.append((GL_TRIANGLE_STRIP, np.stack([offset + slices + ring, offset + ring], axis=1).ravel()))
     offset = 1 + (stacks - 2) * slices
     draws.append((GL_TRIANGLE_STRIP, np.stack([np.full_like(ring, last), offset + ring], axis=1).ravel()))
-    return Mesh(positions, normals, tuple(draws), smooth=True, name="sphere")
+    return Mesh(positions, normals, tuple(draws), smooth=True, name="sphere", convex=True)
 
 
 @lru_cache(maxsize=64)
@@ -142,7 +142,7 @@ def solid_cone(base: float = 1.0, height: float = 1.0, slices: int = 16, stacks:
     for i in range(stacks):
         offset = 1 + (i + 1) * slices
         draws.append((GL_TRIANGLE_STRIP, np.stack([offset + ring, offset + slices + ring], axis=1).ravel()))
-    return Mesh(positions, normals, tuple(draws), smooth=True, name="cone")
+    return Mesh(positions, normals, tuple(draws), smooth=True, name="cone", convex=True)
 
 
 @lru_cache(maxsize=64)
@@ -235,7 +235,7 @@ def _polyhedron(
     normals = np.repeat(face_normals, k, axis=0)
     fan = np.asarray(_FAN[k])
     triangles = (np.arange(len(faces))[:, None] * k + fan[None, :]).ravel()
-    solid = Mesh(positions, normals, ((GL_TRIANGLES, triangles),), smooth=False, name=name)
+    solid = Mesh(positions, normals, ((GL_TRIANGLES, triangles),), smooth=False, name=name, convex=True)
     loops = tuple((GL_LINE_LOOP, f * k + np.arange(k)) for f in range(len(faces)))
     wire = Mesh(positions, normals, loops, smooth=False, name=name)
     return solid, wire

@@ -51,6 +51,8 @@ class Mesh:
 
     `smooth` says whether the normals are per vertex of a curved surface (True) or per face of a
     polyhedron (False, e.g. glutSolidCube): with per-face normals flat and smooth shading look alike.
+    `convex`: the triangles close a convex solid (every face plane has the whole mesh behind it), which
+    lets a draw leave out the back faces the depth test must hide (app/gl/hidden_faces.py).
     """
 
     positions: np.ndarray
@@ -58,6 +60,7 @@ class Mesh:
     draws: tuple[tuple[int, np.ndarray], ...]
     smooth: bool = True
     name: str = field(default="")
+    convex: bool = False
 
     def __post_init__(self):
         positions = _frozen(self.positions, np.float64).reshape(-1, 3)

@@ -1,0 +1,160 @@
+"""Back faces no pixel can show: the triangles of a closed convex GLUT solid that lie behind its own
+front so far that the depth test must discard every one of their fragments. Leaving them out of the
+draw changes no pixel and saves their vertex, set-up and raster work, about 40% of a lit sphere's
+frame on llvmpipe (`python -m app bench lighting` has a row that draws every face for comparison).
+
+Why a left-out triangle B is never seen, for a convex solid P drawn with the depth test on:
+- With every vertex inside the clip volume, P lies in front of the eye and is not clipped, and its
+  image in window space (x, y, depth) is again convex: the projection maps planes to planes. Along
+  the line of sight through a sample, P's front surface comes first and its back surface last.
+- Every sample of B that is inside P's outline is covered by exactly one front triangle (shared
+  edges are rasterised once), so what B could show there is decided by the depth test alone.
+- Over B the gap between P's back surface (B's own plane) and its front surface is a concave
+  function (a plane minus a convex function), so it is smallest at one of B's corners.
+- At a corner v, the front surface is no deeper than where the line of sight through v enters a
+  ball inside P (`InnerBall`), so the gap there is at least depth(v) − depth(entry).
+If that bound is at least `DEPTH_MARGIN` at all three corners, B is behind the front by a thousand
+steps of a 24-bit depth buffer at each of its samples — far beyond the float rounding of either
+pipeline — so GL_LESS and GL_LEQUAL both discard it whatever the drawing order. Triangles near the
+outline, where the gap closes, fail the bound and are drawn as before. A flattened solid (a huge
+non-uniform glScale), a camera inside or touching the solid, a near plane cutting it, polygon
+modes other than fill, face culling, or other depth functions turn the saving off.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from app.gl.constants import GL
+
+# Window-space depth by which a left-out triangle must lie behind the front: 2^-14, a thousand
+# steps of a 24-bit depth buffer, against float32 rounding of a few steps in either pipeline.
+DEPTH_MARGIN = 2.0**-14
+# Below this many triangles the test costs more than drawing the back faces.
+MIN_TRIANGLES = 256
+_DEPTH_FUNCS = (GL["GL_LESS"], GL["GL_LEQUAL"])
+
+
+@dataclass(frozen=True)
+class ConvexSolid:
+    """What the per-draw test needs of one convex mesh, laid out for it: a ball inside the solid
+    (centre at the vertices' mean, radius its distance to the nearest face plane, shrunk by a
+    millionth for the float32 rounding of the drawn vertices), the vertices as homogeneous columns
+    and as offsets from the centre, and the triangles with each corner's vertex indices apart."""
+
+    centre: np.ndarray  # (3,)
+    radius: float
+    points: np.ndarray  # (4, n): x, y, z, 1 per vertex
+    offsets: np.ndarray  # (3, n): position - centre
+    constant: np.ndarray  # (n,): |offset|^2 - radius^2
+    triangles: np.ndarray  # (m, 3), the draw's index type
+    corners: tuple[np.ndarray, np.ndarray, np.ndarray]  # triangles[:, k] as index arrays
+
+
+def convex_solid(positions: np.ndarray, triangles: np.ndarray) -> ConvexSolid | None:
+    """The test's data for a convex mesh's vertices and (m, 3) triangles; None if it has no inside."""
+    positions = np.asarray(positions, np.float64)
+    if len(triangles) == 0:
+        return None
+    centre = positions.mean(axis=0)
+    corners = positions[triangles]
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    lengths = np.linalg.norm(normals, axis=1)
+    proper = lengths > 1e-12 * float(lengths.max())  # degenerate slivers have no plane
+    if not proper.any():
+        return None
+    distances = np.abs(np.einsum("ij,ij->i", normals[proper], corners[proper, 0] - centre)) / lengths[proper]
+    radius = float(distances.min()) * (1.0 - 1e-6)
+    if not radius > 0.0:
+        return None
+    offsets = np.ascontiguousarray((positions - centre).T)
+    points = np.vstack([positions.T, np.ones(len(positions))])
+    return ConvexSolid(
+        centre,
+        radius,
+        points,
+        offsets,
+        np.einsum("ij,ij->j", offsets, offsets) - radius**2,
+        triangles,
+        tuple(np.ascontiguousarray(triangles[:, k], dtype=np.intp) for k in range(3)),
+    )
+
+
+def state_allows(state) -> bool:
+    """Whether the fragment state makes a back face's hidden fragments invisible: depth test with
+    GL_LESS or GL_LEQUAL (the emulation always writes depth and never blends), both faces filled,
+    no face culling (which decides on its own), and a depth range that keeps near in front."""
+    enabled = state.enabled
+    near, far = state.depth_range
+    return (
+        GL["GL_DEPTH_TEST"] in enabled
+        and state.depth_func in _DEPTH_FUNCS
+        and GL["GL_CULL_FACE"] not in enabled
+        and state.polygon_mode == (GL["GL_FILL"], GL["GL_FILL"])
+        and far > near
+    )
+
+
+def visible_triangles(solid: ConvexSolid, clip_from_object: np.ndarray, depth_range) -> np.ndarray | None:
+    """The triangles, in their order, less those whose three corners are hidden (`hidden_vertices`);
+    None where the draw must keep them all."""
+    hidden = hidden_vertices(solid, clip_from_object, depth_range)
+    if hidden is None:
+        return None
+    first, second, third = solid.corners
+    all_hidden = np.take(hidden, first)
+    all_hidden &= np.take(hidden, second)
+    all_hidden &= np.take(hidden, third)
+    return np.compress(~all_hidden, solid.triangles, axis=0)
+
+
+def hidden_vertices(solid: ConvexSolid, clip_from_object: np.ndarray, depth_range) -> np.ndarray | None:
+    """For each vertex, whether the solid's front lies at least DEPTH_MARGIN in front of it along its
+    line of sight; None where every face must be drawn (a vertex outside the clip volume, a
+    degenerate projection, the eye inside the ball)."""
+    m = np.asarray(clip_from_object, np.float64)
+    clip = m @ solid.points
+    w = clip[3]
+    if not (w > 0.0).all() or (np.abs(clip[:3]) > w).any():
+        return None
+    eye = _centre_of_projection(m)
+    if eye is None:
+        return None
+    # Along the line of sight V + sX through a vertex V, clip x, y and w stay those of V, so the
+    # window depth changes linearly in s: by `rate` per unit of s, over w.
+    near, far = depth_range
+    rate = float(m[2] @ eye) * 0.5 * (far - near)
+    if rate == 0.0:
+        return None
+    sign = 1.0 if rate > 0.0 else -1.0
+    # The line meets the ball where |offset + s A|^2 = r^2 (1 + s X_w)^2: qa s^2 + qb s + qc = 0.
+    r2 = solid.radius**2
+    along = eye[:3] - solid.centre * eye[3]
+    qa = float(along @ along) - r2 * eye[3] ** 2
+    if not qa > 0.0:  # the eye is inside or on the ball
+        return None
+    # The crossing with the smaller depth is s = (-qb - sign·√disc) / 2qa, and V is hidden when its
+    # depth exceeds that crossing's by the margin: -s·rate/w ≥ margin, which is
+    # √disc ≥ 2qa·margin·w/|rate| − sign·qb (both sides scaled by sign, so no square root is taken).
+    signed_qb = (2.0 * sign) * (along @ solid.offsets) - (2.0 * sign * r2 * eye[3])
+    discriminant = signed_qb * signed_qb - (4.0 * qa) * solid.constant
+    needed = w * (2.0 * qa * DEPTH_MARGIN / abs(rate)) - signed_qb
+    return (discriminant > 0.0) & ((needed <= 0.0) | (discriminant >= needed * needed))
+
+
+_MINORS = np.array([[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]])
+_MINOR_SIGNS = np.array([1.0, -1.0, 1.0, -1.0])
+
+
+def _centre_of_projection(clip_from_object: np.ndarray) -> np.ndarray | None:
+    """The homogeneous object-space point every line of sight passes through — where clip x, y and
+    w all vanish (the eye for a perspective, a direction for an orthographic projection) — or None
+    for a projection that flattens the view. Cofactors of the x, y, w rows: their null vector."""
+    rows = clip_from_object[[0, 1, 3]]
+    eye = _MINOR_SIGNS * np.linalg.det(rows[:, _MINORS].transpose(1, 0, 2))
+    scale = float(np.abs(rows).max()) ** 3
+    if not float(np.abs(eye).max()) > 1e-12 * scale:
+        return None
+    return eye
