@@ -89,6 +89,9 @@ class Batch:
         self.clipped_parts: list[np.ndarray | None] = []
         self.offsets: list[int] = []  # each part's first vertex in the batch
         self.count = 0  # vertices batched so far: the next primitive's index offset
+        # Whether the batch may be drawn in several pieces: not while it holds primitives whose
+        # triangulation Mesa chooses per draw (the clipped case above), since the pieces could choose apart.
+        self.divisible = True
 
     def add(self, key: tuple[str, str], vertices: list[float], indices: np.ndarray, clipped=None) -> bool:
         """Append; False when the kind or layout differs (the caller flushes and adds again)."""
@@ -98,6 +101,8 @@ class Batch:
         self.values += vertices
         self.index_parts.append(indices)
         self.clipped_parts.append(clipped)
+        if clipped is not None:
+            self.divisible = False
         self.offsets.append(self.count)
         self.count += len(vertices) // FLOATS[key[1]]
         return True
@@ -121,7 +126,7 @@ class Batch:
             indices = np.concatenate(parts)
             indices += np.repeat(np.array(self.offsets, dtype=np.uint32), sizes)
         self.key, self.values, self.index_parts, self.clipped_parts = None, [], [], []
-        self.offsets, self.count = [], 0
+        self.offsets, self.count, self.divisible = [], 0, True
         return key, vertices, indices
 
 

@@ -28,6 +28,13 @@ DEPTH_FUNCS = {
 }
 DEPTH_FUNC_BY_ENUM = {GL[f"GL_{name}"]: symbol for name, symbol in DEPTH_FUNCS.items()}
 CULL_FACES = {GL["GL_FRONT"]: "front", GL["GL_BACK"]: "back", GL["GL_FRONT_AND_BACK"]: "front_and_back"}
+# A batch this large is drawn and flushed to the rasteriser at the next glEnd rather than at the
+# frame's end: llvmpipe then fills it on its threads while the program's Python makes the next
+# vertices, instead of after all of them. Measured on the lecture's immediate 32×32 sphere (2112
+# vertices, 512², three interleaved runs): 2.83–3.31 -> 2.76–3.02 ms filling the view and
+# 1.76–1.81 -> 1.46–1.56 ms at 64 px across; 512 and 1600 gain less, as each flush's tile loads
+# and stores cost more than the overlap brings, or the overlap shrinks.
+EARLY_DRAW_VERTICES = 1024
 
 
 class DrawCalls:
@@ -37,9 +44,13 @@ class DrawCalls:
     ) -> None:
         """One primitive's vertices (a flat list of floats) and its indices into them, provoking vertex
         last; `clipped`: other indices for when Mesa would clip the draw (smooth GL_QUADS)."""
-        if not self._batch.add((kind, layout), vertices, indices, clipped):
+        batch = self._batch
+        if not batch.add((kind, layout), vertices, indices, clipped):
             self._flush()
-            self._batch.add((kind, layout), vertices, indices, clipped)
+            batch.add((kind, layout), vertices, indices, clipped)
+        if batch.count >= EARLY_DRAW_VERTICES and batch.divisible:
+            self._flush()
+            self._driver.glFlush()
 
     def _draw_is_clipped(self, vertices: np.ndarray) -> bool:
         """Whether any vertex lies outside the view volume, which sends Mesa's whole draw through its
