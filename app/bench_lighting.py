@@ -2,13 +2,14 @@
 
 Rows (512×512 by default, `reference` "native", `ratio` = emulated ms / native ms):
   glutSolidSphere 64×64        one lit sphere from GLUT (the emulation draws a cached mesh)
+  ..., every face drawn        the same with the emulation's hidden-face saving off (see below)
   immediate quad-strip 32×32   the lecture's style: glBegin(GL_QUAD_STRIP), glNormal3f + glVertex3f per
                                vertex; native is PyOpenGL's immediate mode, so this row is Python call
                                cost against Python call cost plus what each does with the vertices
   immediate ..., 64 px         the same sphere about 64 pixels across: little fill, so the row measures
                                the per-vertex API cost rather than the shared rasterisation
   1 / 3 / 8 lights             a 3×3 grid of spheres, a material each, lit by directional, point
-                               (attenuated) and spot lights in turn
+                               (attenuated) and spot lights in turn; once more with every face drawn
 and a last row with the shader variants the scenes generate and each one's cold compile-and-link time,
 measured in a subprocess with Mesa's shader cache off (MESA_SHADER_CACHE_DISABLE), so a warm disk
 cache cannot hide the compile.
@@ -20,21 +21,23 @@ read on both sides — the native namespace stores each PyOpenGL function on its
 computed once (the lecture computes them inline; that cost is the same on both sides and would only
 dilute the ratio). Native GLUT needs an X display (DISPLAY).
 
-What bounds the rows (llvmpipe, 2 cores, measured; this machine's runs vary by ±10%, so each
-figure is a median over interleaved runs): both pipelines rasterise the same pixels and set up the
-same triangles, so a cached mesh's floor is parity less what Python costs per draw. The draw call
-itself is llvmpipe's vertex and triangle work on the calling thread (0.1–0.25 ms per 32×32 sphere
-on both sides as the machine varies; strips instead of triangle lists change it by under 3%), then
-both wait for the same rasterisation. The
-emulation's Python per sphere of the 9-sphere scenes is about 12 µs — glPushMatrix, glTranslatef
-(in place), glMaterialfv, the matrix and material bytes, the draw's state — some 2% of a 5.5 ms
-frame, so those rows sit at parity within the noise (0.9–1.1 from run to run).
-The immediate sphere's floor is that shared draw (about 1.5 ms: the same vertices from a display
-list) plus the Python calls themselves (glNormal3f + glVertex3f, about 0.25 µs a vertex, 0.55 ms
-for 2112 with the scene's own loop), about 0.45 of native; packing at glEnd's flush adds about
-0.1 ms (lit vertices without colour, 7 floats, from one flat list) and the upload and draw call
-about 0.2 ms. At 64 px the fill nearly vanishes from both sides and the row is that Python and
-packing against PyOpenGL's per-call cost: about 0.36 of native (1.35 against 3.8 ms).
+What bounds the rows (llvmpipe, 2 cores, measured; this machine's runs vary by ±10%, so the two
+pipelines take turns and each figure is a median over the pooled frames). Both pipelines set up and
+rasterise the same triangles into the same pixels, so a mesh drawn whole sits at parity less the
+emulation's Python per draw — about 12 µs per sphere of the 9-sphere scenes, some 2% of a 5.5 ms
+frame: the "every face drawn" rows, 0.91–0.96. The cached rows are faster than that only because
+the emulation draws less: of a convex GLUT solid it leaves out the back faces the depth test would
+discard anyway (app/gl/hidden_faces.py), about 58% of this 64×64 sphere's triangles, for about
+0.1 ms of numpy per draw (0.05 ms per 32×32 sphere), and the pixels stay the same.
+The immediate sphere has no such saving: nothing says the program's quads close a convex solid.
+Its floor is the shared draw (about 1.5 ms, the same vertices from a display list) plus the scene's
+loop and calls (about 0.77 ms; 0.23 ms of that is the loop and the call dispatch, the same with
+empty methods). A batch drawn early (app/gl/drawing.py, EARLY_DRAW_VERTICES) lets llvmpipe's
+threads fill the first half while Python makes the second, but on two cores the work adds up to
+about 3.7 core-ms — 0.77 of Python, 0.3 of packing, upload and vertex work, about 2.6 of rasterising
+— so even a perfect overlap would leave about 0.36 of PyOpenGL's 5.2 ms; measured 0.47–0.50. At
+64 px the fill nearly vanishes from both sides and the row is that Python against PyOpenGL's
+per-call cost: 0.32–0.34 of native.
 """
 
 from __future__ import annotations
@@ -140,6 +143,22 @@ def grid_frame(gl) -> None:
             gl.glPopMatrix()
 
 
+def every_face(frame):
+    """The frame with the emulation's hidden-face saving switched off (app/gl/hidden_faces.py), so a
+    row shows what drawing every face costs; native draws every face anyway."""
+
+    def drawn(gl) -> None:
+        if not hasattr(type(gl), "hide_back_faces"):
+            return frame(gl)
+        hide, gl.hide_back_faces = gl.hide_back_faces, False
+        try:
+            frame(gl)
+        finally:
+            gl.hide_back_faces = hide
+
+    return drawn
+
+
 def small_radius(size, pixels: float = 64.0) -> float:
     """The radius whose sphere is about `pixels` across at the origin in `setup_view`'s camera (eye
     6 away, 40° vertical field): the view is 2·6·tan 20° high there, spread over the height."""
@@ -152,6 +171,7 @@ def scenes(size) -> list[tuple[str, int, object]]:
     small = small_radius(size)
     return [
         ("glutSolidSphere 64×64", 1, glut_sphere_frame),
+        ("glutSolidSphere 64×64, every face drawn", 1, every_face(glut_sphere_frame)),
         ("immediate quad-strip sphere 32×32", 1, lambda gl: immediate_sphere_frame(gl, strips)),
         (
             "immediate quad-strip sphere 32×32, 64 px",
@@ -161,6 +181,7 @@ def scenes(size) -> list[tuple[str, int, object]]:
         ("1 light, 9 spheres", 1, grid_frame),
         ("3 lights, 9 spheres", 3, grid_frame),
         ("8 lights, 9 spheres", 8, grid_frame),
+        ("1 light, 9 spheres, every face drawn", 1, every_face(grid_frame)),
     ]
 
 
@@ -237,12 +258,18 @@ def shader_row(cold: bool = True) -> dict:
 
 
 def bench_lighting(
-    size=SIZE, repeats: int = 20, warmup: int = 3, native: bool = True, cold: bool = True
+    size=SIZE, repeats: int = 20, warmup: int = 3, native: bool = True, cold: bool = True, rounds: int = 3
 ) -> list[dict]:
-    """Rows as described in the module docstring; the arguments shrink the run for tests."""
-    measured = {"emulated": _measure_pipeline("emulated", size, repeats, warmup)}
-    if native:
-        measured["native"] = _measure_pipeline("native", size, repeats, warmup)
+    """Rows as described in the module docstring; the arguments shrink the run for tests. The two
+    pipelines take turns, `rounds` times `repeats` frames each, so a slow spell of the machine
+    falls on both rather than on whichever ran then."""
+    pipelines = ["emulated", "native"] if native else ["emulated"]
+    measured: dict[str, dict] = {pipeline: {} for pipeline in pipelines}
+    for _ in range(rounds):
+        for pipeline in pipelines:
+            for name, (samples, variants) in _measure_pipeline(pipeline, size, repeats, warmup).items():
+                pooled = measured[pipeline].setdefault(name, ([], variants))[0]
+                pooled += samples
     rows = []
     for name, _, _ in scenes(size):
         samples = {method: measured[method][name][0] for method in measured}

@@ -13,11 +13,13 @@ def test_rows_follow_the_schema(xvfb):
     scene_rows, shaders = rows[:-1], rows[-1]
     assert [r["name"] for r in scene_rows] == [
         "glutSolidSphere 64×64",
+        "glutSolidSphere 64×64, every face drawn",
         "immediate quad-strip sphere 32×32",
         "immediate quad-strip sphere 32×32, 64 px",
         "1 light, 9 spheres",
         "3 lights, 9 spheres",
         "8 lights, 9 spheres",
+        "1 light, 9 spheres, every face drawn",
     ]
     for r in scene_rows:
         assert r["reference"] == "native"
