@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from lighting_harness import assert_matches
+from lighting_harness import assert_matches, camera
 
 import app
 from app import glut
@@ -366,16 +366,10 @@ def test_left_out_faces_match_freeglut(xvfb, solid, args, shade):
     def program(gl):
         gl.glClearColor(0.1, 0.1, 0.2, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
+        for capability in (gl.GL_DEPTH_TEST, gl.GL_LIGHTING, gl.GL_LIGHT0):
+            gl.glEnable(capability)
         gl.glShadeModel(getattr(gl, shade))
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.gluPerspective(40.0, 1.0, 1.0, 20.0)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.gluLookAt(2.0, 1.5, 4.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+        camera(gl, distance=5.0)
         gl.glRotatef(25.0, 1.0, 0.4, 0.2)
         getattr(gl, solid)(*args)
 
