@@ -202,16 +202,25 @@ def test_views_that_keep_every_face(case, clip_from_object):
     assert hidden_faces.visible_triangles(solid, clip_from_object, (0.0, 1.0)) is None, case
 
 
-def test_a_flattened_sphere_keeps_every_face():
-    """Squashed to a millionth, front and back lie within a few depth steps: nothing is provably hidden."""
+def tilt(degrees: float) -> np.ndarray:
+    c, s = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def test_a_flattened_sphere_keeps_every_face_unless_seen_edge_on():
+    """Squashed to a millionth, front and back lie within a few depth steps, face-on or tilted:
+    nothing is provably hidden. Edge-on the pancake is deep along the line of sight again (its
+    near rim hides its far one), and faces are left out."""
     mesh = SOLIDS["sphere 32x24"]()
     solid = hidden_faces.convex_solid(mesh.positions, triangles(mesh))
+    squash = np.diag([1.0, 1.0, 1e-6, 1.0])
     for projection in (perspective(50.0, 1.0, 0.5, 20.0), orthographic(2.0, 0.5, 20.0)):
-        flat = eye_looking_at(5.0, scale=(1.0, 1.0, 1e-6), projection=projection)
-        assert len(hidden_faces.visible_triangles(solid, flat, (0.0, 1.0))) == len(solid.triangles)
-        edge_on = flat @ np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1.0]])
-        visible = hidden_faces.visible_triangles(solid, edge_on, (0.0, 1.0))
-        assert len(visible) == len(solid.triangles)
+        view = eye_looking_at(5.0, projection=projection)
+        for degrees in (0.0, 60.0):
+            visible = hidden_faces.visible_triangles(solid, view @ tilt(degrees) @ squash, (0.0, 1.0))
+            assert len(visible) == len(solid.triangles), degrees
+        edge_on = hidden_faces.visible_triangles(solid, view @ tilt(90.0) @ squash, (0.0, 1.0))
+        assert len(edge_on) < len(solid.triangles)
 
 
 def test_reversed_or_empty_depth_range_keeps_every_face():

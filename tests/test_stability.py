@@ -6,7 +6,16 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.stability import arcball, lighting_edges, normals, projection, raster, raytrace, shading
+from app.stability import (
+    arcball,
+    hidden_faces,
+    lighting_edges,
+    normals,
+    projection,
+    raster,
+    raytrace,
+    shading,
+)
 
 
 def check(row: dict) -> None:
@@ -139,3 +148,19 @@ def test_report_table_escapes_cells():
         },
     ]
     assert "c\\|d" in markdown(rows)
+
+
+def test_row14_hidden_faces_left_out_only_where_provably_hidden():
+    row = hidden_faces.hidden_faces_row()
+    check(row)
+    assert 0.4 < row["left_out"]["ordinary view"] < 0.7
+
+
+def test_row14_a_method_that_always_leaves_faces_out_is_caught(monkeypatch):
+    """Were the margin gone, the hard cases would lose faces and their pictures change: the row fails."""
+    from app.gl import hidden_faces as method
+
+    monkeypatch.setattr(method, "DEPTH_MARGIN", -1.0)
+    row = hidden_faces.hidden_faces_row()
+    assert not row["ok"]
+    assert not all(row["identical"].values())

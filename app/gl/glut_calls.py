@@ -67,6 +67,18 @@ def _visible_indices(buffers: MeshBuffers, state) -> np.ndarray | None:
     return hidden_faces.visible_triangles(buffers.solid, state.clip_from_object(), state.depth_range)
 
 
+def left_out_share(gl, mesh) -> float:
+    """The share of `mesh`'s triangles that a draw in `gl`'s current state leaves out (0 where it
+    draws them all): what the stability catalogue and the benchmark's notes report."""
+    buffers = gl._meshes.get(mesh)
+    if buffers is None:
+        buffers = gl._meshes[mesh] = upload_mesh(gl.ctx, mesh)
+    visible = _visible_indices(buffers, gl.state) if gl.hide_back_faces else None
+    if visible is None:
+        return 0.0
+    return 1.0 - len(visible) / len(buffers.solid.triangles)
+
+
 class GlutCalls:
     # Whether convex solids leave out the back faces the depth test must hide (app/gl/hidden_faces.py);
     # tests and the benchmark switch it off to show that nothing else changes.

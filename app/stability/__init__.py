@@ -1,4 +1,5 @@
-"""The stability catalogue (issue 6, rows 1–13): each method's known failure cases, measured.
+"""The stability catalogue (issue 6, rows 1–13; row 14 the emulation's own hidden-face saving): each
+method's known failure cases, measured.
 
 `stability_report()` runs every row and returns dicts with the row number, method, case, what fails
 and how (the lecture's or the literature's words), what the program must show, what it measured,
@@ -16,6 +17,7 @@ FAMILIES = (
     "app.stability.projection",  # 10–11
     "app.stability.arcball",  # 12
     "app.stability.raytrace",  # 13
+    "app.stability.hidden_faces",  # 14
 )
 
 
