@@ -25,7 +25,13 @@
 #define SHADE
 #endif
 
-#if defined LIGHTING
+// The lighting equation lives in the stage that lights: the vertex shader, or the fragment shader
+// with Phong shading; the other stage gets none of it.
+#if defined LIGHTING && (defined(PHONG_SHADING) == defined(FRAGMENT_SHADER))
+#define LIGHTS_IN_THIS_STAGE
+#endif
+
+#if defined LIGHTS_IN_THIS_STAGE
 
 #if !defined LIGHTS_DIRECTIONAL
 #define LIGHTS_DIRECTIONAL 0
@@ -51,6 +57,10 @@
 #define FIRST_SPOT (FIRST_POINT_ATTENUATED + LIGHTS_POINT_ATTENUATED)
 #define FIRST_SPOT_ATTENUATED (FIRST_SPOT + LIGHTS_SPOT)
 #define LIGHT_COUNT (FIRST_SPOT_ATTENUATED + LIGHTS_SPOT_ATTENUATED)
+// Which kinds' code the lights need at all: without a light of a kind its code is not generated.
+#define ANY_POSITIONAL (LIGHTS_POINT + LIGHTS_POINT_ATTENUATED + LIGHTS_SPOT + LIGHTS_SPOT_ATTENUATED > 0)
+#define ANY_SPOT (LIGHTS_DIRECTIONAL_SPOT + LIGHTS_SPOT + LIGHTS_SPOT_ATTENUATED > 0)
+#define ANY_ATTENUATED (LIGHTS_POINT_ATTENUATED + LIGHTS_SPOT_ATTENUATED > 0)
 
 struct Material {
     vec4 ambient;
@@ -92,27 +102,34 @@ float lit_power(float x, float s) {
 }
 
 // One light's ambient + diffuse (into `color`) and specular (into `specular`); the constant
-// arguments select the light's kind, so the compiler keeps only that kind's code.
+// arguments select the light's kind, so the compiler keeps only that kind's code (and kinds no
+// enabled light has are not generated at all).
 void add_light(int i, bool positional, bool spot, bool attenuated, vec3 P, vec3 N, Material m,
                inout vec3 color, inout vec3 specular) {
 #if LIGHT_COUNT > 0
     vec4 position = u_light[i * LIGHT_ROWS + 3];
     vec3 L = position.xyz;
     float factor = 1.0;
+#if ANY_POSITIONAL
     if (positional) {
         vec3 to_light = position.xyz - P;
         float d = length(to_light);
         L = to_light / d;
+#if ANY_ATTENUATED
         if (attenuated) {
             vec4 k = u_light[i * LIGHT_ROWS + 5];
             factor = 1.0 / (k.y + k.z * d + k.w * d * d);
         }
+#endif
     }
+#endif
+#if ANY_SPOT
     if (spot) {
         vec4 s = u_light[i * LIGHT_ROWS + 4];
         float c = dot(-L, s.xyz);
         factor *= c > s.w ? pow(c, u_light[i * LIGHT_ROWS + 5].x) : 0.0;  // Mesa's SLT: strictly inside
     }
+#endif
     float n_dot_l = dot(N, L);
 #if defined LOCAL_VIEWER
     vec3 V = -normalize(P);
@@ -125,7 +142,11 @@ void add_light(int i, bool positional, bool spot, bool attenuated, vec3 P, vec3 
     float s_dot = dot(N, normalize(L + V));  // GL's N·H, H = L + V
 #else
     // An infinite viewer: a directional light's H is the same at every vertex (uploaded).
+#if ANY_POSITIONAL
     float s_dot = dot(N, positional ? normalize(L + V) : u_light[i * LIGHT_ROWS + 6].xyz);
+#else
+    float s_dot = dot(N, u_light[i * LIGHT_ROWS + 6].xyz);
+#endif
 #endif
     float f = n_dot_l > 0.0 ? lit_power(s_dot, m.shininess) : 0.0;
 #if defined SHININESS_ZERO_QUIRK
@@ -204,7 +225,7 @@ vec4 shade(vec3 P, vec3 N, Material m SECONDARY_OUT) {
 #define FRONT_TRACKS COLOR_MATERIAL_FRONT_AMBIENT, COLOR_MATERIAL_FRONT_DIFFUSE, COLOR_MATERIAL_FRONT_SPECULAR, COLOR_MATERIAL_FRONT_EMISSION
 #define BACK_TRACKS COLOR_MATERIAL_BACK_AMBIENT, COLOR_MATERIAL_BACK_DIFFUSE, COLOR_MATERIAL_BACK_SPECULAR, COLOR_MATERIAL_BACK_EMISSION
 
-#endif  // LIGHTING
+#endif  // LIGHTS_IN_THIS_STAGE
 
 #if defined VERTEX_SHADER
 

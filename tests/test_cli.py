@@ -94,6 +94,9 @@ def test_shader_prints_the_generated_program_with_its_key():
     assert "3 program(s)" in result.stdout and "shading='phong'" in result.stdout
     full = cli("shader", "shading", "--stage", "fragment")
     assert "#version 330 core" in full.stdout and "key: " in full.stdout
+    assert "\n#if" not in full.stdout  # expanded: only the code the state keeps
+    source = cli("shader", "shading", "--stage", "fragment", "--form", "source")
+    assert "\n#define LIGHTING 1" in source.stdout and "\n#if defined PHONG_SHADING" in source.stdout
 
 
 def test_probe_prints_each_term_beside_the_formula():

@@ -132,11 +132,12 @@ def test_row13_metric_catches_the_textbook_far_sphere():
 
 
 def test_report_table_escapes_cells():
+    import importlib
+
     from app.stability import FAMILIES, markdown
 
-    assert len(FAMILIES) == 7
+    assert all(callable(importlib.import_module(family).rows) for family in FAMILIES)
     rows = [
-        *shading.rows()[:0],
         {
             "row": 1,
             "method": "m",

@@ -1,5 +1,7 @@
 """`shader SCENE`: the GLSL the emulation generated for the scene's GL state — what the
-fixed-function pipeline turns into, one program per state key."""
+fixed-function pipeline turns into, one program per state key. By default each stage is listed
+expanded, as the GLSL preprocessor leaves it: the code of unused lights and features is gone.
+`--form source` lists what the driver is given instead: the shader file behind the state's #defines."""
 
 from __future__ import annotations
 
@@ -13,10 +15,17 @@ def add_arguments(parser) -> None:
     parser.add_argument("--backend", default="auto")
     parser.add_argument("--stage", choices=("vertex", "fragment", "both"), default="both")
     parser.add_argument("--keys", action="store_true", help="print only the state keys")
+    parser.add_argument(
+        "--form",
+        choices=("expanded", "source"),
+        default="expanded",
+        help="expanded: only the code the state keeps (default); source: the file and its #defines",
+    )
 
 
 def run(args) -> int:
     import app
+    from app.gl.programs import expanded
 
     scene, (width, height) = scene_from_args(args)
     with app.headless((width, height), backend=args.backend) as gl:
@@ -24,13 +33,14 @@ def run(args) -> int:
         scene.reshape(gl, width, height)
         scene.display(gl)
         programs = gl.generated_shaders()
+    listed = (lambda text: text) if args.form == "source" else expanded
     print(f"// {scene.name}: {len(programs)} program(s) for its fixed-function state")
     for key, vertex, fragment in programs:
         print(f"// ==== {key}")
         if args.keys:
             continue
         if args.stage in ("vertex", "both"):
-            print(f"// ---- vertex shader\n{vertex}")
+            print(f"// ---- vertex shader\n{listed(vertex)}")
         if args.stage in ("fragment", "both"):
-            print(f"// ---- fragment shader\n{fragment}")
+            print(f"// ---- fragment shader\n{listed(fragment)}")
     return 0

@@ -38,6 +38,29 @@ def stage_source(variant: Variant, stage: str) -> str:
     return version + variant.header(stage) + "#line 1\n" + text
 
 
+def expanded(source: str) -> str:
+    """`source` as GLSL's preprocessor leaves it — only the branches its #defines keep, the macros
+    replaced, the comments kept — so a reader sees just the code the state compiles to. GLSL's
+    preprocessor is C's; pcpp is one, in Python. Line directives are dropped: the listing has no
+    file lines to point at."""
+    import io
+
+    import pcpp
+
+    class KeepComments(pcpp.Preprocessor):
+        def on_comment(self, tok):
+            return True
+
+    preprocessor = KeepComments()
+    preprocessor.line_directive = None
+    preprocessor.compress = 2  # runs of blank lines, left by the branches not taken, become one
+    preprocessor.parse(source)
+    out = io.StringIO()
+    preprocessor.write(out)
+    lines = [line for line in out.getvalue().splitlines() if not line.startswith("#line")]
+    return "\n".join(lines).strip() + "\n"
+
+
 class ProgramCache:
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
