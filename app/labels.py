@@ -8,6 +8,7 @@ framebuffer on the emulation and on Mesa's own pipeline.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ WHITE = (255, 255, 255)
 BLACK = (0, 0, 0)
 
 
+@lru_cache(maxsize=16)
 def font(size: int = 11):
     """DejaVu Sans as matplotlib (a dependency) ships it — it has the lecture's å, ä, ö, which
     Pillow's built-in font lacks; the same file everywhere keeps the labels' pixels reproducible."""
@@ -29,7 +31,16 @@ def font(size: int = 11):
 
 
 def text_pixels(text: str, color=WHITE, background=BLACK, size: int = 11, pad: int = 2) -> np.ndarray:
-    """`text` (lines split at "\\n") as an (h, w, 4) uint8 RGBA array, row 0 at the *bottom*."""
+    """`text` (lines split at "\\n") as an (h, w, 4) uint8 RGBA array, row 0 at the *bottom*.
+
+    Made once per text and style (read-only, shared): scenes label every frame, and pillow's
+    layout and rendering cost about 0.5 ms a label, the better part of a lit scene's frame."""
+    rgb = tuple(int(c) for c in color)
+    return _text_pixels(str(text), rgb, tuple(int(c) for c in background), int(size), int(pad))
+
+
+@lru_cache(maxsize=512)
+def _text_pixels(text: str, color: tuple, background: tuple, size: int, pad: int) -> np.ndarray:
     face = font(size)
     probe = ImageDraw.Draw(Image.new("RGB", (1, 1)))
     left, top, right, bottom = probe.multiline_textbbox((0, 0), text, font=face, spacing=2)
@@ -38,7 +49,9 @@ def text_pixels(text: str, color=WHITE, background=BLACK, size: int = 11, pad: i
     ImageDraw.Draw(image).multiline_text(
         (pad - left, pad - top), text, fill=(*color, 255), font=face, spacing=2
     )
-    return np.ascontiguousarray(np.asarray(image)[::-1])
+    pixels = np.ascontiguousarray(np.asarray(image)[::-1])
+    pixels.setflags(write=False)
+    return pixels
 
 
 def draw_pixels_at(gl, pixels: np.ndarray, x: int, y: int) -> None:
