@@ -60,3 +60,32 @@ def test_raytrace_accuracy_chart_finds_the_documented_epsilon_best(core_context)
     depth = [r["rmse"] for r in data["depth"]]
     assert depth[0] > depth[-1] and depth[-1] < 1.0  # deeper recursion converges on the reference
     assert all(np.isfinite(r["ms"]) and r["ms"] > 0 for r in data["depth"] + data["epsilon"])
+
+
+def test_lighting_chart_marks_each_row_against_its_target(tmp_path):
+    from app.charts import lighting
+
+    def bench_row(name, ours, theirs):
+        ms = {"emulated": ours, "native": theirs}
+        return {
+            "name": name,
+            "reference": "native",
+            "ms": ms,
+            "ms_min": ms,
+            "ms_max": ms,
+            "ratio": ours / theirs,
+        }
+
+    rows = [
+        bench_row("glutSolidSphere 64×64", 2.0, 4.0),
+        bench_row("glutSolidSphere 64×64, every face drawn", 3.5, 4.0),
+        bench_row("immediate quad-strip sphere 32×32", 2.5, 5.0),
+        {"name": "shader variants (4)", "reference": "compile", "ms": {"compile": 5.0}, "ratio": 1.0},
+    ]
+    assert [lighting.target(r["name"]) for r in rows[:3]] == [1.0, None, 0.35]
+    texts = [t.get_text() for t in lighting.chart({"rows": rows}).axes[0].texts]
+    assert texts == ["0.50 ✓", "0.88", "0.50 ✗ (target ≤ 0.35)"]  # the shader row has no ms to draw
+    (tmp_path / "bench-lighting.json").write_text(json.dumps({"rows": rows}))
+    made = lighting.charts(str(tmp_path / "charts"), None, str(tmp_path))
+    assert (tmp_path / "charts" / "lighting.png").stat().st_size > 10_000 and len(made["lighting"]) == 1
+    assert "does not exist" in lighting.charts(str(tmp_path), None, str(tmp_path / "none"))["lighting"]

@@ -31,11 +31,12 @@ def save(figure, name: str, out: str = "out/charts", docs: str | None = "docs/ch
 
 def all_charts(out: str = "out/charts", docs: str | None = "docs/charts", bench_folder: str = "out") -> dict:
     """Every chart; {name: [paths]} plus {name: reason} for charts whose data is unavailable."""
-    from app.charts import emulation, raytrace, raytrace_accuracy, shading, unproject
+    from app.charts import emulation, lighting, raytrace, raytrace_accuracy, shading, unproject
 
     made: dict = {}
     made.update(shading.charts(out, docs, bench_folder))
     made.update(emulation.charts(out, docs, bench_folder))
+    made.update(lighting.charts(out, docs, bench_folder))
     made.update(raytrace.charts(out, docs, bench_folder))
     made.update(raytrace_accuracy.charts(out, docs))
     made.update(unproject.charts(out, docs))
