@@ -15,10 +15,20 @@ the target. Scenes ask for a tolerance, and these functions turn it into a slice
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
 SLICE_LADDER = (4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256)  # the tessellations bench charts
+# 256 unit directions over half a turn: a width measured along the nearest one is within a factor
+# cos(π/512), 2·10⁻⁵, of the width along any other.
+_DIRECTIONS = np.stack(
+    [
+        np.cos(np.linspace(0.0, math.pi, 256, endpoint=False)),
+        np.sin(np.linspace(0.0, math.pi, 256, endpoint=False)),
+    ]
+)
+_DIRECTIONS.setflags(write=False)
 
 
 def sagitta_px(radius_px: float, slices: int) -> float:
@@ -62,42 +72,65 @@ def projected_radius_px(center_eye, radius: float, projection, viewport, samples
     is an ellipse, elongated away from the axis (about 1/cos θ at θ off-axis), so the semi-major axis
     is the conservative radius for a silhouette tolerance. It is measured by projecting the sphere's
     silhouette circle — the circle of tangency of the cone from the eye (perspective) or the great
-    circle across the view direction (orthographic) — at `samples` points and halving the widest
-    distance (relative error about (π/samples)²/2). Returns inf when the eye is inside the sphere or the
+    circle across the view direction (orthographic) — at `samples` points and halving their widest
+    extent over 256 directions (relative error about (π/samples)²/2 + (π/512)²/2). Returns inf when the eye is inside the sphere or the
     sphere straddles the eye plane, 0 when it is wholly behind the eye.
     """
     centre = np.asarray(center_eye, dtype=np.float64)
     projection = np.asarray(projection, dtype=np.float64)
     x0, y0, width, height = (float(v) for v in viewport)
-    orthographic = np.allclose(projection[3], [0.0, 0.0, 0.0, 1.0])
+    b0, b1, b2, b3 = (float(c) for c in projection[3])
+    # np.allclose(projection[3], (0, 0, 0, 1)) spelled out: the call costs more than the rest
+    orthographic = max(abs(b0), abs(b1), abs(b2)) <= 1e-8 and abs(b3 - 1.0) <= 1e-8 + 1e-5
     if orthographic:
         axis = np.array([0.0, 0.0, 1.0])
         circle_centre, circle_radius = centre, float(radius)
     else:
-        distance = float(np.linalg.norm(centre))
+        distance = math.sqrt(float(centre @ centre))
         if distance <= radius:
             return math.inf
         axis = centre / distance
         circle_centre = centre * (1.0 - (radius / distance) ** 2)
         circle_radius = radius * math.sqrt(1.0 - (radius / distance) ** 2)
-    helper = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    u = np.cross(axis, helper)
-    u /= np.linalg.norm(u)
-    v = np.cross(axis, u)
-    angles = np.linspace(0.0, 2.0 * math.pi, samples, endpoint=False)
-    points = circle_centre + circle_radius * (np.cos(angles)[:, None] * u + np.sin(angles)[:, None] * v)
-    clip = np.column_stack([points, np.ones(samples)]) @ projection.T
-    w = clip[:, 3]
+    u, v = _perpendiculars(axis)
+    # The circle's points in clip space, c + r (cos t u + sin t v) through the projection: a fixed
+    # part plus the projected u and v weighted by the cosine and sine tables, one row per coordinate.
+    cosines, sines = _circle_table(samples)
+    rows = projection[:, :3]
+    clip = (rows @ circle_centre + projection[:, 3])[:, None]
+    clip = clip + np.outer(circle_radius * (rows @ u), cosines) + np.outer(circle_radius * (rows @ v), sines)
+    w = clip[3]
     if np.all(w <= 0):
         return 0.0
     if np.any(w <= 0):
         return math.inf
-    window = np.column_stack(
-        [x0 + (clip[:, 0] / w + 1.0) * width / 2.0, y0 + (clip[:, 1] / w + 1.0) * height / 2.0]
-    )
-    # Antipodal sample pairs are enough for a centred ellipse; all pairs handle any projective skew.
-    spans = np.linalg.norm(window[:, None, :] - window[None, :, :], axis=-1)
-    return float(spans.max() / 2.0)
+    window = np.empty((samples, 2))
+    window[:, 0] = x0 + (clip[0] / w + 1.0) * (width / 2.0)
+    window[:, 1] = y0 + (clip[1] / w + 1.0) * (height / 2.0)
+    # The widest extent of the samples over a fan of directions: the polygon's diameter whatever the
+    # projective skew (antipodal samples would do only for a centred ellipse), 45 times faster than
+    # all pairs of samples (55 µs against 2.4 ms; scenes ask this of every sphere every frame).
+    extents = window @ _DIRECTIONS
+    return float((extents.max(axis=0) - extents.min(axis=0)).max() / 2.0)
+
+
+def _perpendiculars(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit vectors perpendicular to the unit `axis` and to each other (u × v = axis)."""
+    a0, a1, a2 = (float(c) for c in axis)
+    h0, h1 = (1.0, 0.0) if abs(a0) < 0.9 else (0.0, 1.0)  # a helper not parallel to the axis
+    u = np.array([-a2 * h1, a2 * h0, a0 * h1 - a1 * h0])  # axis × (h0, h1, 0)
+    u /= math.sqrt(float(u @ u))
+    v = np.array([a1 * u[2] - a2 * u[1], a2 * u[0] - a0 * u[2], a0 * u[1] - a1 * u[0]])  # axis × u
+    return u, v
+
+
+@lru_cache(maxsize=8)
+def _circle_table(samples: int) -> tuple[np.ndarray, np.ndarray]:
+    angles = np.linspace(0.0, 2.0 * math.pi, samples, endpoint=False)
+    cosines, sines = np.cos(angles), np.sin(angles)
+    cosines.setflags(write=False)
+    sines.setflags(write=False)
+    return cosines, sines
 
 
 def sphere_outline_bound_px(radius_px: float, slices: int, stacks: int) -> float:

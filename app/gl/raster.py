@@ -30,6 +30,9 @@ TEXTURE_KINDS = {  # kind -> (components, moderngl dtype, internal format)
     "rgb_snorm8": (3, "f1", GL["GL_RGB8_SNORM"]),
 }
 TEXTURE_KIND_BY_TYPE = {GL["GL_UNSIGNED_BYTE"]: "unorm8", GL["GL_BYTE"]: "snorm8"}
+# Upload textures kept between glDrawPixels calls, least recently used released first: 32 MiB holds
+# a scene's labels many times over, or a few full-window float images.
+PIXEL_TEXTURE_BYTES = 32 * 2**20
 # Upload format and swizzle for each glDrawPixels format, on a core profile.
 UPLOAD = {
     GL["GL_RGBA"]: (GL["GL_RGBA"], "RGBA"),
@@ -232,15 +235,26 @@ class RasterCalls:
         GL_UNSIGNED_BYTE, "snorm8" for GL_BYTE (a plain byte copy; the sampler maps c to c/127
         as Mesa's own texture for it does), "float" for the rest."""
         key = (kind, width, height)
-        texture = self._pixel_textures.get(key)
+        texture = self._pixel_textures.pop(key, None)  # put back last: the most recently used
         if texture is None:
-            if len(self._pixel_textures) >= 8:  # a few sizes recur per frame; keep those
-                self._pixel_textures.pop(next(iter(self._pixel_textures))).release()
             components, dtype, internal = TEXTURE_KINDS[kind]
+            self._make_room_for_pixels(width * height * components * int(dtype[1]))
             texture = self.ctx.texture((width, height), components, dtype=dtype, internal_format=internal)
             texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-            self._pixel_textures[key] = texture
+        self._pixel_textures[key] = texture
         return texture
+
+    def _make_room_for_pixels(self, incoming: int) -> None:
+        """Release the least recently used upload textures until `incoming` more bytes fit the budget:
+        a scene's labels are a few dozen sizes drawn every frame, and making a texture per label per
+        frame cost more than the label's upload."""
+        textures = [(key, t) for key, t in self._pixel_textures.items() if key[0] in TEXTURE_KINDS]
+        total = incoming + sum(t.width * t.height * t.components * int(t.dtype[1]) for _, t in textures)
+        for key, texture in textures:
+            if total <= PIXEL_TEXTURE_BYTES:
+                break
+            total -= texture.width * texture.height * texture.components * int(texture.dtype[1])
+            self._pixel_textures.pop(key).release()
 
     def _bind_for_upload(self, texture: moderngl.Texture) -> None:
         self._driver.glActiveTexture(GL["GL_TEXTURE0"])
