@@ -3,10 +3,7 @@ fastest frame as a tick), the ratio beside it against the issue's target for tha
 
 from __future__ import annotations
 
-import os
-
-from app.charts import save
-from app.charts.data import load, suite_path
+from app.charts.data import chart_from_suite, title
 
 COLORS = {"emulated": "tab:blue", "native": "tab:gray"}
 
@@ -40,13 +37,10 @@ def chart(document: dict):
     axes.set_xlim(0, max(max(r["ms"].values()) for r in rows) * 1.35)
     axes.legend(fontsize=8, loc="lower right")
     axes.grid(True, axis="x", alpha=0.3)
-    renderer = document.get("machine", {}).get("renderer", "")
-    figure.suptitle(f"lighting: emulated vs Mesa's fixed function, ratio beside ({renderer})", fontsize=10)
+    title(figure, document, "lighting: emulated vs Mesa's fixed function, ratio beside")
     figure.tight_layout()
     return figure
 
 
 def charts(out="out/charts", docs="docs/charts", bench_folder="out") -> dict:
-    if not os.path.exists(suite_path("lighting", bench_folder)):
-        return {"lighting": f"{suite_path('lighting', bench_folder)} does not exist (run `bench lighting`)"}
-    return {"lighting": save(chart(load("lighting", bench_folder, regenerate=False)), "lighting", out, docs)}
+    return chart_from_suite("lighting", "lighting", chart, out, docs, bench_folder)

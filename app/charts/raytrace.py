@@ -3,10 +3,7 @@ rays per second, as `app/raytrace/bench.py` measured them."""
 
 from __future__ import annotations
 
-import os
-
-from app.charts import save
-from app.charts.data import load, suite_path
+from app.charts.data import chart_from_suite, title
 
 
 def chart(document: dict):
@@ -29,13 +26,10 @@ def chart(document: dict):
         right.bar(list(rays), list(rays.values()), color="tab:purple")
         right.set_yscale("log")
         right.set_ylabel("rays per second")
-    renderer = document.get("machine", {}).get("renderer", "")
-    figure.suptitle(f"ray tracer: GPU vs CPU vs POV-Ray ({renderer})", fontsize=10)
+    title(figure, document, "ray tracer: GPU vs CPU vs POV-Ray")
     figure.tight_layout()
     return figure
 
 
 def charts(out="out/charts", docs="docs/charts", bench_folder="out") -> dict:
-    if not os.path.exists(suite_path("raytrace", bench_folder)):
-        return {"raytrace": f"{suite_path('raytrace', bench_folder)} does not exist (run `bench raytrace`)"}
-    return {"raytrace": save(chart(load("raytrace", bench_folder, regenerate=False)), "raytrace", out, docs)}
+    return chart_from_suite("raytrace", "raytrace", chart, out, docs, bench_folder)
