@@ -1,17 +1,17 @@
 """`bench raster`: the raster operations, emulated vs Mesa's native pipeline, at 1024x768.
 
 Each row is timed in one process, method after method (one context rendered fully before the
-next is opened): warm-up calls, then repeated calls each followed by glFinish before the clock
-(perf_counter) is read. Rows follow DESIGN.md's schema; `ratio` is emulated / native."""
+next is opened), three rounds in turn: warm-up calls, then repeated calls each followed by glFinish
+before the clock (perf_counter) is read. Rows follow DESIGN.md's schema; `ratio` is emulated / native."""
 
 from __future__ import annotations
 
-import statistics
 import time
 
 import numpy as np
 
 import app
+from app.bench import row
 from app.window_coordinates import window_coordinates
 
 SIZE = (1024, 768)
@@ -83,29 +83,24 @@ def _time(method: str, setup, step) -> list[float]:
         return times
 
 
-def bench_raster() -> list[dict]:
+def bench_raster(rounds: int = 3) -> list[dict]:
+    """Every row; the two pipelines take turns `rounds` times, so a slow spell of the machine falls
+    on both rather than on whichever ran then."""
     rows = []
     for name, (setup, step) in _cases().items():
-        times = {method: _time(method, setup, step) for method in ("native", "emulated")}
-        ms = {method: statistics.median(t) for method, t in times.items()}
-        rows.append(
-            {
-                "name": name,
-                "reference": "native",
-                "ms": ms,
-                "ms_min": {method: min(t) for method, t in times.items()},
-                "ms_max": {method: max(t) for method, t in times.items()},
-                "ratio": ms["emulated"] / ms["native"],
-            }
-        )
+        times: dict[str, list[float]] = {"native": [], "emulated": []}
+        for _ in range(rounds):
+            for method in times:
+                times[method] += _time(method, setup, step)
+        rows.append(row(name, "native", times))
     return rows
 
 
 def format_table(rows: list[dict]) -> str:
     lines = [f"{'row':42} {'native ms':>10} {'emulated ms':>12} {'ratio':>6}"]
-    for row in rows:
+    for entry in rows:
         lines.append(
-            f"{row['name']:42} {row['ms']['native']:10.3f} {row['ms']['emulated']:12.3f} {row['ratio']:6.2f}"
+            f"{entry['name']:42} {entry['ms']['native']:10.3f} {entry['ms']['emulated']:12.3f} {entry['ratio']:6.2f}"
         )
     return "\n".join(lines)
 

@@ -9,7 +9,9 @@ from app.gl import raster
 
 
 def draw_sizes(gl, sizes) -> None:
+    """Zoomed, so that the images go through upload textures (unzoomed bytes go straight in)."""
     gl.glWindowPos2i(0, 0)
+    gl.glPixelZoom(2.0, 2.0)
     for width, height in sizes:
         gl.glDrawPixels(
             width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.zeros((height, width, 4), np.uint8)
