@@ -1,4 +1,4 @@
-"""Unzoomed RGB / RGBA bytes (signed or not) without the depth test go straight into the colour buffer
+"""Unzoomed RGB / RGBA unsigned bytes without the depth test go straight into the colour buffer
 (app/gl/raster.py, `_draws_pixels_directly`): byte-identical to Mesa's glDrawPixels wherever the
 image lands — clipped at every window edge, with every unpack parameter — and the depth-tested,
 zoomed or other-typed draws that keep the textured quad still agree."""

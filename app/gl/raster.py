@@ -158,15 +158,15 @@ class RasterCalls:
 
     def _draws_pixels_directly(self, fmt, gl_type) -> bool:
         """Whether the image can go straight into the colour buffer: unzoomed, each pixel lands on
-        one window pixel; without the depth test no fragment operation applies; and RGB or RGBA
-        bytes convert to the 8-bit buffer as the fragments would (unsigned c/255 stored back as c,
-        signed c/127 with negatives at 0, a missing alpha as 1 — the driver's own conversion,
-        byte-identical to Mesa's glDrawPixels in every unpack case tested). An upload then
-        replaces a texture and a drawn quad: 0.16 against 0.85 ms for 400×300 RGB."""
+        one window pixel; without the depth test no fragment operation applies; and unsigned RGB
+        or RGBA bytes convert to the 8-bit buffer as the fragments would (c/255 stored back as c, a
+        missing alpha as 1). An upload then replaces a texture and a drawn quad: 0.16 against
+        0.85 ms for 400×300 RGB. Signed bytes would convert the same, but Mesa's upload converts
+        them into an 8-bit texture slowly (1.66 against 0.92 ms), so they keep the quad."""
         return (
             self.state.zoom == (1.0, 1.0)
             and GL["GL_DEPTH_TEST"] not in self.state.enabled
-            and gl_type in (GL["GL_UNSIGNED_BYTE"], GL["GL_BYTE"])
+            and gl_type == GL["GL_UNSIGNED_BYTE"]
             and fmt in (GL["GL_RGBA"], GL["GL_RGB"])
         )
 
