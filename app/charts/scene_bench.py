@@ -17,7 +17,9 @@ def _frames(scene_class, fixed_function: str, repeats: int, warmup: int):
         return samples, gl.read_image()
 
 
-def bench_scenes(repeats: int = 10, warmup: int = 2, names=None) -> list[dict]:
+def bench_scenes(repeats: int = 10, warmup: int = 2, names=None, rounds: int = 3) -> list[dict]:
+    """Every scene, the two pipelines taking turns `rounds` times (a slow spell of the machine then
+    falls on both), the match fraction from the last frames."""
     from app.bench import row
     from app.metrics import compare
     from scenes import all_scenes
@@ -27,8 +29,12 @@ def bench_scenes(repeats: int = 10, warmup: int = 2, names=None) -> list[dict]:
         if names and name not in names:
             continue
         try:
-            native, native_image = _frames(scene_class, "native", repeats, warmup)
-            emulated, image = _frames(scene_class, "emulated", repeats, warmup)
+            native, emulated = [], []
+            for _ in range(rounds):
+                samples, native_image = _frames(scene_class, "native", repeats, warmup)
+                native += samples
+                samples, image = _frames(scene_class, "emulated", repeats, warmup)
+                emulated += samples
         except Exception as exc:  # noqa: BLE001 — one broken scene must not hide every other's figures
             # Typical: only the emulation has Phong; native GLUT solids need an X display (xvfb-run);
             # or a bug, which the row records in one line for the chart and the table.
