@@ -25,7 +25,7 @@ What bounds the rows (llvmpipe, 2 cores, measured; this machine's runs vary by �
 pipelines take turns and each figure is a median over the pooled frames). Both pipelines set up and
 rasterise the same triangles into the same pixels, so a mesh drawn whole sits at parity less the
 emulation's Python per draw — about 12 µs per sphere of the 9-sphere scenes, some 2% of a 5.5 ms
-frame: the "every face drawn" rows, 0.91–0.96. The cached rows are faster than that only because
+frame: the "every face drawn" rows, 0.84–1.08 over a dozen runs. The cached rows are faster than that only because
 the emulation draws less: of a convex GLUT solid it leaves out the back faces the depth test would
 discard anyway (app/gl/hidden_faces.py), about 58% of this 64×64 sphere's triangles, for about
 0.1 ms of numpy per draw (0.05 ms per 32×32 sphere), and the pixels stay the same.
@@ -35,9 +35,9 @@ loop and calls (about 0.77 ms; 0.23 ms of that is the loop and the call dispatch
 empty methods). A batch drawn early (app/gl/drawing.py, EARLY_DRAW_VERTICES) lets llvmpipe's
 threads fill the first half while Python makes the second, but on two cores the work adds up to
 about 3.7 core-ms — 0.77 of Python, 0.3 of packing, upload and vertex work, about 2.6 of rasterising
-— so even a perfect overlap would leave about 0.36 of PyOpenGL's 5.2 ms; measured 0.47–0.50. At
+— so even a perfect overlap would leave about 0.36 of PyOpenGL's 5.2 ms; measured 0.47–0.57. At
 64 px the fill nearly vanishes from both sides and the row is that Python against PyOpenGL's
-per-call cost: 0.32–0.34 of native.
+per-call cost: 0.32–0.44 of native, under 0.35 in about half the runs.
 """
 
 from __future__ import annotations
