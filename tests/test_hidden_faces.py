@@ -383,3 +383,51 @@ def test_left_out_faces_match_freeglut(xvfb, solid, args, shade):
         getattr(gl, solid)(*args)
 
     assert_matches(program, size=(128, 128), at_least=1.0)
+
+
+def extreme_scene(near: float, far: float, distance: float, depth_range=(0.0, 1.0), scale=(1.0, 1.0, 1.0)):
+    """A 64×64 sphere under a projection and depth range chosen to squeeze depth precision."""
+
+    def program(gl):
+        gl.glClearColor(0.1, 0.1, 0.2, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        for capability in (gl.GL_DEPTH_TEST, gl.GL_LIGHTING, gl.GL_LIGHT0, gl.GL_NORMALIZE):
+            gl.glEnable(capability)
+        gl.glDepthRange(*depth_range)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.gluPerspective(45.0, 1.0, near, far)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0.0, 0.0, -distance)
+        gl.glRotatef(30.0, 1.0, 1.0, 0.0)
+        gl.glScalef(*scale)
+        gl.glutSolidSphere(distance / 4.0, 64, 64)
+
+    return program
+
+
+@pytest.mark.parametrize(
+    "case",
+    [
+        ("near 1e-2, far 1e3: some left out", (1e-2, 1e3, 5.0), True),
+        ("near 1e-4, far 1e5", (1e-4, 1e5, 5.0), False),
+        ("far away: 3e4 in a far plane of 1e5", (1.0, 1e5, 3e4), False),
+        ("depth range 1e-7 wide", (0.5, 20.0, 5.0, (0.5, 0.5000001)), False),
+        ("squashed to 1e-5 along a tilted axis", (0.5, 20.0, 5.0, (0.0, 1.0), (1.0, 1e-5, 1.0)), False),
+    ],
+    ids=lambda case: case[0],
+)
+def test_scenes_that_squeeze_depth_precision_change_no_pixel(case):
+    """Where the depth buffer can barely tell the sphere's front from its back, the margin keeps
+    every face; where it still can, faces go; the pictures stay identical either way."""
+    from app.gl.glut_calls import left_out_share
+
+    _, arguments, some_left_out = case
+    program = extreme_scene(*arguments)
+    with app.headless(SIZE, fixed_function="emulated") as gl:
+        program(gl)
+        share = left_out_share(gl, glut.solid_sphere(arguments[2] / 4.0, 64, 64))
+    assert (share > 0.3) if some_left_out else (share == 0.0), share
+    hidden, every = render_both(program)
+    assert np.array_equal(hidden, every)
