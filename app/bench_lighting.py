@@ -6,6 +6,7 @@ Rows (512×512 by default, `reference` "native", `ratio` = emulated ms / native 
   immediate quad-strip 32×32   the lecture's style: glBegin(GL_QUAD_STRIP), glNormal3f + glVertex3f per
                                vertex; native is PyOpenGL's immediate mode, so this row is Python call
                                cost against Python call cost plus what each does with the vertices
+  ... from a display list      that sphere's vertices compiled once: what both pipelines share of it
   immediate ..., 64 px         the same sphere about 64 pixels across: little fill, so the row measures
                                the per-vertex API cost rather than the shared rasterisation
   1 / 3 / 8 lights             a 3×3 grid of spheres, a material each, lit by directional, point
@@ -25,19 +26,20 @@ What bounds the rows (llvmpipe, 2 cores, measured; this machine's runs vary by �
 pipelines take turns and each figure is a median over the pooled frames). Both pipelines set up and
 rasterise the same triangles into the same pixels, so a mesh drawn whole sits at parity less the
 emulation's Python per draw — about 12 µs per sphere of the 9-sphere scenes, some 2% of a 5.5 ms
-frame: the "every face drawn" rows, 0.84–1.08 over a dozen runs. The cached rows are faster than that only because
-the emulation draws less: of a convex GLUT solid it leaves out the back faces the depth test would
-discard anyway (app/gl/hidden_faces.py), about 58% of this 64×64 sphere's triangles, for about
-0.1 ms of numpy per draw (0.05 ms per 32×32 sphere), and the pixels stay the same.
+frame: the "every face drawn" rows, 0.84–1.08 over a dozen runs. The cached rows are faster than
+that only because the emulation draws less: of a convex GLUT solid it leaves out the back faces the
+depth test would discard anyway (app/gl/hidden_faces.py), about 58% of this 64×64 sphere's
+triangles, for about 0.1 ms of numpy per draw (0.05 ms per 32×32 sphere), and the pixels stay the
+same.
 The immediate sphere has no such saving: nothing says the program's quads close a convex solid.
-Its floor is the shared draw (about 1.5 ms, the same vertices from a display list) plus the scene's
-loop and calls (about 0.77 ms; 0.23 ms of that is the loop and the call dispatch, the same with
-empty methods). A batch drawn early (app/gl/drawing.py, EARLY_DRAW_VERTICES) lets llvmpipe's
-threads fill the first half while Python makes the second, but on two cores the work adds up to
-about 3.7 core-ms — 0.77 of Python, 0.3 of packing, upload and vertex work, about 2.6 of rasterising
-— so even a perfect overlap would leave about 0.36 of PyOpenGL's 5.2 ms; measured 0.47–0.57. At
-64 px the fill nearly vanishes from both sides and the row is that Python against PyOpenGL's
-per-call cost: 0.32–0.44 of native, under 0.35 in about half the runs.
+Its floor is the shared draw (the display-list row: about 1.5 ms, 0.3 of PyOpenGL's frame) plus
+the scene's loop and calls (about 0.77 ms; 0.23 ms of that is the loop and the call dispatch, the
+same with empty methods). A batch drawn early (app/gl/drawing.py, EARLY_DRAW_VERTICES) lets
+llvmpipe's threads fill the first half while Python makes the second, but on two cores the work
+adds up to about 3.7 core-ms — 0.77 of Python, 0.3 of packing, upload and vertex work, about 2.6 of
+rasterising — so even a perfect overlap would leave about 0.36 of PyOpenGL's 5.2 ms; measured
+0.46–0.57. At 64 px the fill nearly vanishes from both sides and the row is that Python against
+PyOpenGL's per-call cost: 0.32–0.44 of native, under 0.35 in about half the runs.
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ import os
 import subprocess
 import sys
 import time
+import weakref
 
 from app.bench import measure, row
 
@@ -119,8 +122,9 @@ def sphere_strips(slices: int, stacks: int) -> list[list[tuple[float, ...]]]:
     return strips
 
 
-def immediate_sphere_frame(gl, strips, radius: float = 1.8) -> None:
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+def immediate_sphere_frame(gl, strips, radius: float = 1.8, clear: bool = True) -> None:
+    if clear:
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.2, 0.5, 0.8, 1.0))
     for strip in strips:
         gl.glBegin(gl.GL_QUAD_STRIP)
@@ -128,6 +132,25 @@ def immediate_sphere_frame(gl, strips, radius: float = 1.8) -> None:
             gl.glNormal3f(x, y, z)
             gl.glVertex3f(radius * x, radius * y, radius * z)
         gl.glEnd()
+
+
+def listed_sphere(strips, radius: float = 1.8):
+    """A frame drawing the immediate sphere compiled once per context into a display list: the
+    same vertices, lit and rasterised the same, without the per-vertex calls — the part of the
+    immediate row both pipelines share."""
+    names: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+    def frame(gl) -> None:
+        name = names.get(gl)
+        if name is None:
+            name = names[gl] = gl.glGenLists(1)
+            gl.glNewList(name, gl.GL_COMPILE)
+            immediate_sphere_frame(gl, strips, radius, clear=False)
+            gl.glEndList()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glCallList(name)
+
+    return frame
 
 
 def grid_frame(gl) -> None:
@@ -173,6 +196,7 @@ def scenes(size) -> list[tuple[str, int, object]]:
         ("glutSolidSphere 64×64", 1, glut_sphere_frame),
         ("glutSolidSphere 64×64, every face drawn", 1, every_face(glut_sphere_frame)),
         ("immediate quad-strip sphere 32×32", 1, lambda gl: immediate_sphere_frame(gl, strips)),
+        ("the same sphere from a display list", 1, listed_sphere(strips)),
         (
             "immediate quad-strip sphere 32×32, 64 px",
             1,

@@ -15,6 +15,7 @@ def test_rows_follow_the_schema(xvfb):
         "glutSolidSphere 64×64",
         "glutSolidSphere 64×64, every face drawn",
         "immediate quad-strip sphere 32×32",
+        "the same sphere from a display list",
         "immediate quad-strip sphere 32×32, 64 px",
         "1 light, 9 spheres",
         "3 lights, 9 spheres",
