@@ -12,7 +12,8 @@
 //   NORMALIZE, RESCALE_NORMAL, COLOR_MATERIAL_<FACE>_<PROPERTY>, MATERIAL_PER_VERTEX
 //   (glMaterial between glBegin and glEnd), COLOR_UNIFORM (meshes: the current colour is a uniform),
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/lighting_model.py),
-//   POINT_SNAP (points wider than one pixel: GL 1.x's non-sprite point centres, §3.4).
+//   POINT_SNAP (points wider than one pixel: GL 1.x's non-sprite point centres, §3.4),
+//   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges).
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -27,7 +28,7 @@
 
 // The lighting equation lives in the stage that lights: the vertex shader, or the fragment shader
 // with Phong shading; the other stage gets none of it.
-#if defined LIGHTING && (defined(PHONG_SHADING) == defined(FRAGMENT_SHADER))
+#if defined LIGHTING && ((defined(PHONG_SHADING) && defined(FRAGMENT_SHADER)) || (!defined(PHONG_SHADING) && defined(VERTEX_SHADER)))
 #define LIGHTS_IN_THIS_STAGE
 #endif
 
@@ -229,6 +230,18 @@ vec4 shade(vec3 P, vec3 N, Material m SECONDARY_OUT) {
 
 #if defined VERTEX_SHADER
 
+#if defined POLYGON_LINES
+// The geometry stage below turns each triangle into the edges of its polygon and hands the colours
+// on under the names the fragment shader reads; here they are the geometry stage's inputs.
+#define v_color vs_color
+#define v_front_primary vs_front_primary
+#define v_back_primary vs_back_primary
+#define v_front_secondary vs_front_secondary
+#define v_back_secondary vs_back_secondary
+in float in_edge_flag;  // 1 where the edge from this corner to the triangle's next is the polygon's
+out float vs_edge_flag;
+#endif
+
 in vec4 in_position;
 in vec3 in_normal;
 #if defined COLOR_UNIFORM
@@ -284,6 +297,9 @@ SHADE out vec4 v_back_secondary;
 void main() {
     gl_Position = u_clip_from_object * in_position;
     gl_PointSize = u_point_size;
+#if defined POLYGON_LINES
+    vs_edge_flag = in_edge_flag;
+#endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre
     // of an odd-sized point at a pixel centre and of an even-sized one at a pixel corner.
@@ -330,6 +346,89 @@ void main() {
 #endif
 #endif
 #endif
+}
+
+#elif defined GEOMETRY_SHADER
+
+// glPolygonMode(GL_LINE) on quads, quad strips and polygons (POLYGON_LINES): GL draws only the
+// polygon's own edges, not the diagonals its triangles add (GL 2.1 §2.6.2, edge flags), which a core
+// profile's line mode cannot leave out. Each triangle becomes the lines of its flagged edges, in
+// the order and direction Mesa's draw module gives them (draw_pipe_unfilled.c: v2→v0, v0→v1,
+// v1→v2), coloured as its face shows: the back colour for a back face under two-sided lighting,
+// the provoking (last) corner's colour on every edge with flat shading.
+layout(triangles) in;
+layout(line_strip, max_vertices = 6) out;
+
+uniform int u_line_faces;  // bit 0: front-facing triangles become lines, bit 1: back-facing ones
+uniform bool u_front_ccw;  // glFrontFace(GL_CCW)
+
+in float vs_edge_flag[];
+#if !defined LIGHTING
+SHADE in vec4 vs_color[];
+SHADE out vec4 v_color;
+#else
+SHADE in vec4 vs_front_primary[];
+SHADE out vec4 v_front_primary;
+#if defined TWO_SIDE
+SHADE in vec4 vs_back_primary[];
+SHADE out vec4 v_back_primary;
+#endif
+#if defined SEPARATE_SPECULAR
+SHADE in vec4 vs_front_secondary[];
+SHADE out vec4 v_front_secondary;
+#if defined TWO_SIDE
+SHADE in vec4 vs_back_secondary[];
+SHADE out vec4 v_back_secondary;
+#endif
+#endif
+#endif
+
+// One corner of an edge: its position, and the colours of the corner `shaded` (the provoking corner
+// with flat shading), from the side the face shows. Line fragments are always front-facing, so the
+// chosen colour goes out in both slots.
+void corner(int at, int shaded, bool back) {
+    gl_Position = gl_in[at].gl_Position;
+#if !defined LIGHTING
+    v_color = vs_color[shaded];
+#else
+    v_front_primary = vs_front_primary[shaded];
+#if defined TWO_SIDE
+    if (back) v_front_primary = vs_back_primary[shaded];
+    v_back_primary = v_front_primary;
+#endif
+#if defined SEPARATE_SPECULAR
+    v_front_secondary = vs_front_secondary[shaded];
+#if defined TWO_SIDE
+    if (back) v_front_secondary = vs_back_secondary[shaded];
+    v_back_secondary = v_front_secondary;
+#endif
+#endif
+#endif
+    EmitVertex();
+}
+
+void edge(int from, int to, bool back) {
+    if (vs_edge_flag[from] < 0.5) return;
+#if defined FLAT_SHADING
+    corner(from, 2, back);
+    corner(to, 2, back);
+#else
+    corner(from, from, back);
+    corner(to, to, back);
+#endif
+    EndPrimitive();
+}
+
+void main() {
+    vec2 a = gl_in[0].gl_Position.xy / gl_in[0].gl_Position.w;
+    vec2 b = gl_in[1].gl_Position.xy / gl_in[1].gl_Position.w;
+    vec2 c = gl_in[2].gl_Position.xy / gl_in[2].gl_Position.w;
+    bool ccw = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y) > 0.0;
+    bool back = ccw != u_front_ccw;  // a triangle without area counts as clockwise, as in Mesa
+    if ((u_line_faces & (back ? 2 : 1)) == 0) return;
+    edge(2, 0, back);
+    edge(0, 1, back);
+    edge(1, 2, back);
 }
 
 #elif defined FRAGMENT_SHADER

@@ -35,12 +35,14 @@ def run(args) -> int:
         programs = gl.generated_shaders()
     listed = (lambda text: text) if args.form == "source" else expanded
     print(f"// {scene.name}: {len(programs)} program(s) for its fixed-function state")
-    for key, vertex, fragment in programs:
+    for key, vertex, fragment, geometry in programs:
         print(f"// ==== {key}")
         if args.keys:
             continue
         if args.stage in ("vertex", "both"):
             print(f"// ---- vertex shader\n{listed(vertex)}")
+        if geometry is not None and args.stage == "both":
+            print(f"// ---- geometry shader\n{listed(geometry)}")
         if args.stage in ("fragment", "both"):
             print(f"// ---- fragment shader\n{listed(fragment)}")
     return 0

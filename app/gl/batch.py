@@ -48,10 +48,11 @@ def index_dtype(vertex_count: int) -> type:
 
 
 def vertex_array(
-    ctx, program, buffer, layout: str, index_buffer=None, index_size: int = 4
+    ctx, program, buffer, layout: str, index_buffer=None, index_size: int = 4, extra=()
 ) -> moderngl.VertexArray:
     """A vertex array reading `buffer` in `layout`, skipping attributes the program does not use;
-    `index_size` is the index buffer's element size in bytes (2 or 4)."""
+    `index_size` is the index buffer's element size in bytes (2 or 4); `extra`: more (buffer,
+    format, names...) entries, such as outlines' edge flags."""
     parts, names = [], []
     for name, n in LAYOUTS[layout]:
         if name in program:
@@ -60,6 +61,7 @@ def vertex_array(
         else:
             parts.append(f"{4 * n}x")
     content = [(buffer, " ".join(parts), *names)] if names else []
+    content += list(extra)
     return ctx.vertex_array(program, content, index_buffer=index_buffer, index_element_size=index_size)
 
 
@@ -92,8 +94,13 @@ class Batch:
         # Whether the batch may be drawn in several pieces: not while it holds primitives whose
         # triangulation Mesa chooses per draw (the clipped case above), since the pieces could choose apart.
         self.divisible = True
+        # Edge flags (app/gl/polygon_edges.py) of each part's triangles, kept only while line mode
+        # needs them: (flags, flags of the clipped indices) or None where every edge is drawn.
+        self.edge_parts: list[tuple | None] = []
 
-    def add(self, key: tuple[str, str], vertices: list[float], indices: np.ndarray, clipped=None) -> bool:
+    def add(
+        self, key: tuple[str, str], vertices: list[float], indices: np.ndarray, clipped=None, edges=None
+    ) -> bool:
         """Append; False when the kind or layout differs (the caller flushes and adds again)."""
         if self.key is not None and key != self.key:
             return False
@@ -101,14 +108,18 @@ class Batch:
         self.values += vertices
         self.index_parts.append(indices)
         self.clipped_parts.append(clipped)
+        self.edge_parts.append(edges)
         if clipped is not None:
             self.divisible = False
         self.offsets.append(self.count)
         self.count += len(vertices) // FLOATS[key[1]]
         return True
 
-    def take(self, is_clipped=None) -> tuple[tuple[str, str], np.ndarray, np.ndarray] | None:
-        """(key, vertices (n, floats of the layout) float32, uint32 indices), and the batch is empty.
+    def take(
+        self, is_clipped=None
+    ) -> tuple[tuple[str, str], np.ndarray, np.ndarray, np.ndarray | None] | None:
+        """(key, vertices (n, floats of the layout) float32, uint32 indices, edge flags (m, 3) or
+        None), and the batch is empty.
 
         `is_clipped(vertices) -> bool` is asked only when a primitive's indices depend on it, as
         Mesa decides once per draw whether the draw goes through its clipping pipeline."""
@@ -117,7 +128,10 @@ class Batch:
         key = self.key
         vertices = to_array([self.values], FLOATS[key[1]])
         parts = self.index_parts
-        if is_clipped is not None and any(c is not None for c in self.clipped_parts) and is_clipped(vertices):
+        clipped = (
+            is_clipped is not None and any(c is not None for c in self.clipped_parts) and is_clipped(vertices)
+        )
+        if clipped:
             parts = [p if c is None else c for p, c in zip(parts, self.clipped_parts, strict=True)]
         if len(parts) == 1:
             indices = parts[0]
@@ -125,9 +139,19 @@ class Batch:
             sizes = [len(part) for part in parts]
             indices = np.concatenate(parts)
             indices += np.repeat(np.array(self.offsets, dtype=np.uint32), sizes)
+        edges = None
+        if any(e is not None for e in self.edge_parts):
+            edges = np.concatenate(
+                [
+                    np.ones((len(p) // 3, 3), bool)
+                    if e is None
+                    else e[1 if clipped and e[1] is not None else 0]
+                    for p, e in zip(parts, self.edge_parts, strict=True)
+                ]
+            )
         self.key, self.values, self.index_parts, self.clipped_parts = None, [], [], []
-        self.offsets, self.count, self.divisible = [], 0, True
-        return key, vertices, indices
+        self.offsets, self.count, self.divisible, self.edge_parts = [], 0, True, []
+        return key, vertices, indices, edges
 
 
 class VertexStream:

@@ -20,6 +20,7 @@ import numpy as np
 
 from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, to_array, vertex_array
 from app.gl.commands import command
+from app.gl.polygon_edges import corner_flags
 
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
 # Executed immediately and never compiled (GL 1.x §5.4 lists them), plus the list calls themselves.
@@ -53,6 +54,7 @@ class Compiling:
     saved: tuple
     geometry_key: tuple | None = None
     geometry: list = field(default_factory=list)
+    edge_flags: list = field(default_factory=list)  # per primitive: (corners, flags or None)
     inside: bool = False  # executing a recorded call
 
 
@@ -180,12 +182,16 @@ class DisplayListCalls:
             return BASIC
         return super()._begin_layout()
 
+    def _outlines_wanted(self) -> bool:
+        """A list may be played back in line mode: it keeps its polygons' edge flags whatever the mode."""
+        return self._lists.compiling is not None or super()._outlines_wanted()
+
     def _primitive_done(
-        self, kind: str, layout: str, vertices: list, indices: np.ndarray, clipped=None
+        self, kind: str, layout: str, vertices: list, indices: np.ndarray, clipped=None, edges=None
     ) -> None:
         compiling = self._lists.compiling
         if compiling is None:
-            return self._batch_add(kind, vertices, indices, layout, clipped)
+            return self._batch_add(kind, vertices, indices, layout, clipped, edges)
         key = (kind, layout)
         if compiling.geometry_key != key:
             self._close_geometry()
@@ -193,11 +199,12 @@ class DisplayListCalls:
         # Lists keep independent primitives (compiled once, so expanding costs nothing per frame).
         # Smooth quads take the 1–3 diagonal, as Mesa's compiled lists have them whether or not the
         # draw is clipped (measured: immediate mode's 0–2 split differs inside the view).
-        compiling.geometry.append(
-            to_array([vertices], FLOATS[layout])[indices if clipped is None else clipped]
-        )
+        chosen = indices if clipped is None else clipped
+        compiling.geometry.append(to_array([vertices], FLOATS[layout])[chosen])
+        flags = None if edges is None else edges[0 if clipped is None else 1]
+        compiling.edge_flags.append((len(chosen), flags))
         if compiling.mode == GL_COMPILE_AND_EXECUTE:
-            self._batch_add(kind, vertices, indices, layout, clipped)
+            self._batch_add(kind, vertices, indices, layout, clipped, edges)
 
     def glEnd(self) -> None:
         compiling = self._lists.compiling
@@ -220,8 +227,16 @@ class DisplayListCalls:
         data = np.ascontiguousarray(np.concatenate(compiling.geometry), dtype=np.float32)
         target = compiling.target
         target.buffers.append(self.ctx.buffer(data.tobytes()))
-        target.ops.append(("draw", kind, layout, len(target.buffers) - 1, len(data)))
-        compiling.geometry, compiling.geometry_key = [], None
+        flags = None
+        if any(f is not None for _, f in compiling.edge_flags):
+            flags = np.concatenate(
+                [
+                    np.ones(corners, np.float32) if f is None else corner_flags(f)
+                    for corners, f in compiling.edge_flags
+                ]
+            )
+        target.ops.append(("draw", kind, layout, len(target.buffers) - 1, len(data), flags))
+        compiling.geometry, compiling.geometry_key, compiling.edge_flags = [], None, []
 
     # --- playback -------------------------------------------------------------------------
     @command()
@@ -249,15 +264,22 @@ class DisplayListCalls:
         if what == "call":
             op[1](self, *op[2], **op[3])
         elif what == "draw":
-            _, kind, layout, index, count = op
+            _, kind, layout, index, count, flags = op
             self._flush()
-            program = self._geometry_program(layout == WITH_MATERIAL, False, kind)
+            per_vertex = layout == WITH_MATERIAL
+            program = self._geometry_program(per_vertex, False, kind)
             vao = dl.arrays.get((index, program.glo))
             if vao is None:
                 vao = dl.arrays[(index, program.glo)] = vertex_array(
                     self.ctx, program, dl.buffers[index], layout
                 )
-            self._draw(kind, program, vao, count)
+            outlines = None
+            if flags is not None:
+
+                def outlines():
+                    return self._outline_arrays(per_vertex, layout, dl.buffers[index], flags, owned=False)
+
+            self._draw(kind, program, vao, count, outlines)
         elif what == "current":
             _, color, normal, materials = op
             self.state.color, self.state.normal = color, normal

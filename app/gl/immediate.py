@@ -22,6 +22,7 @@ from __future__ import annotations
 
 from app.gl.batch import BASIC, FLOATS, LIT, WITH_MATERIAL
 from app.gl.constants import GL
+from app.gl.polygon_edges import POLYGON_MODES, boundary_flags
 from app.gl.primitives import ASSEMBLY
 
 # Integer colour and normal components map to [-1, 1] or [0, 1] as Mesa maps them
@@ -78,7 +79,23 @@ class ImmediateCalls:
         count = len(vertices) // FLOATS[layout]
         kind, indices = self._index_cache.get(mode, count, self.state.shade_model)
         if indices.size:
-            self._primitive_done(kind, layout, vertices, indices, self._clipped_indices(mode, count))
+            clipped = self._clipped_indices(mode, count)
+            edges = self._edge_flags(mode, count, indices, clipped)
+            self._primitive_done(kind, layout, vertices, indices, clipped, edges)
+
+    def _edge_flags(self, mode: int, count: int, indices, clipped):
+        """The polygon's edge flags for its triangles (and for the clipped ones), only where line
+        mode will read them (app/gl/polygon_edges.py); None otherwise."""
+        if mode not in POLYGON_MODES or not self._outlines_wanted():
+            return None
+        return tuple(
+            None if triangles is None else boundary_flags(mode, count, triangles)
+            for triangles in (indices, clipped)
+        )
+
+    def _outlines_wanted(self) -> bool:
+        """Line mode on either face: polygons are then drawn as their outlines."""
+        return GL["GL_LINE"] in self.state.polygon_mode
 
     def _clipped_indices(self, mode: int, count: int):
         """Smooth GL_QUADS take the other diagonal when Mesa clips the draw (app/gl/primitives.py)."""
@@ -86,9 +103,11 @@ class ImmediateCalls:
             return self._index_cache.get(mode, count, GL["GL_FLAT"])[1]
         return None
 
-    def _primitive_done(self, kind: str, layout: str, vertices: list, indices, clipped=None) -> None:
+    def _primitive_done(
+        self, kind: str, layout: str, vertices: list, indices, clipped=None, edges=None
+    ) -> None:
         """Where glEnd's primitive goes: the batch (display lists divert it while compiling)."""
-        self._batch_add(kind, vertices, indices, layout, clipped)
+        self._batch_add(kind, vertices, indices, layout, clipped, edges)
 
     def _begin_state_check(self) -> None:
         """Hook for state that must be settled before a primitive starts (lighting uses it)."""

@@ -14,6 +14,8 @@ Key fields (`ShaderKey`):
   color_uniform     the current colour is a uniform (cached meshes) rather than an attribute
   shininess_zero_quirk  Mesa's shininess-0 specialisation (app/lighting_model.py explains it)
   point_snap        points wider than one pixel, placed as GL 1.x places non-sprite points
+  polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
+                    (not with Phong shading or glMaterial inside glBegin, which keep the diagonals)
 """
 
 from __future__ import annotations
@@ -61,6 +63,7 @@ class ShaderKey:
     color_uniform: bool = False
     shininess_zero_quirk: bool = False
     point_snap: bool = False
+    polygon_lines: bool = False
 
     def defines(self) -> tuple[tuple[str, str], ...]:
         """Only what is on: an absent feature is an absent #define and so no code."""
@@ -71,6 +74,8 @@ class ShaderKey:
             out.append(("COLOR_UNIFORM", "1"))
         if self.point_snap:
             out.append(("POINT_SNAP", "1"))
+        if self.polygon_lines:
+            out.append(("POLYGON_LINES", "1"))
         if not self.lighting:
             return tuple(out)
         out.append(("LIGHTING", "1"))
@@ -97,7 +102,13 @@ class ShaderKey:
         return tuple(out)
 
     def variant(self) -> Variant:
-        return Variant(PROGRAM_FILE, self.defines())
+        return Variant(PROGRAM_FILE, self.defines(), geometry=self.polygon_lines)
+
+    @property
+    def can_draw_polygon_lines(self) -> bool:
+        """Whether the geometry stage for polygon edges exists for this key (not for Phong, whose
+        per-fragment inputs it does not pass on, nor for per-vertex materials)."""
+        return self.shading != "phong" and not self.material_per_vertex
 
 
 def enabled_lights(state) -> list[LightSource]:

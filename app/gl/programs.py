@@ -16,6 +16,7 @@ class Variant:
 
     file: str
     defines: tuple[tuple[str, str], ...] = ()
+    geometry: bool = False  # the file's GEOMETRY_SHADER stage is part of the program
 
     def header(self, stage: str) -> str:
         lines = [
@@ -71,6 +72,7 @@ class ProgramCache:
         if program is None:
             program = self.ctx.program(
                 vertex_shader=stage_source(variant, "VERTEX_SHADER"),
+                geometry_shader=stage_source(variant, "GEOMETRY_SHADER") if variant.geometry else None,
                 fragment_shader=stage_source(variant, "FRAGMENT_SHADER"),
             )
             self._programs[variant] = program
