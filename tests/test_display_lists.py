@@ -71,11 +71,14 @@ def test_list_geometry_is_uploaded_once():
         sphere(gl, 0.5, 8, 6)
         gl.glEndList()
         compiled = gl._lists.lists[name]
-        assert len(compiled.buffers) == 1  # all quad strips merged into one buffer
+        assert len(compiled.buffers) == 2  # all quad strips merged: one vertex and one index buffer
+        vertices, indices = (buffer.size for buffer in compiled.buffers)
+        assert vertices == 6 * 18 * 11 * 4  # each strip's vertices once (11 floats), not per triangle
+        assert indices == 6 * 16 * 3 * 2  # two triangles a quad, 16-bit indices
         for _ in range(3):
             gl.glCallList(name)
         gl.finish()
-        assert len(compiled.buffers) == 1 and len(compiled.arrays) == 1
+        assert len(compiled.buffers) == 2 and len(compiled.arrays) == 1
         assert gl.glGetError() == 0
 
 

@@ -2,7 +2,8 @@
 
 Compiling records what GL records: state commands as (function, arguments) replayed on glCallList,
 and geometry — glBegin/glEnd primitives, already assembled into triangles, lines or points — merged
-into one vertex buffer per run of consecutive primitives of one kind and uploaded once at glEndList.
+into one vertex buffer and one index buffer per run of consecutive primitives of one kind and
+uploaded once at glEndList.
 Playback draws those buffers through the same shader-variant path as immediate mode, so lighting
 and every other state apply at call time, as in GL.
 
@@ -18,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, to_array, vertex_array
+from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, index_dtype, to_array, vertex_array
 from app.gl.commands import command
 from app.gl.polygon_edges import corner_flags
 
@@ -196,11 +197,12 @@ class DisplayListCalls:
         if compiling.geometry_key != key:
             self._close_geometry()
             compiling.geometry_key = key
-        # Lists keep independent primitives (compiled once, so expanding costs nothing per frame).
+        # Lists keep each primitive's vertices once and its triangles as indices, as the batch does,
+        # so playback lights every vertex once (a 32-strip sphere: 2112 vertices instead of 6144).
         # Smooth quads take the 1–3 diagonal, as Mesa's compiled lists have them whether or not the
         # draw is clipped (measured: immediate mode's 0–2 split differs inside the view).
         chosen = indices if clipped is None else clipped
-        compiling.geometry.append(to_array([vertices], FLOATS[layout])[chosen])
+        compiling.geometry.append((to_array([vertices], FLOATS[layout]), chosen))
         flags = None if edges is None else edges[0 if clipped is None else 1]
         compiling.edge_flags.append((len(chosen), flags))
         if compiling.mode == GL_COMPILE_AND_EXECUTE:
@@ -224,10 +226,14 @@ class DisplayListCalls:
         if compiling is None or not compiling.geometry:
             return
         kind, layout = compiling.geometry_key
-        data = np.ascontiguousarray(np.concatenate(compiling.geometry), dtype=np.float32)
+        parts = compiling.geometry
+        vertices = np.ascontiguousarray(np.concatenate([v for v, _ in parts]), dtype=np.float32)
+        offsets = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
+        indices = np.concatenate([i.astype(np.int64) + o for (_, i), o in zip(parts, offsets, strict=True)])
+        indices = np.ascontiguousarray(indices, dtype=index_dtype(len(vertices)))
         target = compiling.target
-        target.buffers.append(self.ctx.buffer(data.tobytes()))
-        flags = None
+        target.buffers += [self.ctx.buffer(vertices.tobytes()), self.ctx.buffer(indices.tobytes())]
+        outline = None  # the polygons' edge flags and their triangles' corners, for line mode
         if any(f is not None for _, f in compiling.edge_flags):
             flags = np.concatenate(
                 [
@@ -235,7 +241,9 @@ class DisplayListCalls:
                     for corners, f in compiling.edge_flags
                 ]
             )
-        target.ops.append(("draw", kind, layout, len(target.buffers) - 1, len(data), flags))
+            outline = (flags, vertices[indices])
+        buffer = len(target.buffers) - 2
+        target.ops.append(("draw", kind, layout, buffer, indices.itemsize, len(indices), outline))
         compiling.geometry, compiling.geometry_key, compiling.edge_flags = [], None, []
 
     # --- playback -------------------------------------------------------------------------
@@ -264,20 +272,22 @@ class DisplayListCalls:
         if what == "call":
             op[1](self, *op[2], **op[3])
         elif what == "draw":
-            _, kind, layout, index, count, flags = op
+            _, kind, layout, index, index_size, count, outline = op
             self._flush()
             per_vertex = layout == WITH_MATERIAL
             program = self._geometry_program(per_vertex, False, kind)
             vao = dl.arrays.get((index, program.glo))
             if vao is None:
+                vertices, indices = dl.buffers[index], dl.buffers[index + 1]
                 vao = dl.arrays[(index, program.glo)] = vertex_array(
-                    self.ctx, program, dl.buffers[index], layout
+                    self.ctx, program, vertices, layout, indices, index_size
                 )
             outlines = None
-            if flags is not None:
+            if outline is not None:
 
                 def outlines():
-                    return self._outline_arrays(per_vertex, layout, dl.buffers[index], flags, owned=False)
+                    flags, corners = outline
+                    return self._outline_arrays(per_vertex, layout, self.ctx.buffer(corners), flags)
 
             self._draw(kind, program, vao, count, outlines)
         elif what == "current":
