@@ -12,7 +12,7 @@
 //   NORMALIZE, RESCALE_NORMAL, COLOR_MATERIAL_<FACE>_<PROPERTY>, MATERIAL_PER_VERTEX
 //   (glMaterial between glBegin and glEnd), COLOR_UNIFORM (meshes: the current colour is a uniform),
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/lighting_model.py),
-//   POINT_SNAP (points wider than one pixel: GL 1.x's non-sprite point centres, §3.4),
+//   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges).
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
@@ -302,8 +302,11 @@ void main() {
 #endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre
-    // of an odd-sized point at a pixel centre and of an even-sized one at a pixel corner.
+    // of an odd-sized point at a pixel centre and of an even-sized one at a pixel corner. The
+    // position is first rounded to llvmpipe's 1/256-pixel grid, as its rasteriser rounds every
+    // vertex, so that a point given on a pixel edge (glVertex2i) stays there despite float rounding.
     vec2 window = u_viewport.xy + (gl_Position.xy / gl_Position.w * 0.5 + 0.5) * u_viewport.zw;
+    window = round(window * 256.0) / 256.0;
     window = mod(round(u_point_size), 2.0) == 1.0 ? floor(window) + 0.5 : floor(window + 0.5);
     gl_Position.xy = ((window - u_viewport.xy) / u_viewport.zw * 2.0 - 1.0) * gl_Position.w;
 #endif

@@ -13,7 +13,8 @@ Key fields (`ShaderKey`):
   material_per_vertex   glMaterial was called between glBegin and glEnd: materials are attributes
   color_uniform     the current colour is a uniform (cached meshes) rather than an attribute
   shininess_zero_quirk  Mesa's shininess-0 specialisation (app/lighting_model.py explains it)
-  point_snap        points wider than one pixel, placed as GL 1.x places non-sprite points
+  point_snap        points, placed as GL 1.x places non-sprite points (a size-1 point on a pixel
+                    corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
                     (not with Phong shading or glMaterial inside glBegin, which keep the diagonals)
 """
@@ -124,7 +125,7 @@ def shader_key(state, material_per_vertex=False, color_uniform=False, points=Fal
     shading = (
         "flat" if shade_model == GL["GL_FLAT"] else "phong" if shade_model == extensions.PHONG else "smooth"
     )
-    point_snap = points and round(state.point_size) != 1
+    point_snap = points
     if GL["GL_LIGHTING"] not in state.enabled:
         shading = "smooth" if shading == "phong" else shading
         return ShaderKey(shading=shading, color_uniform=color_uniform, point_snap=point_snap)
