@@ -158,7 +158,10 @@ class VertexStream:
     """One growing vertex buffer per layout, one index buffer, and a vertex array per program.
 
     Each upload orphans the buffer's storage first: the previous draw may still be reading it
-    (llvmpipe rasterises in threads), and fresh storage lets the write go ahead without waiting."""
+    (llvmpipe rasterises in threads), and fresh storage lets the write go ahead without waiting.
+    The fresh storage is just the batch's size: a scene's small batches (a label's quad, a few
+    lines) then cost an allocation of bytes, not of the buffer's largest size (0.5 against 3.8 µs
+    for a quad, measured with nothing pending; more while the rasteriser holds the old storage)."""
 
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
@@ -167,7 +170,7 @@ class VertexStream:
         self._arrays: dict[tuple[int, str, int], moderngl.VertexArray] = {}
 
     def _write(self, buffer: moderngl.Buffer, raw: np.ndarray) -> None:
-        buffer.orphan(max(raw.nbytes, buffer.size))
+        buffer.orphan(raw.nbytes)
         buffer.write(raw)
 
     def upload(self, vertices: np.ndarray, indices: np.ndarray, layout: str) -> int:
