@@ -263,7 +263,7 @@ SIZE = (96, 96)
 def random_scene(seed: int):
     """A lit solid in a random pose, projection, shading and depth state; returns program(gl)."""
     rng = np.random.default_rng(seed)
-    name = ["sphere 32x24", "sphere 64x64", "cone 40x10"][seed % 3]
+    name = ["sphere 32x24", "sphere 64x64", "cone 48x12"][seed % 3]
     shade = ["GL_SMOOTH", "GL_FLAT", "PHONG"][rng.integers(3)]
     depth_func = ["GL_LESS", "GL_LEQUAL"][rng.integers(2)]
     two_side = bool(rng.integers(2))
@@ -303,7 +303,7 @@ def random_scene(seed: int):
             gl.glutSolidSphere(1.0, slices, stacks)
         else:
             gl.glTranslatef(0.0, 0.0, -0.7)
-            gl.glutSolidCone(0.8, 1.5, 40, 10)
+            gl.glutSolidCone(0.8, 1.5, 48, 12)
 
     return program
 

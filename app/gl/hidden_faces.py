@@ -32,8 +32,10 @@ from app.gl.constants import GL
 # Window-space depth by which a left-out triangle must lie behind the front: 2^-14, a thousand
 # steps of a 24-bit depth buffer, against float32 rounding of a few steps in either pipeline.
 DEPTH_MARGIN = 2.0**-14
-# Below this many triangles the test costs more than drawing the back faces.
-MIN_TRIANGLES = 256
+# Below this many triangles the test (about 50 µs of numpy) costs more than drawing the back faces
+# saves: measured, the materials scene's 29 spheres of 702 triangles drew 3–7% slower with it, and
+# gl-ljus's of 1332 and 2162 9% faster.
+MIN_TRIANGLES = 1024
 _DEPTH_FUNCS = (GL["GL_LESS"], GL["GL_LEQUAL"])
 
 
