@@ -238,6 +238,17 @@ vec4 shade(vec3 P, vec3 N, Material m SECONDARY_OUT) {
 #define v_back_primary vs_back_primary
 #define v_front_secondary vs_front_secondary
 #define v_back_secondary vs_back_secondary
+#define v_eye_position vs_eye_position
+#define v_eye_normal vs_eye_normal
+#define v_front_ambient vs_front_ambient
+#define v_front_diffuse vs_front_diffuse
+#define v_front_specular vs_front_specular
+#define v_front_emission vs_front_emission
+#define v_back_ambient vs_back_ambient
+#define v_back_diffuse vs_back_diffuse
+#define v_back_specular vs_back_specular
+#define v_back_emission vs_back_emission
+#define v_shininess vs_shininess
 in float in_edge_flag;  // 1 where the edge from this corner to the triangle's next is the polygon's
 out float vs_edge_flag;
 #endif
@@ -369,6 +380,22 @@ in float vs_edge_flag[];
 #if !defined LIGHTING
 SHADE in vec4 vs_color[];
 SHADE out vec4 v_color;
+#elif defined PHONG_SHADING
+in vec3 vs_eye_position[];
+in vec3 vs_eye_normal[];
+in vec4 vs_color[];
+out vec3 v_eye_position;
+out vec3 v_eye_normal;
+out vec4 v_color;
+flat out int v_back_face;  // the face the line comes from (a line's own gl_FrontFacing is true)
+#if defined MATERIAL_PER_VERTEX
+in vec4 vs_front_ambient[], vs_front_diffuse[], vs_front_specular[], vs_front_emission[];
+in vec4 vs_back_ambient[], vs_back_diffuse[], vs_back_specular[], vs_back_emission[];
+in vec2 vs_shininess[];
+out vec4 v_front_ambient, v_front_diffuse, v_front_specular, v_front_emission;
+out vec4 v_back_ambient, v_back_diffuse, v_back_specular, v_back_emission;
+out vec2 v_shininess;
+#endif
 #else
 SHADE in vec4 vs_front_primary[];
 SHADE out vec4 v_front_primary;
@@ -393,6 +420,18 @@ void corner(int at, int shaded, bool back) {
     gl_Position = gl_in[at].gl_Position;
 #if !defined LIGHTING
     v_color = vs_color[shaded];
+#elif defined PHONG_SHADING
+    v_eye_position = vs_eye_position[shaded];
+    v_eye_normal = vs_eye_normal[shaded];
+    v_color = vs_color[shaded];
+    v_back_face = back ? 1 : 0;
+#if defined MATERIAL_PER_VERTEX
+    v_front_ambient = vs_front_ambient[shaded]; v_front_diffuse = vs_front_diffuse[shaded];
+    v_front_specular = vs_front_specular[shaded]; v_front_emission = vs_front_emission[shaded];
+    v_back_ambient = vs_back_ambient[shaded]; v_back_diffuse = vs_back_diffuse[shaded];
+    v_back_specular = vs_back_specular[shaded]; v_back_emission = vs_back_emission[shaded];
+    v_shininess = vs_shininess[shaded];
+#endif
 #else
     v_front_primary = vs_front_primary[shaded];
 #if defined TWO_SIDE
@@ -449,6 +488,9 @@ in vec4 v_front_ambient, v_front_diffuse, v_front_specular, v_front_emission;
 in vec4 v_back_ambient, v_back_diffuse, v_back_specular, v_back_emission;
 in vec2 v_shininess;
 #endif
+#if defined POLYGON_LINES
+flat in int v_back_face;
+#endif
 #else
 SHADE in vec4 v_front_primary;
 #if defined TWO_SIDE
@@ -469,7 +511,9 @@ void main() {
     // Phong shading: the interpolated normal, renormalised, lit at every fragment.
     vec3 N = normalize(v_eye_normal);
     bool back_face = false;
-#if defined TWO_SIDE
+#if defined TWO_SIDE && defined POLYGON_LINES
+    back_face = v_back_face != 0;
+#elif defined TWO_SIDE
     back_face = !gl_FrontFacing;
 #endif
 #if defined MATERIAL_PER_VERTEX

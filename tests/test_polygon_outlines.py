@@ -137,13 +137,71 @@ def test_a_display_list_compiled_filled_plays_back_outlined():
     assert_matches(program, size=(64, 64), at_least=1.0)
 
 
-def test_phong_outlines_still_draw_the_triangles():
-    """The geometry stage does not carry Phong's per-fragment inputs: those outlines keep the
-    diagonals (a documented difference), and the program still draws."""
+def plain_lit(mode, shade, turned):
+    """One material a side (orange front, blue back), one light, two-sided, no colour material: a
+    flat polygon then has one colour a side, per fragment or per corner alike."""
+
+    def program(gl):
+        camera(gl, distance=2.2)
+        gl.glShadeModel(getattr(gl, shade))
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.9, 0.5, 0.1, 1.0))
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_AMBIENT_AND_DIFFUSE, (0.1, 0.3, 0.9, 1.0))
+        if turned:
+            gl.glRotatef(180.0, 0.0, 1.0, 0.0)
+        gl.glBegin(getattr(gl, mode))
+        for x, y in SHAPES[mode]:
+            gl.glNormal3f(0.0, 0.0, 1.0)
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+
+    return program
+
+
+def covered(image) -> np.ndarray:
+    return (image[..., :3] > 0).any(axis=-1)
+
+
+@pytest.mark.parametrize("turned", [False, True])
+@pytest.mark.parametrize("mode", SHAPES)
+def test_phong_outlines_are_the_gouraud_ones(mode, turned):
+    """Mesa has no Phong to compare with: Phong's outline must cover exactly the pixels of the
+    Gouraud one (which is Mesa's, diagonals absent) in the same colour — from behind the back
+    material's, which Phong's fragments get only through the face the geometry stage passes on."""
     import app
 
-    with app.headless((64, 64)) as gl:
-        outlined("GL_QUADS", "PHONG", lit=True)(gl)
-        image = gl.read_image()
-        assert gl.glGetError() == 0
-    assert (image[..., :3] > 0).any()
+    images = {}
+    for shade in ("GL_SMOOTH", "PHONG"):
+        with app.headless((64, 64)) as gl:
+            plain_lit(mode, shade, turned)(gl)
+            images[shade] = gl.read_image().astype(int)
+            assert gl.glGetError() == 0
+    phong, gouraud = images["PHONG"], images["GL_SMOOTH"]
+    lit = covered(gouraud)
+    assert np.array_equal(covered(phong), lit) and lit.sum() > 50
+    assert np.abs(phong[lit] - gouraud[lit]).max() <= 2
+    clockwise = mode == "GL_QUAD_STRIP"  # STRIP's corners run clockwise: it shows its back unturned
+    blue_back = (phong[lit][:, 2] > phong[lit][:, 0]).all()
+    assert blue_back == (turned != clockwise)
+
+
+def test_per_vertex_materials_outline_like_mesa():
+    def material_inside(gl):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+
+    def program(gl):
+        camera(gl, distance=2.2)
+        material_inside(gl)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glBegin(gl.GL_QUADS)
+        for i, (x, y) in enumerate(QUAD):
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (*COLOURS[i], 1.0))
+            gl.glNormal3f(0.0, 0.0, 1.0)
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+
+    assert_matches(program, size=(64, 64), at_least=1.0)

@@ -102,25 +102,21 @@ class DrawCalls:
         vao = self._stream.array_for(program, layout, index_size)
         self._draw(kind, program, vao, len(indices), outlines)
 
-    def _outline_arrays(self, per_vertex: bool, layout: str, corners, flags: np.ndarray, owned=True):
+    def _outline_arrays(self, per_vertex: bool, layout: str, corners, flags: np.ndarray) -> Outlines:
         """What draws line-mode polygons as their outlines: the geometry-stage program and a vertex
-        array over `corners` (a buffer, three vertices a triangle) with the edge flags beside them;
-        None where the shader variant has no such stage (Phong, per-vertex materials)."""
+        array over `corners` (a buffer made for this draw, three vertices a triangle) with the edge
+        flags beside them."""
         program = self._geometry_program(per_vertex, False, TRIANGLES, polygon_lines=True)
-        if program is None:
-            if owned:
-                corners.release()
-            return None
         flag_buffer = self.ctx.buffer(flags)
         vao = vertex_array(self.ctx, program, corners, layout, extra=[(flag_buffer, "1f", "in_edge_flag")])
-        return Outlines(program, vao, len(flags), [vao, flag_buffer, *([corners] if owned else [])])
+        return Outlines(program, vao, len(flags), [vao, flag_buffer, corners])
 
     # --- one draw ------------------------------------------------------------------------
     def _geometry_program(
         self, material_per_vertex: bool, color_uniform: bool, kind: str, polygon_lines: bool = False
-    ) -> moderngl.Program | None:
-        """The program for the current state (None when `polygon_lines` asks for an outline stage
-        the state's variant does not have)."""
+    ) -> moderngl.Program:
+        """The program for the current state; with `polygon_lines`, its variant with the geometry
+        stage that draws polygons as their outlines."""
         s = self.state
         lit = s.lighting
         points = kind == POINTS
@@ -144,28 +140,25 @@ class DrawCalls:
                 self._programs_by_stamp.clear()
             key = shader_key(s, material_per_vertex, color_uniform, points)
             if polygon_lines:
-                key = replace(key, polygon_lines=True) if key.can_draw_polygon_lines else None
-            found = self._programs_by_stamp[stamp] = (key, key and self.programs.get(key.variant()))
+                key = replace(key, polygon_lines=True)
+            found = self._programs_by_stamp[stamp] = (key, self.programs.get(key.variant()))
         key, program = found
-        if key is None:
-            return None
         self._keys_used[key] = None
         self._uniforms.upload(program, s, key.lighting, s.color if color_uniform else None)
         return program
 
     def _draw(self, kind: str, program, vao: moderngl.VertexArray, count: int, outlines=None) -> None:
-        """`outlines() -> Outlines | None`, given where the triangles are polygons' (quads, quad
+        """`outlines() -> Outlines`, given where the triangles are polygons' (quads, quad
         strips, polygons): what draws the line-mode faces without the triangulation's diagonals."""
         s = self.state
         front, back = s.polygon_mode
         culling = GL["GL_CULL_FACE"] in s.enabled
         if kind == TRIANGLES and outlines is not None and GL["GL_LINE"] in (front, back):
             drawn = outlines()
-            if drawn is not None:
-                try:
-                    return self._draw_outlined(vao, count, drawn)
-                finally:
-                    drawn.release()
+            try:
+                return self._draw_outlined(vao, count, drawn)
+            finally:
+                drawn.release()
         if kind != TRIANGLES or front == back:
             self._apply_fragment_state(polygons=True)
             if kind == TRIANGLES:

@@ -16,7 +16,6 @@ Key fields (`ShaderKey`):
   point_snap        points, placed as GL 1.x places non-sprite points (a size-1 point on a pixel
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
-                    (not with Phong shading or glMaterial inside glBegin, which keep the diagonals)
 """
 
 from __future__ import annotations
@@ -104,12 +103,6 @@ class ShaderKey:
 
     def variant(self) -> Variant:
         return Variant(PROGRAM_FILE, self.defines(), geometry=self.polygon_lines)
-
-    @property
-    def can_draw_polygon_lines(self) -> bool:
-        """Whether the geometry stage for polygon edges exists for this key (not for Phong, whose
-        per-fragment inputs it does not pass on, nor for per-vertex materials)."""
-        return self.shading != "phong" and not self.material_per_vertex
 
 
 def enabled_lights(state) -> list[LightSource]:
