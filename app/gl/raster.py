@@ -8,6 +8,7 @@ window-space quad sampled with the spec's zoom rule, as Mesa's own glDrawPixels 
 
 from __future__ import annotations
 
+import ctypes
 import math
 from dataclasses import replace
 
@@ -30,6 +31,12 @@ TEXTURE_KINDS = {  # kind -> (components, moderngl dtype, internal format)
     "rgb_snorm8": (3, "f1", GL["GL_RGB8_SNORM"]),
 }
 TEXTURE_KIND_BY_TYPE = {GL["GL_UNSIGNED_BYTE"]: "unorm8", GL["GL_BYTE"]: "snorm8"}
+# A signed byte (indexed by its bits) as the 8-bit colour buffer stores it: c/127, −128 as −1,
+# clamped to [0, 1], times 255 rounded. No value falls near a rounding tie (k·255/127 is never
+# within 0.003 of a half), so float precision cannot move one.
+_SIGNED = np.arange(256) - 256 * (np.arange(256) >= 128)
+SIGNED_TO_BUFFER = np.rint(np.clip(np.maximum(_SIGNED / 127.0, -1.0), 0.0, 1.0) * 255.0).astype(np.uint8)
+SIGNED_TO_BUFFER.setflags(write=False)
 # Upload textures kept between glDrawPixels calls, least recently used released first: 32 MiB holds
 # a scene's labels many times over, or a few full-window float images.
 PIXEL_TEXTURE_BYTES = 32 * 2**20
@@ -141,6 +148,10 @@ class RasterCalls:
         if not self.state.raster.valid or width == 0 or height == 0:
             return
         if self._draws_pixels_directly(fmt, gl_type):
+            if gl_type == GL["GL_BYTE"]:
+                # Each byte converts on its own, wherever it sits: so the whole span at once.
+                keep_alive = np.take(SIGNED_TO_BUFFER, keep_alive.view(np.uint8).reshape(-1)[:needed])
+                pointer, gl_type = keep_alive.ctypes.data_as(ctypes.c_void_p), GL["GL_UNSIGNED_BYTE"]
             return self._draw_pixels_into_framebuffer(width, height, fmt, gl_type, pointer)
         upload_format, swizzle = UPLOAD[fmt]
         kind = TEXTURE_KIND_BY_TYPE.get(gl_type, "float")
@@ -158,15 +169,15 @@ class RasterCalls:
 
     def _draws_pixels_directly(self, fmt, gl_type) -> bool:
         """Whether the image can go straight into the colour buffer: unzoomed, each pixel lands on
-        one window pixel; without the depth test no fragment operation applies; and unsigned RGB
-        or RGBA bytes convert to the 8-bit buffer as the fragments would (c/255 stored back as c, a
+        one window pixel; without the depth test no fragment operation applies; and RGB or RGBA
+        bytes convert to the 8-bit buffer as the fragments would (c/255 stored back as c, a
         missing alpha as 1). An upload then replaces a texture and a drawn quad: 0.16 against
-        0.85 ms for 400×300 RGB. Signed bytes would convert the same, but Mesa's upload converts
-        them into an 8-bit texture slowly (1.66 against 0.92 ms), so they keep the quad."""
+        0.85 ms for 400×300 RGB. Signed bytes go through `SIGNED_TO_BUFFER` first (Mesa's own
+        conversion of them into an 8-bit texture is slower than the quad: 1.66 against 0.92 ms)."""
         return (
             self.state.zoom == (1.0, 1.0)
             and GL["GL_DEPTH_TEST"] not in self.state.enabled
-            and gl_type == GL["GL_UNSIGNED_BYTE"]
+            and gl_type in (GL["GL_UNSIGNED_BYTE"], GL["GL_BYTE"])
             and fmt in (GL["GL_RGBA"], GL["GL_RGB"])
         )
 
