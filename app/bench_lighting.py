@@ -49,7 +49,6 @@ import math
 import os
 import subprocess
 import sys
-import time
 import weakref
 
 from app.bench import measure, row
@@ -238,20 +237,11 @@ def _draw_every_scene(gl, size) -> None:
 def compile_times(size=(64, 64)) -> dict:
     """{variant label: ms} to compile and link each variant the scenes use, with a fresh cache."""
     import app
-    from app.gl.programs import ProgramCache
+    from app.gl.programs import compile_times as cold_compiles
 
     with app.headless(size, fixed_function="emulated") as gl:
         _draw_every_scene(gl, size)
-        out = {}
-        for variant in gl.programs.variants():
-            fresh = ProgramCache(gl.ctx)
-            gl.finish()
-            started = time.perf_counter()
-            program = fresh.get(variant)
-            gl.finish()
-            out[_variant_label(variant)] = (time.perf_counter() - started) * 1000.0
-            program.release()
-        return out
+        return {_variant_label(v): ms for v, ms in cold_compiles(gl.ctx, gl.programs.variants()).items()}
 
 
 def _variant_label(variant) -> str:

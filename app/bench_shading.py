@@ -12,8 +12,6 @@ emulation generated and how long each takes to compile.
 
 from __future__ import annotations
 
-import time
-
 from app.bench import measure, row
 from app.metrics import compare, silhouette_error
 from app.stability import shading_cases as sc
@@ -86,7 +84,7 @@ def _measure_pipeline(pipeline, case, size, ladder, shadings, repeats, warmup, f
 def shader_row(size=(64, 64)) -> dict:
     """The variants the emulation generates for the three shadings, and each one's compile time."""
     import app
-    from app.gl.programs import ProgramCache
+    from app.gl.programs import compile_times
 
     case = sc.cases()["sphere"]
     with app.headless(size, fixed_function="emulated") as gl:
@@ -94,15 +92,7 @@ def shader_row(size=(64, 64)) -> dict:
             render_once(gl, case, size, shading, 8)
         cache = getattr(gl, "programs", None)
         variants = cache.variants() if cache is not None else []
-        compile_ms = {}
-        for variant in variants:
-            fresh = ProgramCache(gl.ctx)  # a cold cache: the compile and link are inside the clock
-            gl.finish()
-            started = time.perf_counter()
-            program = fresh.get(variant)
-            gl.finish()
-            compile_ms[_variant_label(variant)] = (time.perf_counter() - started) * 1000.0
-            program.release()
+        compile_ms = {_variant_label(v): ms for v, ms in compile_times(gl.ctx, variants).items()}
     samples = {"compile": list(compile_ms.values()) or [0.0]}
     return row(
         f"shader variants ({len(variants)})",

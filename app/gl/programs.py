@@ -88,3 +88,20 @@ class ProgramCache:
 
     def variants(self) -> list[Variant]:
         return list(self._programs)
+
+
+def compile_times(ctx: moderngl.Context, variants) -> dict[Variant, float]:
+    """Milliseconds to compile and link each variant from nothing: each in a cache of its own, the
+    pipeline finished on both sides of the clock (what the benchmarks report per variant)."""
+    import time
+
+    out = {}
+    for variant in variants:
+        fresh = ProgramCache(ctx)
+        ctx.finish()
+        started = time.perf_counter()
+        program = fresh.get(variant)
+        ctx.finish()
+        out[variant] = (time.perf_counter() - started) * 1000.0
+        program.release()
+    return out
