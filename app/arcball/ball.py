@@ -158,11 +158,9 @@ class Arcball:
         view = View.make(modelview, projection, viewport, window_height)
         if view is None:
             return False
-        point = self._map(x, y, view)
+        point = self._adopt(x, y, view)
         if point is None:
             return False
-        self._view = view
-        self._eye = self._eye_for(view)
         self._axis = self._pick_axis(point, view)
         if self._axis is not None:
             point = self._onto_constraint(point)
@@ -170,6 +168,15 @@ class Arcball:
         self._start = self._previous = self._current = point
         self._dragging = True
         return True
+
+    def _adopt(self, x, y, view):
+        """The ball's point under mouse pixel (x, y) in `view`, which becomes the ball's view; None
+        (and the view kept) where the pixel maps to no point."""
+        point = self._map(x, y, view)
+        if point is not None:
+            self._view = view
+            self._eye = self._eye_for(view)
+        return point
 
     def drag(self, x, y, modelview=None, projection=None, viewport=None, window_height=None) -> bool:
         """Move the mouse to ``(x, y)`` during a drag; matrices default to those of the press."""
@@ -186,11 +193,9 @@ class Arcball:
             )
             if view is None:
                 return False
-        point = self._map(x, y, view)
+        point = self._adopt(x, y, view)
         if point is None:
             return False
-        self._view = view
-        self._eye = self._eye_for(view)
         if self._axis is not None:
             point = self._onto_constraint(point)
         self._current = point
