@@ -1,0 +1,74 @@
+"""Batches drawn early (app/gl/drawing.py, EARLY_DRAW_VERTICES): a long run of glBegin/glEnd is
+drawn in pieces so llvmpipe can rasterise while Python goes on — with the same pixels as one draw,
+against Mesa too, and never for quads whose split Mesa decides per draw."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from lighting_harness import assert_matches, camera, sphere
+
+import app
+from app.gl import drawing
+
+
+def lit_spheres(gl, mode_quads: bool = False) -> None:
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    camera(gl, distance=4.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    if mode_quads:
+        for i in range(400):  # 400 glBegin/glEnd quads, the last row beyond the view's edge
+            x, y = -1.9 + 0.19 * (i % 20), -1.9 + 0.2 * (i // 20)
+            gl.glBegin(gl.GL_QUADS)
+            for dx, dy in ((0, 0), (0.17, 0), (0.17, 0.17), (0, 0.17)):
+                gl.glNormal3f(0.3 * dx, 0.2 * dy, 1.0)
+                gl.glVertex3f(x + dx, y + dy, 0.1 * np.sin(3 * x))
+            gl.glEnd()
+        return
+    for offset in (-0.6, 0.6):
+        gl.glPushMatrix()
+        gl.glTranslatef(offset, 0.0, 0.0)
+        sphere(gl, 0.7, 32, 24)  # 24 strips of 66 vertices: early draws after every 16 strips
+        gl.glPopMatrix()
+
+
+def pictures(program, threshold: int) -> np.ndarray:
+    original = drawing.EARLY_DRAW_VERTICES
+    drawing.EARLY_DRAW_VERTICES = threshold
+    try:
+        with app.headless((96, 96)) as gl:
+            program(gl)
+            return gl.read_image()
+    finally:
+        drawing.EARLY_DRAW_VERTICES = original
+
+
+@pytest.mark.parametrize("threshold", [64, 1024])
+def test_pieces_draw_what_one_draw_does(threshold):
+    whole = pictures(lit_spheres, 10**9)
+    assert np.array_equal(pictures(lit_spheres, threshold), whole)
+    assert (whole[..., :3] > 0).any()
+
+
+def test_pieces_match_mesa():
+    assert_matches(lit_spheres, size=(96, 96), at_least=1.0)
+
+
+def test_smooth_quads_stay_one_draw(monkeypatch):
+    """Mesa splits smooth quads by whether the whole draw is clipped: pieces could split apart."""
+    draws = []
+    original = drawing.DrawCalls._flush
+
+    def counting(self):
+        draws.append(self._batch.count)
+        original(self)
+
+    monkeypatch.setattr(drawing.DrawCalls, "_flush", counting)
+    monkeypatch.setattr(drawing, "EARLY_DRAW_VERTICES", 64)
+    with app.headless((96, 96)) as gl:
+        lit_spheres(gl, mode_quads=True)
+        gl.finish()
+    assert max(draws) == 1600  # all 400 quads in one draw despite the low threshold of 64
+    assert_matches(lambda gl: lit_spheres(gl, mode_quads=True), size=(96, 96), at_least=1.0)
