@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from app.gl.batch import BASIC, FLOATS, LIT, WITH_MATERIAL
 from app.gl.constants import GL
-from app.gl.polygon_edges import POLYGON_MODES, boundary_flags
+from app.gl.polygon_edges import POLYGON_MODES
 from app.gl.primitives import ASSEMBLY
 
 # Integer colour and normal components map to [-1, 1] or [0, 1] as Mesa maps them
@@ -80,18 +80,17 @@ class ImmediateCalls:
         kind, indices = self._index_cache.get(mode, count, self.state.shade_model)
         if indices.size:
             clipped = self._clipped_indices(mode, count)
-            edges = self._edge_flags(mode, count, indices, clipped)
+            edges = self._edge_flags(mode, count, clipped is not None)
             self._primitive_done(kind, layout, vertices, indices, clipped, edges)
 
-    def _edge_flags(self, mode: int, count: int, indices, clipped):
+    def _edge_flags(self, mode: int, count: int, has_clipped: bool):
         """The polygon's edge flags for its triangles (and for the clipped ones), only where line
         mode will read them (app/gl/polygon_edges.py); None otherwise."""
         if mode not in POLYGON_MODES or not self._outlines_wanted():
             return None
-        return tuple(
-            None if triangles is None else boundary_flags(mode, count, triangles)
-            for triangles in (indices, clipped)
-        )
+        cache = self._index_cache
+        clipped = cache.edges(mode, count, GL["GL_FLAT"]) if has_clipped else None
+        return cache.edges(mode, count, self.state.shade_model), clipped
 
     def _outlines_wanted(self) -> bool:
         """Line mode on either face: polygons are then drawn as their outlines."""

@@ -15,6 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.gl.constants import GL
+from app.gl.polygon_edges import boundary_flags
 
 TRIANGLES, LINES, POINTS = "triangles", "lines", "points"
 
@@ -120,16 +121,30 @@ class IndexCache:
     def __init__(self, limit: int = 4096) -> None:
         self._limit = limit
         self._built: dict[tuple[int, int, bool], tuple[str, np.ndarray]] = {}
+        self._edges: dict[tuple[int, int, bool], np.ndarray | None] = {}
+
+    @staticmethod
+    def _key(mode: int, count: int, shade_model: int) -> tuple[int, int, bool]:
+        return mode, count, mode == GL["GL_QUADS"] and shade_model != GL["GL_FLAT"]
 
     def get(self, mode: int, count: int, shade_model: int) -> tuple[str, np.ndarray]:
-        smooth_quads = mode == GL["GL_QUADS"] and shade_model != GL["GL_FLAT"]
-        key = (mode, count, smooth_quads)
+        key = self._key(mode, count, shade_model)
         found = self._built.get(key)
         if found is None:
             if len(self._built) >= self._limit:  # a program with endlessly varying sizes
                 self._built.clear()
+                self._edges.clear()
             kind, indices = assemble(mode, count, shade_model)
             flat = np.ascontiguousarray(indices.reshape(-1), dtype=np.uint32)
             flat.flags.writeable = False
             found = self._built[key] = (kind, flat)
         return found
+
+    def edges(self, mode: int, count: int, shade_model: int) -> np.ndarray | None:
+        """The edge flags of `get`'s triangles (app/gl/polygon_edges.py), remembered alike: line mode
+        asks for them at every glEnd."""
+        key = self._key(mode, count, shade_model)
+        if key not in self._edges:
+            triangles = self.get(mode, count, shade_model)[1].reshape(-1, 3)
+            self._edges[key] = boundary_flags(mode, count, triangles)
+        return self._edges[key]
