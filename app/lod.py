@@ -20,15 +20,6 @@ from functools import lru_cache
 import numpy as np
 
 SLICE_LADDER = (4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256)  # the tessellations bench charts
-# 256 unit directions over half a turn: a width measured along the nearest one is within a factor
-# cos(π/512), 2·10⁻⁵, of the width along any other.
-_DIRECTIONS = np.stack(
-    [
-        np.cos(np.linspace(0.0, math.pi, 256, endpoint=False)),
-        np.sin(np.linspace(0.0, math.pi, 256, endpoint=False)),
-    ]
-)
-_DIRECTIONS.setflags(write=False)
 
 
 def sagitta_px(radius_px: float, slices: int) -> float:
@@ -126,11 +117,17 @@ def _perpendiculars(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 @lru_cache(maxsize=8)
 def _circle_table(samples: int) -> tuple[np.ndarray, np.ndarray]:
+    """cos t and sin t at `samples` angles evenly round the circle, shared and read-only."""
     angles = np.linspace(0.0, 2.0 * math.pi, samples, endpoint=False)
     cosines, sines = np.cos(angles), np.sin(angles)
     cosines.setflags(write=False)
     sines.setflags(write=False)
     return cosines, sines
+
+
+# 256 unit directions over half a turn (the first half of a 512-point circle): a width measured
+# along the nearest one is within a factor cos(π/512), 2·10⁻⁵, of the width along any other.
+_DIRECTIONS = np.stack([table[:256] for table in _circle_table(512)])
 
 
 def sphere_outline_bound_px(radius_px: float, slices: int, stacks: int) -> float:

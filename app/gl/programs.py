@@ -4,6 +4,7 @@ produced it (`python -m app shader SCENE`)."""
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from importlib import resources
 
@@ -93,8 +94,6 @@ class ProgramCache:
 def compile_times(ctx: moderngl.Context, variants) -> dict[Variant, float]:
     """Milliseconds to compile and link each variant from nothing: each in a cache of its own, the
     pipeline finished on both sides of the clock (what the benchmarks report per variant)."""
-    import time
-
     out = {}
     for variant in variants:
         fresh = ProgramCache(ctx)

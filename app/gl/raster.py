@@ -288,9 +288,9 @@ class RasterCalls:
         texture = self._pixel_textures.pop(key, None)  # put back last: the most recently used
         if texture is None:
             components, dtype, internal = TEXTURE_KINDS[kind]
-            self._make_room_for_pixels(width * height * components * int(dtype[1]))
             texture = self.ctx.texture((width, height), components, dtype=dtype, internal_format=internal)
             texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            self._make_room_for_pixels(_texture_bytes(texture))
         self._pixel_textures[key] = texture
         return texture
 
@@ -299,11 +299,11 @@ class RasterCalls:
         a scene's labels are a few dozen sizes drawn every frame, and making a texture per label per
         frame cost more than the label's upload."""
         textures = [(key, t) for key, t in self._pixel_textures.items() if key[0] in TEXTURE_KINDS]
-        total = incoming + sum(t.width * t.height * t.components * int(t.dtype[1]) for _, t in textures)
+        total = incoming + sum(_texture_bytes(t) for _, t in textures)
         for key, texture in textures:
             if total <= PIXEL_TEXTURE_BYTES:
                 break
-            total -= texture.width * texture.height * texture.components * int(texture.dtype[1])
+            total -= _texture_bytes(texture)
             self._pixel_textures.pop(key).release()
 
     def _bind_for_upload(self, texture: moderngl.Texture) -> None:
@@ -350,6 +350,10 @@ class RasterCalls:
         for name in ("ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS"):
             self._driver.glPixelStorei(GL[f"GL_{prefix}_{name}"], 0)
         self._driver.glPixelStorei(GL[f"GL_{prefix}_ALIGNMENT"], 4)
+
+
+def _texture_bytes(texture: moderngl.Texture) -> int:
+    return texture.width * texture.height * texture.components * int(texture.dtype[1])
 
 
 def _like_pyopengl(raw: np.ndarray, width, height, fmt, gl_type, pack):
