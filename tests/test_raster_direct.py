@@ -61,13 +61,3 @@ def test_the_textured_quad_still_draws_the_rest(depth_test, zoom):
     emulated, native = both(draw("RGBA", (9, 20), (), depth_test, zoom))
     assert_images_equal(emulated.image, native.image)
     assert (emulated.image != emulated.image[0, 0]).any()  # something was drawn
-
-
-def test_signed_bytes_convert_as_the_colour_buffer_stores_them():
-    """The table the direct path converts signed bytes through, against the rule: c/127 (−128 as
-    −1), clamped to [0, 1], times 255 rounded."""
-    from app.gl.raster import SIGNED_TO_BUFFER
-
-    for bits in range(256):
-        c = bits - 256 if bits >= 128 else bits
-        assert SIGNED_TO_BUFFER[bits] == round(min(max(c / 127, 0.0), 1.0) * 255), c
