@@ -27,7 +27,7 @@ format: $(STAMP)
 
 # Regenerates the snapshot references: review the pictures before committing them.
 snapshots: system $(STAMP)
-	$(PY) -m pytest -q tests/test_snapshots.py --update-snapshots
+	$(PY) -m pytest -q tests/scenes/test_snapshots.py --update-snapshots
 
 # The native oracle's GLUT solids need an X display: without one, these run under xvfb-run.
 X := $(if $(DISPLAY),,xvfb-run -a)

@@ -7,18 +7,10 @@ pipeline through PyOpenGL. The same scene code runs on both; that is the accurac
 
 from __future__ import annotations
 
-import ctypes.util
-import os
-import sys
-
-# PyOpenGL picks its platform once, at first import; the native oracle is OSMesa.
-if sys.platform.startswith("linux") and ctypes.util.find_library("OSMesa"):
-    os.environ.setdefault("PYOPENGL_PLATFORM", "osmesa")
-
 
 def headless(size=(400, 300), backend="auto", fixed_function="emulated"):
     """Context manager yielding a `gl` namespace for an offscreen framebuffer of `size`."""
-    from app.offscreen import open_headless
+    from app.scene.offscreen import open_headless
 
     return open_headless(size=size, backend=backend, fixed_function=fixed_function)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import importlib
 import pkgutil
 
-from app.scene import Scene
+from app.scene.base import Scene
 
 
 def all_scenes() -> dict[str, type[Scene]]:

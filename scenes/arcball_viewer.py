@@ -37,11 +37,11 @@ import math
 
 import numpy as np
 
-from app import glu
 from app.arcball import MODELS, Arcball
-from app.materials import GL_BACK, GL_FRONT, MATERIALS, apply
-from app.overlay import draw_help, text_panel
-from app.scene import Param, Scene
+from app.gl import glu
+from app.models.materials import GL_BACK, GL_FRONT, MATERIALS, apply
+from app.scene.base import Param, Scene
+from app.scene.overlay import draw_help, text_panel
 
 # name -> (GLUT call, its arguments, uniform scale to fit the unit ball, rotations (angle, axis)
 # applied before it, translation applied before those). Each is drawn at freeglut's own size and

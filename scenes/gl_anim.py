@@ -23,10 +23,11 @@ import math
 
 import numpy as np
 
-from app import glu, sphere_outline
-from app.labels import draw_label
-from app.lod import sphere_tessellation
-from app.scene import Param, Scene
+from app.gl import glu
+from app.models import sphere_outline
+from app.models.lod import sphere_tessellation
+from app.scene.base import Param, Scene
+from app.scene.labels import draw_label
 
 RADIUS = 1.0
 LEFT = (-1.05, 0.0, -1.0)  # a little farther from the eye than the right one

@@ -32,9 +32,9 @@ import math
 
 import numpy as np
 
-from app import glu
-from app.labels import draw_label
-from app.scene import Param, Scene
+from app.gl import glu
+from app.scene.base import Param, Scene
+from app.scene.labels import draw_label
 
 GREEN = (0.0, 1.0, 0.0, 1.0)
 BLUE = (0.0, 0.0, 1.0, 1.0)

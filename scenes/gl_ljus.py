@@ -30,9 +30,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from app import materials, sphere_outline
-from app.readme_blocks import replace_block
-from app.scene import Param
+from app.cli.readme_blocks import replace_block
+from app.models import materials, sphere_outline
+from app.scene.base import Param
 from scenes.gl_anim import RADIUS, GlAnim
 
 DISTANCES = (2.0, 4.0, 8.0, 16.0, 32.0)

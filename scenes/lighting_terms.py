@@ -15,7 +15,7 @@ equation at that point; `shading=gouraud` is what fixed-function GL does (and wh
 
 The pixel probe (`probe(values, x, y)`, on the command line `probe lighting-terms --at x,y`) reads each
 term's rendered colour at pixel (x, y) of a picture (top-left origin, every picture the same) and puts
-it next to the CPU evaluation of the same formula (`app.lighting_model`, float64) at the surface point
+it next to the CPU evaluation of the same formula (`app.oracle.lighting_model`, float64) at the surface point
 that pixel sees: the way to check the formula against the picture. `--set probe=x,y` marks the pixel.
 """
 
@@ -25,11 +25,13 @@ import math
 
 import numpy as np
 
-from app import glu, lighting_model, materials
-from app.labels import draw_label
-from app.render import render_scene
-from app.scene import Param, Scene
-from app.viewport_grid import grid
+from app.gl import glu
+from app.models import materials
+from app.oracle import lighting_model
+from app.scene.base import Param, Scene
+from app.scene.headless import render_scene
+from app.scene.labels import draw_label
+from app.scene.viewport_grid import grid
 
 TERMS = ("emission", "ambient", "diffuse", "specular", "sum")
 BLACK = (0.0, 0.0, 0.0, 1.0)
@@ -236,7 +238,7 @@ class LightingTerms(Scene):
         return point, normal
 
     def formula(self, point, normal) -> dict[str, np.ndarray]:
-        """Each picture's colour (0..255) at one eye-space point by `app.lighting_model`, clamped as GL
+        """Each picture's colour (0..255) at one eye-space point by `app.oracle.lighting_model`, clamped as GL
         clamps each picture."""
         a, b, c = self["attenuation"]
         lights = [

@@ -17,11 +17,11 @@ from __future__ import annotations
 
 import math
 
-from app import materials
-from app.labels import draw_label
-from app.lod import sphere_tessellation
-from app.scene import Param, Scene
-from app.viewport_grid import grid
+from app.models import materials
+from app.models.lod import sphere_tessellation
+from app.scene.base import Param, Scene
+from app.scene.labels import draw_label
+from app.scene.viewport_grid import grid
 
 LECTURE_NAMES = {"silver": "Silver", "copper": "Koppar", "gold": "Guld", "brass": "Mässing"}
 CHOICES = ("all", "lecture", *sorted(materials.MATERIALS))

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.scene import Scene
+from app.scene.base import Scene
 
 M = [127, 0, 0, 127, 0, 0, 127, 0, 0, 127, 0, 0,
      0, 127, 0, 0, 127, 0, 0, 127, 0, 0, 127, 0,

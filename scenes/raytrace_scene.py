@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.scene import Param, Scene
-from app.window_coordinates import window_coordinates
+from app.scene.base import Param, Scene
+from app.scene.window_coordinates import window_coordinates
 
 
 class RaytraceScene(Scene):

@@ -2,7 +2,7 @@
 
 Three columns, the same lit objects in each: flat (`glShadeModel(GL_FLAT)`, one value per polygon from
 its true normal), Gouraud (`GL_SMOOTH`: per-vertex normals averaged from the neighbouring faces with
-`app.geometry.vertex_normals` — "this step you must do yourself" — lit at the corners, colours
+`app.models.normals.vertex_normals` — "this step you must do yourself" — lit at the corners, colours
 interpolated) and Phong (normals interpolated, lit per fragment: the emulation's `gl.PHONG`, which
 fixed-function GL does not have; `models=gl` leaves it out). The light is positional, at the eye, with a
 local viewer, so on a flat face the highlight lies where the face is nearest the eye.
@@ -20,11 +20,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from app import materials, polygon_models
-from app.geometry import face_normals, vertex_normals
-from app.labels import draw_label
-from app.scene import Param, Scene
-from app.viewport_grid import grid
+from app.models import materials, polygons
+from app.models.normals import face_normals, vertex_normals
+from app.scene.base import Param, Scene
+from app.scene.labels import draw_label
+from app.scene.viewport_grid import grid
 
 MODELS = {"all": ("flat", "gouraud", "phong"), "gl": ("flat", "gouraud")}
 TITLES = {"flat": "flat (GL_FLAT)", "gouraud": "Gouraud (GL_SMOOTH)", "phong": "Phong (per fragment)"}
@@ -72,9 +72,9 @@ class Shading(Scene):
     def meshes(self) -> dict[str, tuple[np.ndarray, list, np.ndarray, np.ndarray]]:
         """object -> (vertices, faces, face normals, averaged vertex normals per face corner)."""
         models = {
-            "sphere": polygon_models.uv_sphere(self["slices"], self["stacks"]),
-            "cube": polygon_models.cube(1.3),
-            "quad": polygon_models.quad(2.2),
+            "sphere": polygons.uv_sphere(self["slices"], self["stacks"]),
+            "cube": polygons.cube(1.3),
+            "quad": polygons.quad(2.2),
         }
         out = {}
         for name, (vertices, faces) in models.items():

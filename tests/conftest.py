@@ -8,6 +8,9 @@ import os
 import pytest
 
 from app.context import open_core
+from app.oracle.pyopengl_platform import choose_osmesa
+
+choose_osmesa()  # before any test module imports PyOpenGL
 
 
 @pytest.fixture(scope="session")
@@ -21,7 +24,7 @@ def core_context():
 @pytest.fixture(scope="session")
 def xvfb():
     """An Xvfb of the session's own (DISPLAY points at it), for freeglut and real windows."""
-    from app.context.virtual_display import virtual_display
+    from app.oracle.virtual_display import virtual_display
 
     with virtual_display(force=True) as display:
         yield display
@@ -33,7 +36,7 @@ def private_display(xvfb):
     process on the shared display (the native tests), windows started later on that display were
     seen to stop receiving character keys and titles; a private server keeps window tests
     independent of what ran before them."""
-    from app.context.virtual_display import virtual_display
+    from app.oracle.virtual_display import virtual_display
 
     with virtual_display(force=True) as display:
         yield display

@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 import app
-from app.compare import compare_images
+from app.oracle.compare import compare_images
 
 TOLERANCE = 2  # /255 on every channel, the project's match criterion
 

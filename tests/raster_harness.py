@@ -12,8 +12,8 @@ from typing import Any
 import numpy as np
 
 import app
-from app.gl.constants import GL
-from app.window_coordinates import window_coordinates
+from app.enums import GL
+from app.scene.window_coordinates import window_coordinates
 
 SIZE = (48, 40)  # small and non-square, so x and y mix-ups show
 SENTINEL = 0xA5  # what read-back buffers hold before GL writes, so untouched bytes are compared too

@@ -44,7 +44,7 @@ MODELS = ("shoemake", "bell", "holroyd")
 
 def _default_unproject():
     # Imported late so that the arcball's pure math loads (and tests run) without the GLU module.
-    from app.glu import unproject
+    from app.gl.glu import unproject
 
     return unproject
 

@@ -1,5 +1,5 @@
 """The ray tracer's benchmark (when out/bench-raytrace.json exists): ms per frame of each tracer and
-rays per second, as `app/raytrace/bench.py` measured them."""
+rays per second, as `app/bench/raytrace.py` measured them."""
 
 from __future__ import annotations
 

@@ -13,7 +13,7 @@ import time
 import numpy as np
 
 from app.charts import save
-from app.metrics import compare
+from app.oracle.metrics import compare
 
 SCENE = "scenes/raytrace/whitted.toml"
 SIZE = (240, 180)

@@ -12,7 +12,7 @@ from __future__ import annotations
 from app.charts import save
 from app.charts.data import load
 from app.charts.pareto import front
-from app.lod import slices_for_error
+from app.models.lod import slices_for_error
 
 SHADINGS = ("flat", "gouraud", "phong")
 COLORS = {"flat": "tab:orange", "gouraud": "tab:blue", "phong": "tab:green"}

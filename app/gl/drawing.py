@@ -12,8 +12,8 @@ from dataclasses import dataclass, replace
 import moderngl
 import numpy as np
 
+from app.enums import GL
 from app.gl.batch import BASIC, MODES, WITH_MATERIAL, vertex_array
-from app.gl.constants import GL
 from app.gl.lighting import shader_key
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import POINTS, TRIANGLES

@@ -10,9 +10,8 @@ import moderngl
 import numpy as np
 
 from app.context import CoreContext
-from app.gl import extensions
+from app.enums import GL, extensions
 from app.gl.batch import Batch, VertexStream
-from app.gl.constants import GL
 from app.gl.display_lists import DisplayListCalls, DisplayLists
 from app.gl.drawing import DrawCalls
 from app.gl.driver import Driver

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from app.gl.constants import GL
+from app.enums import GL
 
 GL_NO_ERROR = 0
 

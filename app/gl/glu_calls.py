@@ -1,4 +1,4 @@
-"""GLU on the emulated namespace, with PyOpenGL's signatures, over app/glu.py's float64 libGLU maths.
+"""GLU on the emulated namespace, with PyOpenGL's signatures, over app/gl/glu.py's float64 libGLU maths.
 
 gluPerspective, gluLookAt and gluOrtho2D multiply the current matrix as libGLU does (through
 glMultMatrixd, so a display list records the product, as in C). gluProject and gluUnProject read the
@@ -8,8 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app import glu
-from app.gl import transforms
+from app.gl import glu, transforms
 
 
 class GluCalls:

@@ -1,4 +1,4 @@
-"""GLUT's solids on the emulated namespace: app/glut.py's freeglut meshes, uploaded once per mesh and
+"""GLUT's solids on the emulated namespace: app/models/glut_solids.py's freeglut meshes, uploaded once per mesh and
 drawn from cached buffers through the same shader-variant path as everything else.
 
 A mesh's vertices are stored once (position, normal; the current colour is a uniform, since
@@ -14,11 +14,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from app import glut
 from app.gl import hidden_faces
 from app.gl.batch import BASIC, index_dtype, vertex_array
 from app.gl.commands import command
 from app.gl.primitives import TRIANGLES, assemble
+from app.models import glut_solids
 
 
 @dataclass
@@ -121,39 +121,39 @@ class GlutCalls:
         return vao
 
     def glutSolidSphere(self, radius, slices, stacks) -> None:
-        self._draw_mesh(glut.solid_sphere(float(radius), int(slices), int(stacks)))
+        self._draw_mesh(glut_solids.solid_sphere(float(radius), int(slices), int(stacks)))
 
     def glutWireSphere(self, radius, slices, stacks) -> None:
-        self._draw_mesh(glut.wire_sphere(float(radius), int(slices), int(stacks)))
+        self._draw_mesh(glut_solids.wire_sphere(float(radius), int(slices), int(stacks)))
 
     def glutSolidCube(self, size) -> None:
-        self._draw_mesh(glut.solid_cube(float(size)))
+        self._draw_mesh(glut_solids.solid_cube(float(size)))
 
     def glutWireCube(self, size) -> None:
-        self._draw_mesh(glut.wire_cube(float(size)))
+        self._draw_mesh(glut_solids.wire_cube(float(size)))
 
     def glutSolidTorus(self, inner, outer, sides, rings) -> None:
-        self._draw_mesh(glut.solid_torus(float(inner), float(outer), int(sides), int(rings)))
+        self._draw_mesh(glut_solids.solid_torus(float(inner), float(outer), int(sides), int(rings)))
 
     def glutWireTorus(self, inner, outer, sides, rings) -> None:
-        self._draw_mesh(glut.wire_torus(float(inner), float(outer), int(sides), int(rings)))
+        self._draw_mesh(glut_solids.wire_torus(float(inner), float(outer), int(sides), int(rings)))
 
     def glutSolidCone(self, base, height, slices, stacks) -> None:
-        self._draw_mesh(glut.solid_cone(float(base), float(height), int(slices), int(stacks)))
+        self._draw_mesh(glut_solids.solid_cone(float(base), float(height), int(slices), int(stacks)))
 
     def glutWireCone(self, base, height, slices, stacks) -> None:
-        self._draw_mesh(glut.wire_cone(float(base), float(height), int(slices), int(stacks)))
+        self._draw_mesh(glut_solids.wire_cone(float(base), float(height), int(slices), int(stacks)))
 
     def glutSolidTeapot(self, size) -> None:
-        self._draw_mesh(glut.solid_teapot(float(size)))
+        self._draw_mesh(glut_solids.solid_teapot(float(size)))
 
     def glutWireTeapot(self, size) -> None:
-        self._draw_mesh(glut.wire_teapot(float(size)))
+        self._draw_mesh(glut_solids.wire_teapot(float(size)))
 
 
 def _platonic(function_name: str):
     def call(self) -> None:
-        self._draw_mesh(getattr(glut, function_name)())
+        self._draw_mesh(getattr(glut_solids, function_name)())
 
     return call
 

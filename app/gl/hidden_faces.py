@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.gl.constants import GL
+from app.enums import GL
 
 # Window-space depth by which a left-out triangle must lie behind the front: 2^-14, a thousand
 # steps of a 24-bit depth buffer, against float32 rounding of a few steps in either pipeline.

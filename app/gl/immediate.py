@@ -20,8 +20,8 @@ MATERIAL_PER_VERTEX shader variant. Primitives without glMaterial inside never p
 
 from __future__ import annotations
 
+from app.enums import GL
 from app.gl.batch import BASIC, FLOATS, LIT, WITH_MATERIAL
-from app.gl.constants import GL
 from app.gl.polygon_edges import POLYGON_MODES
 from app.gl.primitives import ASSEMBLY
 

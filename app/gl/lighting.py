@@ -12,7 +12,7 @@ Key fields (`ShaderKey`):
   color_material    ((face, property), ...) the material properties the current colour replaces
   material_per_vertex   glMaterial was called between glBegin and glEnd: materials are attributes
   color_uniform     the current colour is a uniform (cached meshes) rather than an attribute
-  shininess_zero_quirk  Mesa's shininess-0 specialisation (app/lighting_model.py explains it)
+  shininess_zero_quirk  Mesa's shininess-0 specialisation (app/oracle/lighting_model.py explains it)
   point_snap        points, placed as GL 1.x places non-sprite points (a size-1 point on a pixel
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
@@ -22,8 +22,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from app.gl import extensions
-from app.gl.constants import GL
+from app.enums import GL, extensions
 from app.gl.lighting_state import LightSource
 from app.gl.programs import Variant
 

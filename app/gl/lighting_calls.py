@@ -13,9 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.gl import extensions
+from app.enums import GL, extensions
 from app.gl.commands import command, unsupported
-from app.gl.constants import GL
 from app.gl.lighting import COLOR_MATERIAL_PROPERTIES, LIGHT_ENUMS
 
 COLORS = {GL["GL_AMBIENT"]: "ambient", GL["GL_DIFFUSE"]: "diffuse", GL["GL_SPECULAR"]: "specular"}

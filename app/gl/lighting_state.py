@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from app.gl.constants import GL
+from app.enums import GL
 
 MAX_LIGHTS = 8
 WHITE = (1.0, 1.0, 1.0, 1.0)

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+from app.enums import GL
 from app.gl import transforms
 from app.gl.commands import command
-from app.gl.constants import GL
 
 MATRIX_MODES = (GL["GL_MODELVIEW"], GL["GL_PROJECTION"], GL["GL_TEXTURE"])
 

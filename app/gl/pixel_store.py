@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from app.gl.constants import GL
+from app.enums import GL
 
 COMPONENTS = {
     GL["GL_RGB"]: 3,

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.gl.constants import GL
+from app.enums import GL
 
 POLYGON_MODES = (GL["GL_QUADS"], GL["GL_QUAD_STRIP"], GL["GL_POLYGON"])
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.gl.constants import GL
+from app.enums import GL
 from app.gl.polygon_edges import boundary_flags
 
 TRIANGLES, LINES, POINTS = "triangles", "lines", "points"

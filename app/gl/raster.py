@@ -15,8 +15,8 @@ from dataclasses import replace
 import moderngl
 import numpy as np
 
+from app.enums import GL
 from app.gl.commands import command, unsupported
-from app.gl.constants import GL
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
 from app.gl.programs import Variant
 from app.gl.state import RasterPosition

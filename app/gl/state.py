@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from app.gl.constants import GL
+from app.enums import GL
 from app.gl.lighting_state import Lighting
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore

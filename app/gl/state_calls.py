@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.gl import extensions, transforms
+from app.enums import GL, extensions
+from app.gl import transforms
 from app.gl.commands import command, unsupported
-from app.gl.constants import GL
 from app.gl.lighting import LIGHT_ENUMS
 
 LIGHTING_CAPABILITIES = {

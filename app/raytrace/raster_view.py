@@ -20,12 +20,12 @@ import math
 
 import numpy as np
 
-from app import lod
+from app.models import lod
 from app.raytrace.scene_file import Box, Material, Plane, SceneDescription, Sphere, Triangle
 from app.raytrace.shapes import plane_axes
 
 MAX_GL_LIGHTS = 8  # GL 1.x guarantees GL_LIGHT0..GL_LIGHT7
-OUTLINE_TOLERANCE_PX = 0.5  # sphere tessellation: outline within half a pixel (app/lod.py)
+OUTLINE_TOLERANCE_PX = 0.5  # sphere tessellation: outline within half a pixel (app/models/lod.py)
 FALLBACK_SPHERE = (64, 32)  # slices, stacks when the eye is inside a sphere (no finite bound)
 PLANE_CELLS = 40  # squares drawn on each side of the eye's foot point: a plane is infinite, GL's are not
 
@@ -223,8 +223,8 @@ def render_raster(scene: SceneDescription, fixed_function: str = "emulated") -> 
 
 
 def comparison_strip(traced: np.ndarray, raster: np.ndarray) -> np.ndarray:
-    """Ray traced | rasterized, labelled (app/pictures.py)."""
-    from app.pictures import labelled_strip
+    """Ray traced | rasterized, labelled (app/pictures/sheets.py)."""
+    from app.pictures.sheets import labelled_strip
 
     return labelled_strip(
         [traced, raster], ["ray traced", "GL 1.x raster: no shadows, reflection, refraction"]

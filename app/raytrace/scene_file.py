@@ -286,7 +286,7 @@ def _table_material(reader: _Reader, table: str, data: dict) -> dict:
     name = data.get("table")
     if name is None:
         return {}
-    from app.materials import MATERIALS  # the lecture's table (page 96)
+    from app.models.materials import MATERIALS  # the lecture's table (page 96)
 
     if not isinstance(name, str) or name not in MATERIALS:
         accepted = ", ".join(sorted(MATERIALS))

@@ -26,15 +26,15 @@ CASES = {
 def render(placing, hide: bool):
     """(picture, share of the sphere's triangles left out, GL state finite) for one case."""
     import app
-    from app import glut
     from app.gl.glut_calls import left_out_share
+    from app.models import glut_solids
 
     with app.headless(SIZE, fixed_function="emulated") as gl:
         gl.hide_back_faces = hide
         sc.setup(gl, sc.cases()["sphere"], SIZE, "gouraud")
         for function, arguments in placing:
             getattr(gl, function)(*arguments)
-        share = left_out_share(gl, glut.solid_sphere(*SPHERE)) if hide else 0.0
+        share = left_out_share(gl, glut_solids.solid_sphere(*SPHERE)) if hide else 0.0
         sc.frame(gl, lambda: gl.glutSolidSphere(*SPHERE))
         return gl.read_image(), share, gl_state_finite(gl)
 

@@ -3,8 +3,8 @@ glScale is in the chain), and normals or corner orders that face away (page 100,
 
 from __future__ import annotations
 
-from app import glut
-from app.metrics import compare
+from app.models import glut_solids
+from app.oracle.metrics import compare
 from app.stability import shading_cases as sc
 from app.stability.common import entry, finite, gl_state_finite, lit_square_view
 
@@ -16,7 +16,7 @@ def scaled_sphere(scale, enable=None, fixed_function="emulated"):
     import app
 
     case = sc.cases()["sphere"]
-    mesh = glut.solid_sphere(1.0 / scale[0], 32, 16)
+    mesh = glut_solids.solid_sphere(1.0 / scale[0], 32, 16)
     with app.headless(SIZE, fixed_function=fixed_function) as gl:
         sc.setup(gl, case, SIZE, "gouraud")
         if enable is not None:
@@ -75,7 +75,7 @@ def scale_row() -> dict:
 
 
 def app_enums():
-    from app.gl.constants import GL
+    from app.enums import GL
 
     return GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
 

@@ -8,7 +8,8 @@ import math
 
 import numpy as np
 
-from app import glu, reference
+from app.gl import glu
+from app.oracle import reference
 from app.stability.common import entry, finite
 
 DEPTH_BITS = 24
@@ -74,7 +75,7 @@ def wide_view(theta_deg: float, size=(384, 384), fixed_function="emulated") -> t
     """(aspect in the GL render, aspect in the analytic ray cast) of a sphere θ off the axis of a
     120° view, radius 0.3 at distance 3."""
     import app
-    from app import glut
+    from app.models import glut_solids
     from app.stability import shading_cases as sc
 
     theta = math.radians(theta_deg)
@@ -88,7 +89,7 @@ def wide_view(theta_deg: float, size=(384, 384), fixed_function="emulated") -> t
         [{"diffuse": (1, 1, 1, 1), "position": (0, 0, 1, 0)}],
         size=size,
     )
-    mesh = glut.solid_sphere(0.3, 96, 48)
+    mesh = glut_solids.solid_sphere(0.3, 96, 48)
     with app.headless(size, fixed_function=fixed_function) as gl:
         gl.glViewport(0, 0, *size)
         gl.glMatrixMode(gl.GL_PROJECTION)

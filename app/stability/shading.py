@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from app.metrics import compare
+from app.oracle.metrics import compare
 from app.stability import shading_cases as sc
 from app.stability.common import entry, finite, fmt
 

@@ -21,11 +21,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from app import glu, glut, reference, teapot
-from app.lighting_model import Light, LightModel, apply_light
-from app.lod import SLICE_LADDER, stacks_for_slices
-from app.materials import Material
-from app.mesh import GL_TRIANGLE_STRIP, GL_TRIANGLES, Mesh
+from app.gl import glu
+from app.models import glut_solids, teapot
+from app.models.lod import SLICE_LADDER, stacks_for_slices
+from app.models.materials import Material
+from app.models.mesh import GL_TRIANGLE_STRIP, GL_TRIANGLES, Mesh
+from app.oracle import reference
+from app.oracle.lighting_model import Light, LightModel, apply_light
 
 SHADINGS = ("flat", "gouraud", "phong")
 CLEAR = (0.0, 0.0, 0.0, 0.0)
@@ -65,7 +67,7 @@ class Case:
 
 
 def _sphere_mesh(n: int) -> Mesh:
-    return glut.solid_sphere(1.0, n, stacks_for_slices(n))
+    return glut_solids.solid_sphere(1.0, n, stacks_for_slices(n))
 
 
 def grid_mesh(n: int, half: float = 1.0) -> Mesh:
@@ -192,7 +194,7 @@ def setup(gl, case: Case, size, shading: str) -> None:
     gl.glLoadIdentity()  # lights are given in eye space
     for index, light in enumerate(case.lights):
         apply_light(gl, index, light)
-    from app.materials import apply
+    from app.models.materials import apply
 
     apply(gl, case.material)
     gl.glLoadMatrixd(case.modelview.T.ravel().tolist())
@@ -229,7 +231,7 @@ def analytic(case: Case, size) -> reference.Rendering:
 def sphere_slices(case: Case, size, tolerance_px: float) -> int:
     """The slice count whose outline stays within `tolerance_px` of the true one (`slices_for_sphere`)
     for the unit sphere at the case's model origin."""
-    from app.lod import slices_for_sphere
+    from app.models.lod import slices_for_sphere
 
     centre = case.modelview @ np.array([0.0, 0.0, 0.0, 1.0])
     return slices_for_sphere(centre[:3], 1.0, case.projection(size), (0, 0, *size), tolerance_px)[0]

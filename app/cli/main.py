@@ -1,0 +1,37 @@
+"""`python -m app …` / `datorgrafik …`: list, render, run, compare, shader, bench, chart, stability,
+raytrace, render-all. Bad input exits 2 with one line on stderr."""
+
+from __future__ import annotations
+
+import sys
+
+from app.cli.args import CliError, OneLineParser
+from app.cli.commands import COMMANDS
+from app.context import BackendUnavailable
+from app.pictures.files import WriteError
+
+
+def build_parser() -> OneLineParser:
+    parser = OneLineParser(prog="datorgrafik", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
+    for name, (help_text, add_arguments, _run) in COMMANDS.items():
+        add_arguments(sub.add_parser(name, help=help_text, description=help_text))
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = build_parser().parse_args(argv)
+        return COMMANDS[args.command][2](args) or 0
+    except (CliError, WriteError) as exc:
+        print(f"datorgrafik: error: {exc}", file=sys.stderr)
+        return 2
+    except BackendUnavailable as exc:
+        print(f"datorgrafik: no GL context: {exc}", file=sys.stderr)
+        return 1
+    except NotImplementedError as exc:  # the emulation or the oracle names what it lacks
+        print(f"datorgrafik: not supported: {exc}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("datorgrafik: interrupted", file=sys.stderr)
+        return 130
