@@ -21,7 +21,7 @@ equation with the *negated* normal and the *back* material, so call `evaluate(po
 lights, back_material, model)`. `LightModel.two_side` is carried for the caller's bookkeeping only.
 
 Where Mesa and the letter of the specification could differ, Mesa's behaviour is the one pinned by
-tests/test_lighting_model.py against Mesa's real fixed-function pipeline:
+tests/oracle/test_lighting_model.py against Mesa's real fixed-function pipeline:
 
 - 0^0 is 1 (ARB_vertex_program's LIT): shininess 0 gives a specular factor of 1 wherever n·L > 0,
   and spot exponent 0 gives 1 inside the cone; never NaN.

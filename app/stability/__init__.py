@@ -3,7 +3,7 @@ method's known failure cases, measured.
 
 `stability_report()` runs every row and returns dicts with the row number, method, case, what fails
 and how (the lecture's or the literature's words), what the program must show, what it measured,
-whether it stayed finite, and the verdict. One module per row family; tests/test_stability.py
+whether it stayed finite, and the verdict. One module per row family; tests/stability/test_stability.py
 turns each row into a test.
 """
 
