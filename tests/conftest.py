@@ -42,14 +42,6 @@ def private_display(xvfb):
         yield display
 
 
-def pytest_addoption(parser):
-    parser.addoption(
-        "--update-snapshots",
-        action="store_true",
-        help="rewrite tests/snapshots/*.png (review them as pictures)",
-    )
-
-
 @pytest.fixture(autouse=True, scope="session")
 def gl_errors_are_checked():
     """Every headless context checks glGetError when it closes: a test leaves no GL error behind."""
