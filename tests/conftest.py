@@ -12,6 +12,8 @@ from app.oracle.pyopengl_platform import choose_osmesa
 
 choose_osmesa()  # before any test module imports PyOpenGL
 
+pytest_plugins = ["pytester"]  # the snapshot plugin's own tests run pytest inside pytest
+
 
 @pytest.fixture(scope="session")
 def core_context():

@@ -14,6 +14,7 @@ from app.cli import (
     render_all,
     run_window,
     shader,
+    snapshot,
     stability,
 )
 
@@ -34,4 +35,5 @@ COMMANDS = {
     "shader": (shader.HELP, shader.add_arguments, shader.run),
     "probe": (probe.HELP, probe.add_arguments, probe.run),
     "docs": (docs.HELP, docs.add_arguments, docs.run),
+    "snapshot": (snapshot.HELP, snapshot.add_arguments, snapshot.run),
 }

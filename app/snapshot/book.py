@@ -62,7 +62,8 @@ class SnapshotBook:
         verdict = judge(expected, image, tolerance)
         if verdict.passed:
             return Outcome("match", reference, f"{shown(reference)}: {verdict.summary}")
-        where = self.report.add(title, verdict.summary, image, expected, tolerance.channel, verdict.worst)
+        explained = f"{verdict.summary}\nif the change is right: {remedy}"
+        where = self.report.add(title, explained, image, expected, tolerance.channel, verdict.worst)
         message = (
             f"{shown(reference)} differs: {verdict.summary}; see {where}; if the change is right: {remedy}"
         )

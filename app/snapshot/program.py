@@ -25,12 +25,24 @@ def is_program_path(spec: str) -> bool:
     return spec.endswith(".py") or ".py:" in spec
 
 
+def not_a_program(spec: str, base: Path | None) -> str | None:
+    """The one-line complaint for a file that exists but cannot be a program (not a .py)."""
+    path = Path(spec) if base is None else base / spec
+    if not is_program_path(spec) and (path.exists() or "/" in spec or "." in spec):
+        return (
+            f"{spec} is not a program; accepted: a .py scene file or GLUT program, path.py:scene, "
+            "or a shipped scene name (datorgrafik list)"
+        )
+    return None
+
+
 def resolve_spec(spec, base: Path | None) -> str:
-    """A program path relative to `base` (the test file's folder), made absolute; a shipped scene
-    name as it is."""
+    """A program path relative to `base` (the test file's folder; default the working folder),
+    made absolute; a shipped scene name as it is."""
     spec = str(spec)
-    if not is_program_path(spec) or base is None:
+    if not is_program_path(spec):
         return spec
+    base = Path.cwd() if base is None else base
     path, colon, name = spec.partition(".py:")
     path = Path(path + ".py" if colon else path)
     if not path.is_absolute():
@@ -116,6 +128,8 @@ def render_program(
         raise SnapshotInputError(f"frames must be a whole number >= 1, not {frames!r}")
     schedule = key_schedule(keys, frames)
     size = check_size(size)
+    if complaint := not_a_program(str(spec), base):
+        raise SnapshotInputError(complaint)
     spec = resolve_spec(spec, base)
     folder = Path(spec.partition(".py:")[0]).parent if is_program_path(spec) else None
     with contextlib.chdir(folder) if folder and folder.is_dir() else contextlib.nullcontext():

@@ -43,6 +43,7 @@ class Report:
         from app.snapshot.difference import amplified_difference
 
         self._start()
+        self.folder.mkdir(parents=True, exist_ok=True)
         slug = self._slug(title)
         pictures = []
         if reference is not None:
