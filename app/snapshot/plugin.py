@@ -140,7 +140,11 @@ class GlSnapshot:
             try:
                 image = as_rgba(program)
             except ValueError as exc:
-                fail(f"{exc} (or a path to a program)")
+                problem = f"{exc} (or a path to a program)"
+            else:
+                problem = None
+            if problem:
+                fail(problem)
         node = self._request.node
         reference = Path(node.path).parent / "snapshots" / f"{name}.png"
         remedy = f"pytest {shlex.quote(node.nodeid)} --update-snapshots"
@@ -160,7 +164,8 @@ class GlSnapshot:
                 base.min_match if min_match is None else min_match,
             )
         except ValueError as exc:
-            fail(str(exc))
+            problem = str(exc)
+        fail(problem)  # outside the except: the message alone, not the chain of exceptions
 
     def _name(self, name) -> str:
         """name= as given, or the test's own name (numbered from its second check on)."""
@@ -192,9 +197,10 @@ class GlSnapshot:
                 os.fspath(program), base, size, frames, keys, values, drags, fixed_function, backend
             )
         except SnapshotInputError as exc:
-            fail(str(exc))
+            problem = str(exc)
         except BackendUnavailable as exc:
-            fail(f"no GL context on backend {backend}: {exc}")
+            problem = f"no GL context on backend {backend}: {exc}"
+        fail(problem)
 
 
 def fail(message: str):
