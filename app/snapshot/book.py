@@ -1,5 +1,6 @@
-"""The references of one run: compare each rendered picture with its PNG, or write it under
---update, and remember which were used so the ones no check uses any more can be listed.
+"""The references of one run: compare each rendered picture with its PNG, or under --update write
+it where it is missing or no longer matches, and remember which were used so the ones no check
+uses any more can be listed.
 
 A reference checked twice in one run (the project's scenes on EGL and on OSMesa share theirs) is
 written once under --update; the second check compares with what the first wrote, so an update
@@ -46,7 +47,7 @@ class SnapshotBook:
         self.used.add(reference)
         if self.update and reference not in self._settled:
             self._settled.add(reference)
-            return self._write(image, reference)
+            return self._write(image, reference, tolerance)
         if not reference.exists():
             message = (
                 f"no reference {shown(reference)}; make it with: {remedy}  (then look at it and commit it)"
@@ -64,19 +65,19 @@ class SnapshotBook:
             return Outcome("match", reference, f"{shown(reference)}: {verdict.summary}")
         explained = f"{verdict.summary}\nif the change is right: {remedy}"
         where = self.report.add(title, explained, image, expected, tolerance.channel, verdict.worst)
-        message = (
-            f"{shown(reference)} differs: {verdict.summary}; see {where}; if the change is right: {remedy}"
-        )
+        message = f"{shown(reference)} differs: {verdict.summary}; see {shown(where)}; if the change is right: {remedy}"
         return Outcome("mismatch", reference, message)
 
-    def _write(self, image: np.ndarray, reference: Path) -> Outcome:
+    def _write(self, image: np.ndarray, reference: Path, tolerance: Tolerance) -> Outcome:
+        """A reference that still matches is left as it is: rewriting it for a difference within
+        the tolerance (a backend's rounding) would only churn the repository."""
         from app.pictures.files import save_png
 
         existed = reference.exists()
         if existed:
             try:
-                if np.array_equal(read_png(reference), image):
-                    return Outcome("unchanged", reference, f"{shown(reference)} is unchanged")
+                if judge(read_png(reference), image, tolerance).passed:
+                    return Outcome("unchanged", reference, f"{shown(reference)} still matches")
             except (OSError, ValueError):
                 pass  # an unreadable reference is simply rewritten
         reference.parent.mkdir(parents=True, exist_ok=True)

@@ -148,7 +148,7 @@ class GlSnapshot:
         node = self._request.node
         reference = Path(node.path).parent / "snapshots" / f"{name}.png"
         remedy = f"pytest {shlex.quote(node.nodeid)} --update-snapshots"
-        title = f"{node.nodeid} · {name}"
+        title = node.nodeid if name == self._default_name(1) else f"{node.nodeid} · {name}"
         outcome = run.book.check(image, reference, tol, title, remedy)
         if not outcome.passed:
             fail(outcome.message)
@@ -170,9 +170,7 @@ class GlSnapshot:
     def _name(self, name) -> str:
         """name= as given, or the test's own name (numbered from its second check on)."""
         if name is None:
-            base = re.sub(r"[^A-Za-z0-9._-]+", "-", self._request.node.name).strip("-.")
-            count = len(self._names) + 1
-            name = base if count == 1 else f"{base}-{count}"
+            name = self._default_name(len(self._names) + 1)
         else:
             name = str(name).removesuffix(".png")
             if not name or name in (".", "..") or re.search(r"[/\\\x00]", name):
@@ -181,6 +179,10 @@ class GlSnapshot:
             fail(f"name {name!r} is used twice in this test: give each check a name of its own")
         self._names.append(name)
         return name
+
+    def _default_name(self, count: int) -> str:
+        base = re.sub(r"[^A-Za-z0-9._-]+", "-", self._request.node.name).strip("-.")
+        return base if count == 1 else f"{base}-{count}"
 
     def _render(self, program, size, frames, keys, values, fixed_function, drags, backend):
         from app.context import BackendUnavailable
@@ -235,8 +237,9 @@ def pytest_sessionfinish(session):
 
 def unused_references(session, run) -> tuple[list[Path], list[Path]]:
     """(references no check used, snapshot folders not looked at because not every test beside
-    them ran). A folder counts only when every test file beside it was collected, none of its tests
-    deselected, and every test in them passed: a test that stopped early has not made its checks."""
+    them ran). A folder counts only when every test file beside it that uses gl_snapshot was
+    collected, none of its tests deselected, and every test in them passed: a test that stopped
+    early has not made its checks."""
     used = run.book.used if run._book is not None else set()
     by_file: dict[Path, list] = {}
     for item in session.items:
@@ -247,7 +250,11 @@ def unused_references(session, run) -> tuple[list[Path], list[Path]]:
         snapshots = folder / "snapshots"
         if not snapshots.is_dir():
             continue
-        tests = [p for p in folder.iterdir() if any(fnmatch.fnmatch(p.name, pat) for pat in patterns)]
+        tests = [
+            p
+            for p in folder.iterdir()
+            if any(fnmatch.fnmatch(p.name, pat) for pat in patterns) and mentions_fixture(p)
+        ]
         complete = all(
             path in by_file
             and path not in run.deselected
@@ -259,6 +266,14 @@ def unused_references(session, run) -> tuple[list[Path], list[Path]]:
             continue
         unused += [p for p in sorted(snapshots.glob("*.png")) if p.resolve() not in used]
     return unused, unchecked
+
+
+def mentions_fixture(path: Path) -> bool:
+    """A test file that never names gl_snapshot makes no snapshot checks, run or not."""
+    try:
+        return "gl_snapshot" in path.read_text(errors="replace")
+    except OSError:
+        return True
 
 
 def pytest_terminal_summary(terminalreporter, config):

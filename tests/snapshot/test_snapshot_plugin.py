@@ -88,11 +88,8 @@ def test_a_changed_picture_fails_with_the_match_the_worst_pixel_and_a_report(cou
     page = index.read_text()
     shown = re.findall(r'src="([^"]+)"', page)
     assert len(shown) == 6  # two failures (the second test stops at its first check), three pictures each
-    rendered = [
-        name for name in shown if name.startswith("test_planet.py-test_planet-") and "rendered" in name
-    ]
-    assert len(rendered) == 1
-    image = np.asarray(Image.open(index.parent / rendered[0]).convert("RGBA"))
+    assert "test_planet.py-test_planet.rendered.png" in shown
+    image = np.asarray(Image.open(index.parent / "test_planet.py-test_planet.rendered.png").convert("RGBA"))
     assert pixel(image, planet_pixel(0)) == (255, 102, 51, 255)
     # fixed again: the tests pass and the stale report goes
     (course.path / "planet.py").write_text(PLANET)
@@ -229,3 +226,25 @@ def test_the_report_folder_can_be_chosen(course):
     course.runpytest("--snapshot-report", "out/pictures").assert_outcomes(failed=2)
     assert (course.path / "out" / "pictures" / "index.html").is_file()
     assert not (course.path / "snapshot-report").exists()
+
+
+def test_update_refreshes_only_what_no_longer_matches(pytester):
+    pytester.makepyfile(
+        test_images="""
+        import numpy as np
+
+        def test_images(gl_snapshot):
+            gl_snapshot.check(np.full((4, 4, 3), SLIGHT, np.uint8), name="slight")
+            gl_snapshot.check(np.full((4, 4, 3), CHANGED, np.uint8), name="changed")
+        """
+    )
+    source = (pytester.path / "test_images.py").read_text()
+    (pytester.path / "test_images.py").write_text(source.replace("SLIGHT", "100").replace("CHANGED", "100"))
+    pytester.runpytest("--update-snapshots").assert_outcomes(passed=1)
+    (pytester.path / "test_images.py").write_text(source.replace("SLIGHT", "102").replace("CHANGED", "103"))
+    result = pytester.runpytest("--update-snapshots")
+    result.assert_outcomes(passed=1)
+    result.stdout.fnmatch_lines(["snapshot reference updated: snapshots/changed.png"])
+    assert "slight.png" not in result.stdout.str()
+    assert reference(pytester, "slight")[0, 0, 0] == 100, "within 2/255: left as it was"
+    assert reference(pytester, "changed")[0, 0, 0] == 103
