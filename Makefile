@@ -25,7 +25,8 @@ format: $(STAMP)
 	$(VENV)/bin/ruff check --fix .
 	$(VENV)/bin/ruff format .
 
-# Regenerates the snapshot references: review the pictures before committing them.
+# Writes the scene snapshot references that are missing or no longer match (made on EGL, then checked
+# on OSMesa against the same PNGs); lists the unused ones. Review the pictures before committing them.
 snapshots: system $(STAMP)
 	$(PY) -m pytest -q tests/scenes/test_snapshots.py --update-snapshots
 

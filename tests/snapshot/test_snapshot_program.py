@@ -121,3 +121,22 @@ def test_a_file_that_is_not_a_program_is_named(tmp_path):
         render_program("broken.py", base=tmp_path)
     with pytest.raises(SnapshotInputError, match="no such program file: .*missing.py"):
         render_program("missing.py", base=tmp_path)
+
+
+def test_drags_are_replayed_before_the_first_frame(tmp_path):
+    program = tmp_path / "dragged.py"
+    program.write_text(
+        PLANET.replace(
+            "    def key(self, k):",
+            "    def drag(self, x, y):\n        self.angle = 3.0 * x\n\n    def key(self, k):",
+        )
+    )
+    image = render_program(str(program), drags=[[(0, 0), (10, 4), (30, 4)]])
+    assert pixel(image, planet_pixel(90)) == BLUE  # the last move, x = 30, is 90 degrees
+
+
+def test_native_renders_the_same_program_on_mesas_pipeline(planet_file):
+    emulated = render_program(str(planet_file), frames=3)
+    native = render_program(str(planet_file), frames=3, fixed_function="native")
+    assert pixel(native, planet_pixel(20)) == BLUE
+    assert np.mean(np.abs(native.astype(int) - emulated.astype(int)).max(axis=2) <= 2) >= 0.999
