@@ -149,9 +149,16 @@ class GlSnapshot:
         reference = Path(node.path).parent / "snapshots" / f"{name}.png"
         remedy = f"pytest {shlex.quote(node.nodeid)} --update-snapshots"
         title = node.nodeid if name == self._default_name(1) else f"{node.nodeid} · {name}"
-        outcome = run.book.check(image, reference, tol, title, remedy)
-        if not outcome.passed:
-            fail(outcome.message)
+        from app.pictures.files import WriteError
+
+        try:
+            outcome = run.book.check(image, reference, tol, title, remedy)
+        except WriteError as exc:  # a read-only snapshots/ or report folder
+            problem = str(exc)
+        else:
+            problem = None if outcome.passed else outcome.message
+        if problem:
+            fail(problem)
         return image
 
     def _tolerance(self, tolerance, min_match):

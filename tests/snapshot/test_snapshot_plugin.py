@@ -248,3 +248,20 @@ def test_update_refreshes_only_what_no_longer_matches(pytester):
     assert "slight.png" not in result.stdout.str()
     assert reference(pytester, "slight")[0, 0, 0] == 100, "within 2/255: left as it was"
     assert reference(pytester, "changed")[0, 0, 0] == 103
+
+
+def test_an_unwritable_snapshots_folder_is_one_line(pytester):
+    pytester.makepyfile(
+        test_images="""
+        import numpy as np
+
+        def test_image(gl_snapshot):
+            gl_snapshot.check(np.zeros((4, 4, 3), np.uint8), name="black")
+        """
+    )
+    (pytester.path / "snapshots").mkdir()
+    (pytester.path / "snapshots" / "black.png").mkdir()  # a folder where the file must go
+    result = pytester.runpytest("--update-snapshots")
+    result.assert_outcomes(failed=1)
+    result.stdout.fnmatch_lines(["*gl_snapshot: cannot write '*snapshots/black.png': *"])
+    assert "Traceback" not in result.stdout.str()
