@@ -22,8 +22,8 @@ def amplified_difference(reference: np.ndarray, rendered: np.ndarray, channel_to
         scale = difference[beyond].astype(np.float32) / max(int(difference.max()), 1)
         out[beyond] = np.stack([np.full_like(scale, 255), 255 * scale, np.zeros_like(scale)], axis=1)
     out = out.astype(np.uint8)
-    if worst is not None:
-        ring(out, *worst)
+    if worst is not None:  # a ring that stays visible when a large picture is shown small
+        ring(out, *worst, radius=max(4, min(out.shape[:2]) // 40))
     return out
 
 

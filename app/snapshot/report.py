@@ -112,8 +112,9 @@ def render_index(entries: list[Entry]) -> str:
 
 def render_entry(entry: Entry) -> str:
     shown = max(entry.width, min(SHOWN_WIDTH, entry.width * 8))
+    # each picture takes up to `shown` pixels and shrinks with the window: the row stays side by side
     figures = "".join(
-        f'<figure><a href="{html.escape(name)}"><img src="{html.escape(name)}" width="{shown}" '
+        f'<figure style="flex-basis: {shown}px"><a href="{html.escape(name)}"><img src="{html.escape(name)}" '
         f'alt="{caption}"></a><figcaption>{caption}</figcaption></figure>'
         for caption, name in entry.pictures
     )
@@ -130,9 +131,10 @@ body {{ font-family: sans-serif; margin: 1.5em; background: #f4f4f4; color: #222
 section {{ background: #fff; border-left: 6px solid #c33; margin: 0 0 1.5em; padding: 0.6em 1em; }}
 h2 {{ font-size: 1.05em; margin: 0.2em 0; font-family: monospace; }}
 .message {{ font-family: monospace; white-space: pre-wrap; margin: 0.3em 0 0.8em; }}
-.row {{ display: flex; gap: 1em; flex-wrap: wrap; align-items: flex-start; }}
-figure {{ margin: 0; text-align: center; }}
-img {{ image-rendering: pixelated; border: 1px solid #999; background: repeating-conic-gradient(#ddd 0 25%, #fff 0 50%) 0 0 / 16px 16px; }}
+.row {{ display: flex; gap: 1em; align-items: flex-start; }}
+figure {{ margin: 0; text-align: center; flex-grow: 0; flex-shrink: 1; min-width: 0; }}
+img {{ width: 100%; height: auto; box-sizing: border-box; image-rendering: pixelated; border: 1px solid #999;
+       background: repeating-conic-gradient(#ddd 0 25%, #fff 0 50%) 0 0 / 16px 16px; }}
 .legend {{ color: #555; }}
 </style></head>
 <body>
