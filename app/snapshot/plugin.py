@@ -85,12 +85,10 @@ class SnapshotRun:
         return self._book
 
     def finish(self) -> None:
+        """The report of this run's failures; one an earlier run left goes only when this run made
+        checks of its own (a run of other tests leaves the last snapshot report to be looked at)."""
         if self._book is not None:
             self.index = self._book.report.finish()
-        else:  # no check ran: still clear a report an earlier run left
-            from app.snapshot.report import Report
-
-            Report(self.report_folder).finish()
 
 
 RUN = pytest.StashKey[SnapshotRun]()

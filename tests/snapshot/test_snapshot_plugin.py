@@ -91,9 +91,12 @@ def test_a_changed_picture_fails_with_the_match_the_worst_pixel_and_a_report(cou
     assert "test_planet.py-test_planet.rendered.png" in shown
     image = np.asarray(Image.open(index.parent / "test_planet.py-test_planet.rendered.png").convert("RGBA"))
     assert pixel(image, planet_pixel(0)) == (255, 102, 51, 255)
-    # fixed again: the tests pass and the stale report goes
+    # a run of other tests leaves the report; fixed again, the tests pass and the stale report goes
+    course.makepyfile(test_other="def test_other():\n    pass\n")
+    course.runpytest("test_other.py").assert_outcomes(passed=1)
+    assert index.is_file()
     (course.path / "planet.py").write_text(PLANET)
-    course.runpytest().assert_outcomes(passed=2)
+    course.runpytest().assert_outcomes(passed=3)
     assert not (course.path / "snapshot-report").exists()
 
 
