@@ -87,7 +87,9 @@ def test_the_course_example_passes_then_a_change_fails_with_a_report(course):
     job = run_steps(steps, course)
     assert job.returncode == 1, job.stdout + job.stderr
     assert "2 failed" in job.stdout
-    assert "snapshot report: 2 failing snapshots, see snapshot-report/index.html" in job.stdout
+    shown = re.search(r"<!-- output of the failing job -->\n```\n(.*?)```", page, flags=re.S).group(1)
+    for line in shown.splitlines():
+        assert line in job.stdout, "the page shows what the job prints"
     index = course / "snapshot-report" / "index.html"
     pictures = re.findall(r'src="([^"]+)"', index.read_text())
     assert len(pictures) == 6 and all((index.parent / name).is_file() for name in pictures)
