@@ -12,6 +12,8 @@ from app.oracle.pyopengl_platform import choose_osmesa
 
 choose_osmesa()  # before any test module imports PyOpenGL
 
+pytest_plugins = ["pytester"]  # the snapshot plugin's own tests run pytest inside pytest
+
 
 @pytest.fixture(scope="session")
 def core_context():
@@ -40,14 +42,6 @@ def private_display(xvfb):
 
     with virtual_display(force=True) as display:
         yield display
-
-
-def pytest_addoption(parser):
-    parser.addoption(
-        "--update-snapshots",
-        action="store_true",
-        help="rewrite tests/snapshots/*.png (review them as pictures)",
-    )
 
 
 @pytest.fixture(autouse=True, scope="session")
