@@ -17,9 +17,11 @@ run: system $(STAMP)
 test: system $(STAMP) lint
 	$(PY) -m pytest -q
 
+# lint-imports checks the layers and the forbidden imports declared in pyproject.toml.
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/ruff format --check .
+	$(VENV)/bin/lint-imports --no-cache
 
 format: $(STAMP)
 	$(VENV)/bin/ruff check --fix .
@@ -71,4 +73,4 @@ system:
 	 fi
 
 clean:
-	rm -rf out .pytest_cache .ruff_cache
+	rm -rf out .pytest_cache .ruff_cache .import_linter_cache .grimp_cache

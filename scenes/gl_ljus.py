@@ -22,15 +22,11 @@ right sphere leaves visible — and how much of its disc is visible:
 
 Perspective alone stretches the outline the other way (a little wider than tall); the ellipse is the
 hiding. At 32 radii the sight lines are nearly parallel and the whole left sphere is seen: round again.
-Regenerate the table (here and in docs/scenes.md) with `python -m scenes.gl_ljus`.
+Regenerate the table (here, in docs/scenes.md and in the README) with `python -m app docs --tables`.
 """
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
-from app.cli.readme_blocks import replace_block
 from app.models import materials, sphere_outline
 from app.scene.base import Param
 from scenes.gl_anim import RADIUS, GlAnim
@@ -112,23 +108,3 @@ def aspect_table(rows) -> str:
             f"| {row['visible_area']:.1%} |".replace("%", " %")
         )
     return "\n".join(lines)
-
-
-FIGURE_FILES = (
-    Path(__file__),
-    Path(__file__).parents[1] / "docs" / "scenes.md",
-    Path(__file__).parents[1] / "README.md",
-)
-
-
-def write_figures(paths=FIGURE_FILES) -> str:
-    """Measure, and write the table into this module's docstring, the scenes' docs and the README."""
-    table = aspect_table(outline_aspects())
-    for path in paths:
-        if path.exists() and "<!-- begin:outline-aspects -->" in path.read_text():
-            path.write_text(replace_block(path.read_text(), "outline-aspects", table))
-    return table
-
-
-if __name__ == "__main__":
-    sys.stdout.write(write_figures() + "\n")

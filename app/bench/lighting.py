@@ -211,10 +211,10 @@ def scenes(size) -> list[tuple[str, int, object]]:
 # --- measuring ---------------------------------------------------------------------------------
 def _measure_pipeline(pipeline: str, size, repeats: int, warmup: int) -> dict:
     """{row name: (samples, variants)} for one pipeline, in one context."""
-    import app
+    from app.scene.offscreen import open_headless
 
     out = {}
-    with app.headless(size, fixed_function=pipeline) as gl:
+    with open_headless(size, fixed_function=pipeline) as gl:
         for name, lights, frame in scenes(size):
             for i in range(8):
                 gl.glDisable(gl.GL_LIGHT0 + i)
@@ -236,10 +236,10 @@ def _draw_every_scene(gl, size) -> None:
 
 def compile_times(size=(64, 64)) -> dict:
     """{variant label: ms} to compile and link each variant the scenes use, with a fresh cache."""
-    import app
     from app.gl.programs import compile_times as cold_compiles
+    from app.scene.offscreen import open_headless
 
-    with app.headless(size, fixed_function="emulated") as gl:
+    with open_headless(size, fixed_function="emulated") as gl:
         _draw_every_scene(gl, size)
         return {_variant_label(v): ms for v, ms in cold_compiles(gl.ctx, gl.programs.variants()).items()}
 

@@ -10,8 +10,9 @@ import time
 
 import numpy as np
 
-import app
 from app.bench.harness import row
+from app.scene.headless import start_scene
+from app.scene.offscreen import open_headless
 from app.scene.window_coordinates import window_coordinates
 
 SIZE = (1024, 768)
@@ -52,8 +53,7 @@ def _cases():
         from scenes.raster_copy import RasterCopy
 
         scene = RasterCopy()
-        scene.init(gl)
-        scene.reshape(gl, *SIZE)
+        start_scene(scene, gl, *SIZE)
         return scene
 
     return {
@@ -68,7 +68,7 @@ def _cases():
 
 
 def _time(method: str, setup, step) -> list[float]:
-    with app.headless(SIZE, fixed_function=method) as gl:
+    with open_headless(SIZE, fixed_function=method) as gl:
         window_coordinates(gl, *SIZE)
         gl.glClearColor(0.2, 0.4, 0.6, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)

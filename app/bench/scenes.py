@@ -5,14 +5,11 @@ from __future__ import annotations
 
 
 def _frames(scene_class, fixed_function: str, repeats: int, warmup: int):
-    import app
     from app.bench.harness import measure
+    from app.scene.headless import started_scene
 
     scene = scene_class()
-    width, height = scene.size
-    with app.headless((width, height), fixed_function=fixed_function) as gl:
-        scene.init(gl)
-        scene.reshape(gl, width, height)
+    with started_scene(scene, fixed_function=fixed_function) as gl:
         samples = measure(lambda: scene.display(gl), gl.finish, repeats, warmup)
         return samples, gl.read_image()
 

@@ -54,18 +54,18 @@ def reference_for(case, size):
     """The analytic rendering, or (no closed form) the emulation's Phong at the finest grid."""
     if case.shapes:
         return sc.analytic(case, size)
-    import app
+    from app.scene.offscreen import open_headless
 
-    with app.headless(size, fixed_function="emulated") as gl:
+    with open_headless(size, fixed_function="emulated") as gl:
         return _Image(render_once(gl, case, size, "phong", case.reference_n))
 
 
 def _measure_pipeline(pipeline, case, size, ladder, shadings, repeats, warmup, flip, reference):
     """{(n, method): (samples, errors)} for one pipeline, in one context."""
-    import app
+    from app.scene.offscreen import open_headless
 
     out = {}
-    with app.headless(size, fixed_function=pipeline) as gl:
+    with open_headless(size, fixed_function=pipeline) as gl:
         for n in ladder:
             mesh = case.mesh_of(n)
             draw = None
@@ -83,11 +83,11 @@ def _measure_pipeline(pipeline, case, size, ladder, shadings, repeats, warmup, f
 
 def shader_row(size=(64, 64)) -> dict:
     """The variants the emulation generates for the three shadings, and each one's compile time."""
-    import app
     from app.gl.programs import compile_times
+    from app.scene.offscreen import open_headless
 
     case = sc.cases()["sphere"]
-    with app.headless(size, fixed_function="emulated") as gl:
+    with open_headless(size, fixed_function="emulated") as gl:
         for shading in sc.SHADINGS:
             render_once(gl, case, size, shading, 8)
         cache = getattr(gl, "programs", None)

@@ -17,8 +17,8 @@ from __future__ import annotations
 import itertools
 import math
 
-import app
 from app.bench.harness import measure, row
+from app.scene.headless import started_scene
 
 SIZE = (800, 600)
 WARMUP = 5
@@ -46,9 +46,7 @@ def time_viewer(object_name: str, shading: str, fixed_function: str, repeats=REP
 
     scene = all_scenes()["arcball"](object=object_name, shading=shading)
     path = drag_path()
-    with app.headless(SIZE, fixed_function=fixed_function) as gl:
-        scene.init(gl)
-        scene.reshape(gl, *SIZE)
+    with started_scene(scene, SIZE, fixed_function=fixed_function) as gl:
         scene.mouse(0, 1, *path[0])  # the press; every frame is then one motion event of the drag
         points = itertools.cycle(path[1:] + path[:1])
 

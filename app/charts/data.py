@@ -14,7 +14,7 @@ def load(suite: str, folder: str = "out", regenerate: bool = True) -> dict | Non
     """out/bench-<suite>.json as a dict; when missing, run the suite (if it exists) and write it."""
     path = suite_path(suite, folder)
     if not os.path.exists(path) and regenerate:
-        from app.cli.bench import Unavailable, run_suite
+        from app.bench.suites import Unavailable, run_suite
 
         try:
             run_suite(suite, folder)

@@ -1,8 +1,10 @@
-"""`docs`: regenerate the pictures under docs/ and the generated blocks of README.md."""
+"""`docs [--tables]`: regenerate the pictures under docs/ and the generated blocks of README.md,
+docs/scenes.md and scenes/gl_ljus.py's docstring (each from what the code measures)."""
 
 from __future__ import annotations
 
 import os
+from pathlib import Path
 
 from app.pictures.files import save_png
 
@@ -32,10 +34,33 @@ BENCH_SUITES = ("raster", "lighting", "shading", "raytrace", "viewer", "scenes")
 def add_arguments(parser) -> None:
     parser.add_argument("--folder", default="docs")
     parser.add_argument("--readme", default="README.md")
+    parser.add_argument(
+        "--tables", action="store_true", help="only the generated tables (no pictures rendered)"
+    )
 
 
-def run(args) -> int:
-    from app.cli.readme_blocks import bench_block, replace_block, scenes_table
+def outline_aspect_files() -> tuple[Path, ...]:
+    """Where gl-ljus's outline-aspect table is printed: the scene's own docstring, the scenes' page
+    and the README (beside the installed scenes package, so in a checkout of the repository)."""
+    import scenes.gl_ljus
+
+    module = Path(scenes.gl_ljus.__file__)
+    return (module, module.parents[1] / "docs" / "scenes.md", module.parents[1] / "README.md")
+
+
+def write_outline_aspects(paths=None) -> str:
+    """Measure gl-ljus's outline aspects and write the table into every file that has its block."""
+    from app.cli.readme_blocks import replace_block
+    from scenes.gl_ljus import aspect_table, outline_aspects
+
+    table = aspect_table(outline_aspects())
+    for path in outline_aspect_files() if paths is None else paths:
+        if path.exists() and "<!-- begin:outline-aspects -->" in path.read_text():
+            path.write_text(replace_block(path.read_text(), "outline-aspects", table))
+    return table
+
+
+def write_pictures(folder: str) -> None:
     from app.oracle.compare import compare_images, side_by_side
     from app.pictures.sheets import contact_sheet
     from app.scene.headless import render_scene
@@ -43,20 +68,24 @@ def run(args) -> int:
 
     scenes = all_scenes()
     for file, (name, values, size) in PICTURES.items():
-        path = os.path.join(args.folder, file)
+        path = os.path.join(folder, file)
         os.makedirs(os.path.dirname(path), exist_ok=True)
         save_png(render_scene(scenes[name](**values), size), path)
         print(f"wrote {path}")
     entries = [(name, render_scene(cls())) for name, cls in scenes.items()]
-    save_png(contact_sheet(entries), os.path.join(args.folder, "index.png"))
+    save_png(contact_sheet(entries), os.path.join(folder, "index.png"))
     native = render_scene(scenes["raster-copy"](), fixed_function="native")
     emulated = render_scene(scenes["raster-copy"]())
     assert compare_images(emulated, native)["match"] == 1.0
-    save_png(side_by_side(native, emulated), os.path.join(args.folder, "compare-raster-copy.png"))
+    save_png(side_by_side(native, emulated), os.path.join(folder, "compare-raster-copy.png"))
 
-    from scenes.gl_ljus import write_figures
 
-    write_figures()  # the outline-aspect table: module docstring, docs/scenes.md, README
+def run(args) -> int:
+    from app.cli.readme_blocks import bench_block, replace_block, scenes_table
+
+    if not args.tables:
+        write_pictures(args.folder)
+    write_outline_aspects()  # gl-ljus's table: its module docstring, docs/scenes.md, the README
     with open(args.readme) as handle:
         text = handle.read()
     text = replace_block(text, "scenes", scenes_table())

@@ -24,13 +24,11 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    import app
     from app.gl.programs import expanded
+    from app.scene.headless import started_scene
 
-    scene, (width, height) = scene_from_args(args)
-    with app.headless((width, height), backend=args.backend) as gl:
-        scene.init(gl)
-        scene.reshape(gl, width, height)
+    scene, size = scene_from_args(args)
+    with started_scene(scene, size, backend=args.backend) as gl:
         scene.display(gl)
         programs = gl.generated_shaders()
     listed = (lambda text: text) if args.form == "source" else expanded

@@ -215,9 +215,9 @@ def draw_triangle(gl, triangle: Triangle) -> None:
 
 def render_raster(scene: SceneDescription, fixed_function: str = "emulated") -> np.ndarray:
     """The (h, w, 3) uint8 GL 1.x picture of the scene, row 0 at the top."""
-    import app
+    from app.scene.offscreen import open_headless
 
-    with app.headless(tuple(scene.camera.size), fixed_function=fixed_function) as gl:
+    with open_headless(tuple(scene.camera.size), fixed_function=fixed_function) as gl:
         draw_scene(gl, scene)
         return np.ascontiguousarray(gl.read_image()[:, :, :3])
 

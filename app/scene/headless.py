@@ -1,22 +1,41 @@
-"""Running a scene headless: init, reshape, optional time and drags, display, read back."""
+"""Running a scene headless: init, reshape, optional time and drags, display, read back.
+
+`started_scene` is the one place that opens a headless context for a scene and brings it to where a
+window would be before its first frame (init, then reshape to the framebuffer's size); the renders,
+the benchmarks and `shader` display from there."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
 
-import app
 from app.scene.base import Scene
+from app.scene.offscreen import open_headless
+
+
+def start_scene(scene: Scene, gl, width: int, height: int) -> None:
+    """What a window does before its first frame: the scene's init, then its reshape to the size."""
+    scene.init(gl)
+    scene.reshape(gl, width, height)
+
+
+@contextmanager
+def started_scene(scene: Scene, size=None, backend="auto", fixed_function="emulated") -> Iterator:
+    """A headless `gl` of `size` (default the scene's own) with `scene` started in it; the caller
+    displays, times or reads back, and the context closes (its GL error state checked) on leaving."""
+    width, height = size or scene.size
+    with open_headless((width, height), backend=backend, fixed_function=fixed_function) as gl:
+        start_scene(scene, gl, width, height)
+        yield gl
 
 
 def render_scene(
     scene: Scene, size=None, backend="auto", fixed_function="emulated", time=None, drags=()
 ) -> np.ndarray:
-    width, height = size or scene.size
-    with app.headless((width, height), backend=backend, fixed_function=fixed_function) as gl:
-        scene.init(gl)
-        scene.reshape(gl, width, height)
+    with started_scene(scene, size, backend, fixed_function) as gl:
         if time is not None:
             scene.idle(time)
         for drag in drags:

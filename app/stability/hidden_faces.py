@@ -25,11 +25,11 @@ CASES = {
 
 def render(placing, hide: bool):
     """(picture, share of the sphere's triangles left out, GL state finite) for one case."""
-    import app
     from app.gl.glut_calls import left_out_share
     from app.models import glut_solids
+    from app.scene.offscreen import open_headless
 
-    with app.headless(SIZE, fixed_function="emulated") as gl:
+    with open_headless(SIZE, fixed_function="emulated") as gl:
         gl.hide_back_faces = hide
         sc.setup(gl, sc.cases()["sphere"], SIZE, "gouraud")
         for function, arguments in placing:

@@ -44,9 +44,9 @@ def shininess_case(shininess: float):
 
 
 def render_case(case, shading="phong", n=64, fixed_function="emulated", size=SIZE):
-    import app
+    from app.scene.offscreen import open_headless
 
-    with app.headless(size, fixed_function=fixed_function) as gl:
+    with open_headless(size, fixed_function=fixed_function) as gl:
         sc.setup(gl, case, size, shading)
         sc.frame(gl, sc.compile_mesh(gl, case.mesh_of(n)))
         return gl.read_image(), gl_state_finite(gl)
@@ -100,10 +100,10 @@ def shininess_row() -> dict:
 
 def spot_plane(cutoff: float, direction, fixed_function="emulated"):
     """A plane facing the viewer under a directional light from the viewer with a spot cone."""
-    import app
+    from app.scene.offscreen import open_headless
 
     size = (32, 32)
-    with app.headless(size, fixed_function=fixed_function) as gl:
+    with open_headless(size, fixed_function=fixed_function) as gl:
         lit_square_view(gl, size)
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, direction)
         gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, cutoff)

@@ -13,11 +13,11 @@ SIZE = (96, 96)
 
 def scaled_sphere(scale, enable=None, fixed_function="emulated"):
     """A sphere of radius 1/scale[0] drawn under glScalef(*scale) with GLUT's unit normals."""
-    import app
+    from app.scene.offscreen import open_headless
 
     case = sc.cases()["sphere"]
     mesh = glut_solids.solid_sphere(1.0 / scale[0], 32, 16)
-    with app.headless(SIZE, fixed_function=fixed_function) as gl:
+    with open_headless(SIZE, fixed_function=fixed_function) as gl:
         sc.setup(gl, case, SIZE, "gouraud")
         if enable is not None:
             gl.glEnable(enable)
@@ -86,10 +86,10 @@ BLUE_BACK = {"ambient": (0.0, 0.0, 0.2, 1.0), "diffuse": (0.0, 0.0, 0.8, 1.0)}
 
 def belys_quad(ccw: bool, normal_z: float, two_side: bool, fixed_function="emulated"):
     """GL_BELYS: a quad in the xy-plane, green front, blue back, seen from +z, lit from the viewer."""
-    import app
+    from app.scene.offscreen import open_headless
 
     size = (32, 32)
-    with app.headless(size, fixed_function=fixed_function) as gl:
+    with open_headless(size, fixed_function=fixed_function) as gl:
         lit_square_view(gl, size)
         gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1 if two_side else 0)
         for face, values in ((gl.GL_FRONT, GREEN_FRONT), (gl.GL_BACK, BLUE_BACK)):

@@ -74,8 +74,8 @@ def outline_aspect(mask: np.ndarray) -> float:
 def wide_view(theta_deg: float, size=(384, 384), fixed_function="emulated") -> tuple[float, float]:
     """(aspect in the GL render, aspect in the analytic ray cast) of a sphere θ off the axis of a
     120° view, radius 0.3 at distance 3."""
-    import app
     from app.models import glut_solids
+    from app.scene.offscreen import open_headless
     from app.stability import shading_cases as sc
 
     theta = math.radians(theta_deg)
@@ -90,7 +90,7 @@ def wide_view(theta_deg: float, size=(384, 384), fixed_function="emulated") -> t
         size=size,
     )
     mesh = glut_solids.solid_sphere(0.3, 96, 48)
-    with app.headless(size, fixed_function=fixed_function) as gl:
+    with open_headless(size, fixed_function=fixed_function) as gl:
         gl.glViewport(0, 0, *size)
         gl.glMatrixMode(gl.GL_PROJECTION)
         gl.glLoadMatrixd(projection.T.ravel().tolist())

@@ -21,12 +21,12 @@ def _window(gl, size):
 
 def outside_draw(use_window_pos: bool, fixed_function="emulated") -> tuple[int, bool]:
     """A 20×20 red block at x = −10: (pixels changed, whether the raster position is valid)."""
-    import app
+    from app.scene.offscreen import open_headless
 
     size = (64, 48)
     block = np.zeros((20, 20, 3), np.uint8)
     block[..., 0] = 255
-    with app.headless(size, fixed_function=fixed_function) as gl:
+    with open_headless(size, fixed_function=fixed_function) as gl:
         _window(gl, size)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
         if use_window_pos:
@@ -70,14 +70,14 @@ def raster_outside_row() -> dict:
 def alignment_draw(alignment: int, fixed_function="emulated") -> tuple[np.ndarray, np.ndarray]:
     """50×8 RGB pixels packed tightly (150 bytes a row, as a writer at alignment 1 leaves them),
     drawn with GL_UNPACK_ALIGNMENT `alignment`; returns (the drawn 50×8 region, the intended one)."""
-    import app
+    from app.scene.offscreen import open_headless
 
     size = (64, 16)
     x = np.arange(50)
     pixels = np.zeros((8, 50, 3), np.uint8)
     pixels[:, :, 0] = np.where(x % 10 < 5, 250, 0)  # vertical red stripes: a skew shears them
     pixels[:, :, 1] = 40
-    with app.headless(size, fixed_function=fixed_function) as gl:
+    with open_headless(size, fixed_function=fixed_function) as gl:
         _window(gl, size)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, alignment)
         gl.glRasterPos2d(2, 2)
@@ -126,10 +126,10 @@ BYTE_VALUES = (0.0, 0.25, 0.5, 0.75, 1.0)
 
 def byte_readback(fixed_function="emulated") -> list[int]:
     """glClearColor(v, …) then glReadPixels(GL_RED, GL_BYTE) of one pixel, for each v."""
-    import app
+    from app.scene.offscreen import open_headless
 
     out = []
-    with app.headless((4, 4), fixed_function=fixed_function) as gl:
+    with open_headless((4, 4), fixed_function=fixed_function) as gl:
         gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
         for value in BYTE_VALUES:
             gl.glClearColor(value, 0.0, 0.0, 1.0)

@@ -13,9 +13,9 @@ SIZE = (96, 96)
 
 
 def render(case, shading: str, n: int, size=SIZE, fixed_function="emulated"):
-    import app
+    from app.scene.offscreen import open_headless
 
-    with app.headless(size, fixed_function=fixed_function) as gl:
+    with open_headless(size, fixed_function=fixed_function) as gl:
         sc.setup(gl, case, size, shading)
         sc.frame(gl, sc.compile_mesh(gl, case.mesh_of(n)))
         from app.stability.common import gl_state_finite

@@ -84,11 +84,12 @@ def test_silhouette_choice_on_a_real_render():
 def test_bench_registry_reports_missing_suites_in_one_line(capsys, tmp_path, monkeypatch):
     import argparse
 
+    from app.bench import suites
     from app.cli.commands import bench
 
-    monkeypatch.setitem(bench.SUITES, "absent", "app.no_such_suite_module:bench_absent")
-    with pytest.raises(bench.Unavailable, match="does not exist yet"):
-        bench.load("absent")
+    monkeypatch.setitem(suites.SUITES, "absent", "app.no_such_suite_module:bench_absent")
+    with pytest.raises(suites.Unavailable, match="does not exist yet"):
+        suites.load("absent")
     assert bench.run(argparse.Namespace(suite="absent", output=str(tmp_path))) == 1
     out = capsys.readouterr().out
     assert out.count("\n") == 1 and "absent" in out and "Traceback" not in out

@@ -7,6 +7,7 @@ stays round; the rendered pictures agree with the ray cast; the animation is the
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,12 +25,12 @@ def aspects():
 
 
 def test_docstring_table_is_the_measured_one(aspects):
-    assert aspect_table(aspects) in gl_ljus.__doc__, "run `python -m scenes.gl_ljus` to rewrite it"
+    assert aspect_table(aspects) in gl_ljus.__doc__, "run `python -m app docs --tables` to rewrite it"
 
 
 def test_docs_table_is_the_measured_one(aspects):
-    docs = (gl_ljus.Path(gl_ljus.__file__).parents[1] / "docs" / "scenes.md").read_text()
-    assert aspect_table(aspects) in docs, "run `python -m scenes.gl_ljus` to rewrite it"
+    docs = (Path(gl_ljus.__file__).parents[1] / "docs" / "scenes.md").read_text()
+    assert aspect_table(aspects) in docs, "run `python -m app docs --tables` to rewrite it"
 
 
 def test_tall_when_close_round_when_far(aspects):
@@ -98,8 +99,8 @@ def test_fitted_fov_holds_both_outlines():
 
 
 def test_readme_table_is_the_measured_one(aspects):
-    readme = (gl_ljus.Path(gl_ljus.__file__).parents[1] / "README.md").read_text()
-    assert aspect_table(aspects) in readme, "run `python -m app docs` to rewrite it"
+    readme = (Path(gl_ljus.__file__).parents[1] / "README.md").read_text()
+    assert aspect_table(aspects) in readme, "run `python -m app docs --tables` to rewrite it"
 
 
 def test_tessellation_follows_the_tolerance_not_a_fixed_count():
