@@ -28,7 +28,9 @@ GL_SHININESS = 0x1601
 
 @dataclass(frozen=True)
 class Material:
-    """One glMaterial parameter set: RGBA reflection factors and GL shininess (0..128)."""
+    """One glMaterial parameter set: RGBA reflection factors and GL shininess (0..128). The lighting
+    model (app/oracle/lighting_model.py) evaluates these; the ray tracer's surfaces add mirror and
+    refraction to RGB factors (`TracerMaterial` in app/raytrace/scene_file.py)."""
 
     name: str
     ambient: RGBA

@@ -51,8 +51,10 @@ BLACK = (0.0, 0.0, 0.0, 1.0)
 
 @dataclass(frozen=True)
 class Light:
-    """One light source in eye coordinates, with GL's defaults for lights 1…7 (use `Light.gl_default(0)`
-    for light 0's white diffuse and specular)."""
+    """One GL light source (GL_LIGHT<i>'s parameters) in eye coordinates, with GL's defaults for lights
+    1…7 (use `Light.gl_default(0)` for light 0's white diffuse and specular). The emulation keeps the
+    same parameters as its light state; the ray tracer's lights are points with one colour
+    (`PointLight` in app/raytrace/scene_file.py)."""
 
     ambient: tuple = BLACK
     diffuse: tuple = BLACK
@@ -101,7 +103,8 @@ class LightModel:
 
 
 def gl_default_material():
-    """GL's initial material (front and back), as an object with the attributes `evaluate` reads."""
+    """GL's initial material (front and back), as a mutable object with the attributes of
+    app/models/materials.py's `Material` (those `evaluate` reads)."""
     return SimpleNamespace(
         name="gl-default",
         ambient=(0.2, 0.2, 0.2, 1.0),

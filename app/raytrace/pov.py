@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.raytrace.camera import camera_frame
-from app.raytrace.scene_file import Box, Material, Plane, SceneDescription, Sphere, Triangle
+from app.raytrace.scene_file import Box, Plane, SceneDescription, Sphere, TracerMaterial, Triangle
 from app.raytrace.shapes import plane_axes
 
 
@@ -41,7 +41,7 @@ class _Export:
         self.warnings.append(f"{where}: {why}")
         return f"// not exact: {why}"
 
-    def texture(self, m: Material) -> list[str]:
+    def texture(self, m: TracerMaterial) -> list[str]:
         render = self.scene.render
         where = f"material {m.name!r}"
         notes: list[str] = []
@@ -80,7 +80,7 @@ class _Export:
         lines.append(f"texture {{ pigment {{ {pigment_text} }} finish {{ {' '.join(finish)} }} }}")
         return lines
 
-    def interior(self, m: Material) -> str:
+    def interior(self, m: TracerMaterial) -> str:
         return f" interior {{ ior {m.ior:.9g} }}" if m.transmit > 0 else ""
 
     def object(self, obj) -> list[str]:

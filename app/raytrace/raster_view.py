@@ -21,7 +21,7 @@ import math
 import numpy as np
 
 from app.models import lod
-from app.raytrace.scene_file import Box, Material, Plane, SceneDescription, Sphere, Triangle
+from app.raytrace.scene_file import Box, Plane, SceneDescription, Sphere, TracerMaterial, Triangle
 from app.raytrace.shapes import plane_axes
 
 MAX_GL_LIGHTS = 8  # GL 1.x guarantees GL_LIGHT0..GL_LIGHT7
@@ -115,7 +115,7 @@ def set_lights(gl, scene: SceneDescription) -> None:
         gl.glLightf(name, gl.GL_QUADRATIC_ATTENUATION, c)
 
 
-def set_material(gl, material: Material) -> None:
+def set_material(gl, material: TracerMaterial) -> None:
     """glMaterial for both faces; an extended light source (`light = true`) is its emission only,
     as the tracer returns it. k_r, k_t and the ior have no GL 1.x counterpart."""
     black = (0.0, 0.0, 0.0)

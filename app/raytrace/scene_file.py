@@ -51,14 +51,22 @@ class Render:
 
 
 @dataclass(frozen=True)
-class Light:
+class PointLight:
+    """A `[[light]]` of the scene file: a point in world coordinates with one RGB intensity for every
+    term (the GL light of app/oracle/lighting_model.py, `Light`, has separate ambient, diffuse and
+    specular colours, directions and spots)."""
+
     position: Vec3
     color: Vec3 = (1.0, 1.0, 1.0)
     attenuation: Vec3 = (1.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)
-class Material:
+class TracerMaterial:
+    """A `[[material]]` of the scene file: the lighting model's RGB coefficients (the GL material of
+    app/models/materials.py, `Material`, holds them as RGBA) plus what only a ray tracer has, mirror
+    reflection, transmission with an index of refraction, and extended light sources."""
+
     name: str
     ambient: Vec3 = (0.2, 0.2, 0.2)
     diffuse: Vec3 = (0.8, 0.8, 0.8)
@@ -112,8 +120,8 @@ class SceneDescription:
     path: str
     camera: Camera
     render: Render
-    lights: tuple[Light, ...]
-    materials: dict[str, Material]
+    lights: tuple[PointLight, ...]
+    materials: dict[str, TracerMaterial]
     objects: tuple[SceneObject, ...]
     material_order: tuple[str, ...] = field(default=())
 
@@ -336,16 +344,16 @@ def parse_scene(text: str, path: str = "<string>") -> SceneDescription:
     render = reader.build(Render, "render", document.get("render", {}))
 
     lights = tuple(
-        reader.build(Light, f"light #{i + 1}", data)
+        reader.build(PointLight, f"light #{i + 1}", data)
         for i, data in enumerate(_array(reader, document, "light"))
     )
-    materials: dict[str, Material] = {}
+    materials: dict[str, TracerMaterial] = {}
     for i, data in enumerate(_array(reader, document, "material")):
         table = f"material #{i + 1}"
         if isinstance(data, dict) and isinstance(data.get("name"), str):
             table = f"material {data['name']!r}"
         base = _table_material(reader, table, data) if isinstance(data, dict) else {}
-        material = reader.build(Material, table, data, base=base)
+        material = reader.build(TracerMaterial, table, data, base=base)
         if material.name in materials:
             raise reader.fail(table, "name", "expected a name not used by an earlier material")
         materials[material.name] = material
