@@ -43,7 +43,7 @@ def both(program, size=SIZE, backend: str = "auto") -> tuple[Outcome, Outcome]:
 
 
 def match_fraction(a: np.ndarray, b: np.ndarray, tolerance: int = 2) -> float:
-    """The fraction of pixels within `tolerance`/255 on every channel (DESIGN.md's match)."""
+    """The fraction of pixels within `tolerance`/255 on every channel (the match of app/oracle/metrics.py)."""
     diff = np.abs(a.astype(np.int16) - b.astype(np.int16)).max(axis=-1)
     return float((diff <= tolerance).mean())
 

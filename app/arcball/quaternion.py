@@ -1,7 +1,8 @@
 """Unit quaternions as numpy arrays ``(w, x, y, z)``, float64, shape ``(..., 4)``.
 
 Written out here (a dozen lines) rather than borrowed from pyrr, whose matrices follow the row-vector
-convention (see DESIGN.md, "Conventions"): every function below uses column vectors, ``M[row, col]``,
+convention (translation in the last row, so that `m.astype("f4").tobytes()` is GLSL's column-major
+layout): every function below uses column vectors, ``M[row, col]``,
 and broadcasts over leading axes so that the property tests can run many chains at once through the
 very code the arcball uses.
 """

@@ -1,8 +1,13 @@
 """The benchmark harness: compared methods measured side by side in one process, medians with
-min–max, ratios to the reference, JSON in `out/bench-<suite>.json` (schema in DESIGN.md).
+min–max, ratios to the reference, JSON in `out/bench-<suite>.json`.
 
 A method is a callable drawing one frame; `finish` is called before every clock read so the
-GPU's queued work is inside the measurement (ctx.finish / glFinish)."""
+GPU's queued work is inside the measurement (ctx.finish / glFinish).
+
+The schema every suite writes (charts and the README's tables read it):
+`{"machine": {"renderer": …, "cpus": …, …}, "rows": [{"name": …, "reference": METHOD,
+"ms": {METHOD: median, …}, "ms_min": {…}, "ms_max": {…}, "ratio": ms of ours / ms of the reference,
+…extra fields of the suite}]}` — `row` builds a row, `write_suite` the file."""
 
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 
 Each row is timed in one process, method after method (one context rendered fully before the
 next is opened), three rounds in turn: warm-up calls, then repeated calls each followed by glFinish
-before the clock (perf_counter) is read. Rows follow DESIGN.md's schema; `ratio` is emulated / native."""
+before the clock (perf_counter) is read. Rows follow the schema of app/bench/harness.py; `ratio` is emulated / native."""
 
 from __future__ import annotations
 

@@ -6,7 +6,7 @@ trace time (parsing and file output excluded, as ours exclude the scene-file rea
 runs once to warm up (shader compile, POV-Ray's caches), then `repeats` rounds in which the GPU
 and POV-Ray runs alternate, so that both see the same load on a shared machine (run one after the
 other, a neighbour's burst could land on either alone and swing the ratio twofold); medians are
-reported. The row follows DESIGN.md's schema: `ratio` is the GPU tracer's ms / POV-Ray's ms (the
+reported. The row follows the schema of app/bench/harness.py: `ratio` is the GPU tracer's ms / POV-Ray's ms (the
 target is <= 0.25), `ratios` the same for each of ours.
 """
 

@@ -6,7 +6,7 @@ A frame is what the window does per frame minus the blit and the swap: one mouse
 finish (ctx.finish / glFinish) before the clock is read. Both run headless (EGL or OSMesa for the
 emulation, OSMesa's compatibility profile for native): the window's blit of the finished frame is the
 same for every case and is left out. Each case opens its own context, warms up (shader variants
-compiled, GLUT meshes uploaded), then times REPEATS frames; rows follow DESIGN.md's schema with
+compiled, GLUT meshes uploaded), then times REPEATS frames; rows follow the schema of app/bench/harness.py with
 `ratio` = emulated / native ms. Native has no per-fragment Phong, so the Phong rows compare the
 emulation's Phong with its own Gouraud instead (`ratio` = the price of Phong shading). The native
 GLUT solids need an X display (freeglut's glutInit), as everywhere else.
@@ -24,7 +24,7 @@ SIZE = (800, 600)
 WARMUP = 5
 REPEATS = 30
 DRAG_POINTS = 64  # one turn of the scripted drag; frames walk along it and wrap
-TARGET_FPS = 60.0  # the target for the teapot with Gouraud shading on llvmpipe
+TARGET_FPS = 60.0  # the project's target for the teapot with Gouraud shading on llvmpipe
 
 
 def drag_path(size=SIZE, n=DRAG_POINTS) -> list[tuple[float, float]]:

@@ -1,5 +1,5 @@
 """`bench lighting` as a picture: each row's emulated and native ms side by side (median, with the
-fastest frame as a tick), the ratio beside it against the issue's target for that kind of row."""
+fastest frame as a tick), the ratio beside it against the project's target for that kind of row (`target`)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ COLORS = {"emulated": "tab:blue", "native": "tab:gray"}
 
 
 def target(name: str) -> float | None:
-    """The ratio the issue asks of a row: immediate mode 0.35, a cached mesh parity; none for the
+    """The ratio the project asks of a row: immediate mode 0.35, a cached mesh parity; none for the
     rows that switch the hidden-face saving off (they show what it saves)."""
     if "every face drawn" in name:
         return None

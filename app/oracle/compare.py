@@ -1,4 +1,4 @@
-"""Emulated against native: the metrics DESIGN.md names, and the picture compare writes."""
+"""Emulated against native: the metrics of app/oracle/metrics.py, and the picture `compare` writes."""
 
 from __future__ import annotations
 

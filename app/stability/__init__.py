@@ -1,9 +1,9 @@
-"""The stability catalogue (issue 6, rows 1–13; row 14 the emulation's own hidden-face saving): each
-method's known failure cases, measured.
+"""The stability catalogue (rows 1–13 the lecture's methods, row 14 the emulation's own hidden-face
+saving; FAMILIES below says which module holds which rows): each method's known failure cases, measured.
 
 `stability_report()` runs every row and returns dicts with the row number, method, case, what fails
 and how (the lecture's or the literature's words), what the program must show, what it measured,
-whether it stayed finite, and the verdict. One module per row family; tests/test_stability.py
+whether it stayed finite, and the verdict. One module per row family; tests/stability/test_stability.py
 turns each row into a test.
 """
 
@@ -22,7 +22,7 @@ FAMILIES = (
 
 
 def stability_report() -> list[dict]:
-    """Every row of the catalogue, in the issue's order."""
+    """Every row of the catalogue, in the order of its row numbers."""
     import importlib
 
     rows = []

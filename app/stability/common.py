@@ -18,7 +18,7 @@ def entry(
     finite=True,
     **figures,
 ) -> dict:
-    """One row of the catalogue: the issue's row number, what the method is, the case, what fails and
+    """One row of the catalogue: its row number (app/stability/__init__.py), what the method is, the case, what fails and
     how (the lecture's or the literature's words), what the program must show, what it measured,
     and the verdict (ok only if it behaved that way *and* stayed finite). `figures` are the numbers."""
     return {

@@ -1,4 +1,4 @@
-"""bench lighting at a tiny size: every row in DESIGN.md's schema, emulated against native, and the
+"""bench lighting at a tiny size: every row in app/bench/harness.py's schema, emulated against native, and the
 shader row with the variants' compile times (a smoke test; benchmarks are not tests)."""
 
 from __future__ import annotations

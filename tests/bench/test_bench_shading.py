@@ -1,4 +1,4 @@
-"""bench shading at a small size: rows in DESIGN.md's schema, emulated = Mesa for flat and Gouraud,
+"""bench shading at a small size: rows in app/bench/harness.py's schema, emulated = Mesa for flat and Gouraud,
 Phong better than Gouraud on the face highlight; the error-driven tessellation choice measured on
 real renders meets its target and the next cheaper rung does not; the bench CLI's registry."""
 

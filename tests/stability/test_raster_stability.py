@@ -1,4 +1,4 @@
-"""Stability rows 7, 8 and 9 of issue 6 for the raster operations, each pinned against Mesa."""
+"""Stability rows 7, 8 and 9 (app/stability/raster.py) for the raster operations, each pinned against Mesa."""
 
 from __future__ import annotations
 

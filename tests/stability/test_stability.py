@@ -1,4 +1,4 @@
-"""Each stability row (issue 6, rows 1–13) as a test: the method fails the way the lecture says, the
+"""Each stability row (rows 1–13 of app/stability/__init__.py's catalogue) as a test: the method fails the way the lecture says, the
 program stays finite, and — for a few rows — a deliberately broken variant shows the metric catches it."""
 
 from __future__ import annotations
