@@ -8,7 +8,6 @@ import numpy as np
 
 from app.cli.args import check_output_path, parse_drag
 from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
-from app.oracle.compare import compare_images, side_by_side
 from app.pictures.files import save_png
 
 HELP = "render emulated and native, print the metrics, write native | emulated | difference"
@@ -28,6 +27,9 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import os
 
+    # Here rather than at the top, so that other commands' cold start does not load the metrics
+    # and the picture code (Pillow's fonts among them).
+    from app.oracle.compare import compare_images, side_by_side
     from app.scene.headless import render_scene
 
     scene, size = scene_from_args(args)

@@ -28,7 +28,7 @@ PICTURES = {
         None,
     ),
 }
-BENCH_SUITES = ("raster", "lighting", "shading", "raytrace", "viewer", "scenes")
+BENCH_SUITES = ("raster", "lighting", "shading", "raytrace", "viewer", "scenes", "startup")
 
 
 def add_arguments(parser) -> None:

@@ -13,7 +13,6 @@ import time
 
 from app.cli.args import CliError, check_output_path, parse_size
 from app.pictures.files import WriteError, save_png, write_atomically
-from app.raytrace.scene_file import SceneFileError, load_scene
 from app.raytrace.stats import DEPTH_LIMIT
 
 BAD_INPUT = 2
@@ -62,6 +61,10 @@ def trace(scene, device: str, stats: bool = True):
 
 
 def run(args: argparse.Namespace) -> int:
+    # Imported here, not at the top: every command's module is loaded to build the parser, and the
+    # scene-file reader (tomllib, a dozen dataclasses) would be part of every command's cold start.
+    from app.raytrace.scene_file import SceneFileError
+
     try:
         return _run(args)
     except (SceneFileError, UsageError, CliError, WriteError) as exc:
@@ -73,6 +76,8 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
+    from app.raytrace.scene_file import load_scene
+
     scene = load_scene(args.scene)
     if args.depth is not None and not 0 <= args.depth <= DEPTH_LIMIT:
         raise UsageError(f"--depth takes an integer from 0 to {DEPTH_LIMIT}, not {args.depth}")

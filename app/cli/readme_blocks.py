@@ -38,8 +38,29 @@ def bench_block(suite: str, folder: str = "out") -> str | None:
     rows = [r for r in document.get("rows", []) if isinstance(r.get("ratio"), (int, float))]
     where = f"{machine.get('renderer') or 'renderer not recorded'}, {machine.get('cpus', '?')} CPUs"
     with_error = [r for r in rows if "error" in r]
-    body = error_table(with_error) if with_error else table(rows)
+    if suite == "startup":
+        body = startup_table(rows)
+    else:
+        body = error_table(with_error) if with_error else table(rows)
     return f"Measured on {where} (`python -m app bench {suite}`):\n\n{body}"
+
+
+def startup_table(rows: list[dict]) -> str:
+    """`bench startup`'s rows: the floor's imports, the application's on top of them (median and
+    min–max, wall clock, then CPU time), against the target."""
+    lines = [
+        "| imports | floor ms | the application on top, ms | CPU ms: floor · on top | target on top |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        ms, low, high, cpu = r["ms"], r["ms_min"], r["ms_max"], r["cpu_ms"]
+        verdict = "met" if r["meets_target"] else "missed"
+        lines.append(
+            f"| {r['name']} | {ms['floor']:.0f} ({low['floor']:.0f}–{high['floor']:.0f}) "
+            f"| **{ms['application']:.0f}** ({low['application']:.0f}–{high['application']:.0f}) "
+            f"| {cpu['floor']:.0f} · {cpu['application']:.0f} | ≤ {r['target_on_top_ms']:.0f} ms: {verdict} |"
+        )
+    return "\n".join(lines)
 
 
 def error_table(rows: list[dict]) -> str:

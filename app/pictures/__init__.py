@@ -1,0 +1,1 @@
+"""Pictures on disk (`files`: PNGs written atomically) and for people (`sheets`: strips, contact sheets)."""
