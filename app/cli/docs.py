@@ -81,8 +81,14 @@ def write_pictures(folder: str) -> None:
 
 
 def run(args) -> int:
+    from app.cli.args import CliError
     from app.cli.readme_blocks import bench_block, replace_block, scenes_table
 
+    # Checked before anything is written: the pictures and tables belong to one checkout.
+    if not os.path.isfile(args.readme):
+        raise CliError(
+            f"no README at {args.readme!r}; run docs in the repository's root or give --readme FILE"
+        )
     if not args.tables:
         write_pictures(args.folder)
     write_outline_aspects()  # gl-ljus's table: its module docstring, docs/scenes.md, the README

@@ -8,7 +8,9 @@ from app.cli.docs import outline_aspect_files, write_outline_aspects
 
 def test_the_table_goes_between_the_markers_only(tmp_path):
     with_block = tmp_path / "page.md"
-    with_block.write_text("before\n<!-- begin:outline-aspects -->\nstale\n<!-- end:outline-aspects -->\nafter\n")
+    with_block.write_text(
+        "before\n<!-- begin:outline-aspects -->\nstale\n<!-- end:outline-aspects -->\nafter\n"
+    )
     without = tmp_path / "other.md"
     without.write_text("no block here\n")
     table = write_outline_aspects([with_block, without, tmp_path / "missing.md"])
@@ -22,3 +24,18 @@ def test_the_table_goes_between_the_markers_only(tmp_path):
 def test_the_table_lives_in_the_scene_its_page_and_the_readme():
     assert [p.name for p in outline_aspect_files()] == ["gl_ljus.py", "scenes.md", "README.md"]
     assert all("<!-- begin:outline-aspects -->" in p.read_text() for p in outline_aspect_files())
+
+
+def test_docs_outside_a_checkout_is_one_line_and_writes_nothing(tmp_path):
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-m", "app", "docs", "--tables", "--folder", str(tmp_path / "docs")],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=120,
+    )
+    assert done.returncode == 2 and done.stderr.count("\n") == 1 and "README" in done.stderr
+    assert list(tmp_path.iterdir()) == []
