@@ -50,7 +50,7 @@ PLANE_HALF = 1.2
 FOVY = 35.0
 
 
-class LightingTerms(Scene):
+class LightingTermsScene(Scene):
     """The lighting model term by term: emission, ambient, diffuse, specular, sum; attenuation, N lights, a probe (pp. 93-95)."""
 
     name = "lighting-terms"
@@ -269,7 +269,7 @@ def probe(values: dict, x: int, y: int, size=None, fixed_function: str = "emulat
 
 def probe_pixels(values: dict, pixels, size=None, fixed_function: str = "emulated") -> list[dict]:
     """`probe` at several pixels of one rendered frame."""
-    scene = LightingTerms(**values)
+    scene = LightingTermsScene(**values)
     width, height = size or scene.size
     image = render_scene(scene, (width, height), fixed_function=fixed_function)
     cells = scene.cells(width, height)

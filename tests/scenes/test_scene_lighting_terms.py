@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from app.scene.headless import render_scene
-from scenes.lighting_terms import TERMS, LightingTerms, probe_pixels
+from scenes.lighting_terms import TERMS, LightingTermsScene, probe_pixels
 
 SPHERE_PIXELS = [(100, 105), (60, 120), (140, 60), (100, 40), (150, 140), (45, 80)]
 PLANE_PIXELS = [(100, 100), (40, 140), (160, 140), (100, 80), (60, 90)]
@@ -55,7 +55,7 @@ def test_probe_outside_the_object_says_so():
 
 def test_emission_and_ambient_are_flat():
     """No direction enters emission or ambient: every lit pixel of those pictures is one colour."""
-    scene = LightingTerms(lights=3)
+    scene = LightingTermsScene(lights=3)
     image = render_scene(scene)
     width, height = scene.size
     for term, (x, y, w, h) in zip(TERMS[:2], scene.cells(width, height), strict=False):
