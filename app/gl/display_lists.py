@@ -1,44 +1,88 @@
-"""Display lists (GL 1.x §5.4): glGenLists, glNewList, glEndList, glCallList(s), glDeleteLists, glIsList.
+"""Display lists (GL 1.x §5.4): the stage that compiles and plays them, and their entry points
+glGenLists, glNewList, glEndList, glCallList(s), glListBase, glDeleteLists, glIsList.
 
-Compiling records what GL records: state commands as (function, arguments) replayed on glCallList,
-and geometry — glBegin/glEnd primitives, already assembled into triangles, lines or points — merged
-into one vertex buffer and one index buffer per run of consecutive primitives of one kind and
-uploaded once at glEndList.
-Playback draws those buffers through the same shader-variant path as immediate mode, so lighting
-and every other state apply at call time, as in GL.
+Compiling records what GL records, through the pipeline's own seams: commands arrive from the
+command seam (app/gl/commands.py) as (function, arguments), replayed on glCallList; geometry arrives
+from primitive assembly (app/gl/assembly.py) as the stage's sink, in place of the draw batch — each
+primitive already assembled into triangles, lines or points, merged into one vertex buffer and one
+index buffer per run of consecutive primitives of one kind and layout, uploaded once. Playback draws
+them through the same draw stage as immediate mode, so lighting and every other state apply at
+call time, as in GL.
 
-While a list compiles, the recordable entry points are shadowed on the instance by recorders
-(installed at glNewList, removed at glEndList), so immediate mode pays nothing for lists.
-Colour, normal and material calls also execute in GL_COMPILE mode — the vertices need them — and
-glEndList puts the current colour, normal and materials back as they were at glNewList.
-"""
+A list does not bake in what it does not set. While compiling, the current colour, normal and
+materials hold the list's own view of them (`Compiling.view`), which starts unknown (NaN) and
+becomes known where the list sets a value (glColor, glNormal, glMaterial; after a nested glCallList
+it is unknown again, as that list may be redefined). Vertices carry the view, so a vertex made
+before the list set its colour carries NaN there; at playback those entries take the colour, normal
+or material current at that moment (`ListDraw.bring_up_to_date`, a rewrite only when it changed
+since the last call). The list's own settings persist after it, as in GL: where the view changed,
+a "current" entry sets the known values, at the next command, nested call or glEndList.
+
+GL_COMPILE_AND_EXECUTE runs the list's commands as they would run after a GL_COMPILE: the list is
+played up to where it was compiled before any command GL executes immediately (a glGet sees the
+effects of the commands before it) and at glEndList."""
 
 from __future__ import annotations
 
+import math
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, index_dtype, to_array, vertex_array
-from app.gl.commands import command
+from app.gl.commands import IMMEDIATE, LIST, command
+from app.gl.lighting_state import MATERIAL_PROPERTIES, Material
 from app.gl.polygon_edges import corner_flags
+from app.gl.shader_key import DrawShape
 
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
-# Executed immediately and never compiled (GL 1.x §5.4 lists them), plus the list calls themselves.
-NOT_COMPILED = {
-    "glGenLists", "glNewList", "glEndList", "glDeleteLists", "glIsList", "glGetError", "glReadPixels",
-    "glFinish", "glFlush", "glPixelStorei", "glPixelStoref", "glIsEnabled", "glBegin", "glEnd",
-    "gluProject", "gluUnProject", "glCallList", "glCallLists", "generated_shaders", "glListBase",
-}  # fmt: skip
-# Calls that shape vertex data, so they run even in GL_COMPILE mode (restored at glEndList).
-ATTRIBUTE_PREFIXES = ("glColor", "glNormal", "glMaterial")
+MAX_LIST_NESTING = 64  # GL_MAX_LIST_NESTING
+NAN = float("nan")
+UNKNOWN_COLOR, UNKNOWN_NORMAL = (NAN,) * 4, (NAN,) * 3
+
+
+def unknown_material() -> Material:
+    return Material(UNKNOWN_COLOR, UNKNOWN_COLOR, UNKNOWN_COLOR, UNKNOWN_COLOR, NAN)
+
+
+def _known(values: tuple) -> bool:
+    return not math.isnan(values[0])
+
+
+@dataclass
+class ListDraw:
+    """One run of primitives: its vertices as compiled (NaN where the list left an attribute to the
+    caller), where those are, and the GL buffers and vertex arrays drawing them."""
+
+    kind: str
+    layout: str
+    vertices: np.ndarray  # (n, floats of the layout) float32
+    indices: np.ndarray
+    inherited: np.ndarray | None  # (n, floats) bool: entries taken from the current values at playback
+    edge_flags: np.ndarray | None  # one float per triangle corner (line mode), None if all are edges
+    buffer: object = None
+    index_buffer: object = None
+    written: bytes | None = None  # the current values the buffer last received for `inherited`
+    drawn: np.ndarray | None = None  # the vertices as the buffer holds them
+
+    def bring_up_to_date(self, row: np.ndarray) -> None:
+        """Write `row` (the current values, a whole vertex's worth) into the inherited entries, if it
+        changed since the last call."""
+        raw = row.tobytes()
+        if raw == self.written:
+            return
+        self.drawn = np.where(self.inherited, row, self.vertices)
+        self.buffer.orphan()
+        self.buffer.write(self.drawn)
+        self.written = raw
 
 
 @dataclass
 class DisplayList:
     ops: list = field(default_factory=list)
     buffers: list = field(default_factory=list)
-    arrays: dict = field(default_factory=dict)  # (buffer index, program glo) -> vertex array
+    arrays: dict = field(default_factory=dict)  # (draw index, program glo) -> vertex array
 
     def release(self) -> None:
         for vao in self.arrays.values():
@@ -52,19 +96,25 @@ class Compiling:
     name: int
     mode: int
     target: DisplayList
-    saved: tuple
+    real: tuple  # the current colour, normal, front and back material outside the list
+    view: tuple  # the list's view of them, as last written into its ops
     geometry_key: tuple | None = None
     geometry: list = field(default_factory=list)
     edge_flags: list = field(default_factory=list)  # per primitive: (corners, flags or None)
-    inside: bool = False  # executing a recorded call
+    played: int = 0  # GL_COMPILE_AND_EXECUTE: how many ops have run
 
 
 class DisplayLists:
-    def __init__(self) -> None:
+    def __init__(self, ctx, state, assembly, batch, draw) -> None:
+        self.ctx = ctx
+        self.state = state
+        self.assembly = assembly
+        self.batch = batch
+        self.draw = draw
         self.lists: dict[int, DisplayList] = {}
         self.compiling: Compiling | None = None
         self.base = 0
-        self.depth = 0  # glCallList nesting, limited as GL limits it (GL_MAX_LIST_NESTING = 64)
+        self.depth = 0  # glCallList nesting
 
     def release(self) -> None:
         """Every list's buffers and vertex arrays (the context is going away)."""
@@ -75,124 +125,115 @@ class DisplayLists:
             self.compiling.target.release()
             self.compiling = None
 
-
-def _recordable(cls) -> list[str]:
-    """GL and GLUT entry points; GLU's are not recorded themselves — the glMultMatrix they issue is."""
-    return [
-        name
-        for name in dir(cls)
-        if name.startswith("gl") and (not name.startswith("glu") or name.startswith("glut"))
-        and callable(getattr(cls, name, None))
-        and name not in NOT_COMPILED and not name.startswith(("glGet", "glVertex", "glIs"))
-    ]  # fmt: skip
-
-
-class DisplayListCalls:
-    _recorded_names: list[str] | None = None
-
-    @command(flush=False)
-    def glGenLists(self, count) -> int:
-        if count < 0:
-            self._errors.record("GL_INVALID_VALUE", "glGenLists with a negative range")
-            return 0
-        if count == 0:
-            return 0
-        used = self._lists.lists
-        first = 1
-        while any(first + i in used for i in range(count)):
-            first += 1
-        for i in range(count):
-            used[first + i] = DisplayList()
-        return first
-
-    @command(flush=False)
-    def glIsList(self, name) -> bool:
-        return int(name) in self._lists.lists
-
-    @command()
-    def glDeleteLists(self, name, count) -> None:
-        if count < 0:
-            return self._errors.record("GL_INVALID_VALUE", "glDeleteLists with a negative range")
-        for n in range(int(name), int(name) + int(count)):
-            dl = self._lists.lists.pop(n, None)
-            if dl is not None:
-                dl.release()
-
-    @command()
-    def glNewList(self, name, mode) -> None:
-        if name == 0:
-            return self._errors.record("GL_INVALID_VALUE", "glNewList(0)")
-        if mode not in (GL_COMPILE, GL_COMPILE_AND_EXECUTE):
-            return self._errors.record("GL_INVALID_ENUM", f"glNewList mode {mode}")
-        if self._lists.compiling is not None:
-            return self._errors.record("GL_INVALID_OPERATION", "glNewList inside glNewList")
+    # --- the current values: outside the list and as the list sees them -------------------
+    def _values(self) -> tuple:
         lit = self.state.lighting
-        saved = (self.state.color, self.state.normal, lit.front.copy(), lit.back.copy())
-        self._lists.compiling = Compiling(int(name), int(mode), DisplayList(), saved)
-        cls = type(self)
-        if cls._recorded_names is None:
-            cls._recorded_names = _recordable(cls)
-        for attr in cls._recorded_names:
-            setattr(self, attr, self._recorder(attr, getattr(cls, attr)))
+        return (self.state.current.color, self.state.current.normal, lit.front, lit.back)
 
-    @command()
-    def glEndList(self) -> None:
-        compiling = self._lists.compiling
-        if compiling is None:
-            return self._errors.record("GL_INVALID_OPERATION", "glEndList without glNewList")
+    def _load(self, values: tuple) -> None:
+        color, normal, front, back = values
+        self.state.current.load(color, normal)
+        lit = self.state.lighting
+        lit.front, lit.back = front, back
+        lit.touch_material()
+
+    def _unknown_view(self) -> tuple:
+        return (UNKNOWN_COLOR, UNKNOWN_NORMAL, unknown_material(), unknown_material())
+
+    def _write_view(self) -> None:
+        """A "current" entry for what the list set since the last one."""
+        compiling = self.compiling
+        color, normal, front, back = self._values()
+        last_color, last_normal, last_front, last_back = compiling.view
+        materials = None
+        if front.values() != last_front.values() or back.values() != last_back.values():
+            materials = (front.copy(), back.copy())
+        changed_color = color if color != last_color and _known(color) else None
+        changed_normal = normal if normal != last_normal and _known(normal) else None
+        if changed_color or changed_normal or materials:
+            compiling.target.ops.append(("current", changed_color, changed_normal, materials))
+        compiling.view = (color, normal, front.copy(), back.copy())
+
+    # --- compiling ------------------------------------------------------------------------
+    def begin(self, name: int, mode: int) -> None:
+        real = self._values()
+        unknown = self._unknown_view()
+        self.compiling = Compiling(name, mode, DisplayList(), real, unknown)
+        self._load(self._unknown_view())
+        self.assembly.sink = self
+
+    def end(self, gl) -> None:
+        compiling = self.compiling
         self._close_geometry()
-        for attr in type(self)._recorded_names:
-            self.__dict__.pop(attr, None)
-        self._lists.compiling = None
-        if compiling.mode == GL_COMPILE:
-            color, normal, front, back = compiling.saved
-            self.state.color, self.state.normal = color, normal
-            self._attributes = color + normal
-            self.state.lighting.front, self.state.lighting.back = front, back
-            self.state.lighting.touch()
-        old = self._lists.lists.get(compiling.name)
+        self._write_view()
+        self._load(compiling.real)
+        self.compiling = None
+        self.assembly.sink = self.batch
+        old = self.lists.get(compiling.name)
         if old is not None:
             old.release()
-        self._lists.lists[compiling.name] = compiling.target
+        self.lists[compiling.name] = compiling.target
+        if compiling.mode == GL_COMPILE_AND_EXECUTE:
+            self._play_ops(gl, compiling.target, compiling.played)
 
-    def _recorder(self, name: str, function):
-        execute_always = name.startswith(ATTRIBUTE_PREFIXES)
+    def record(self, gl, function, args, kwargs, attribute: bool):
+        self._close_geometry()
+        self._write_view()
+        self.compiling.target.ops.append(("call", function, args, kwargs))
+        if attribute:  # runs on the list's view: later vertices of the list carry its values
+            return function(gl, *args, **kwargs)
+        return None
 
-        def record(*args, **kwargs):
-            compiling = self._lists.compiling
-            if self._begin_mode is not None or compiling.inside:
-                # Per-vertex attributes are part of the geometry; a recorded call's own inner calls
-                # (glMaterialf -> glMaterialfv) are replayed by replaying it.
-                return function(self, *args, **kwargs)
-            self._close_geometry()
-            compiling.target.ops.append(("call", function, args, kwargs))
-            if execute_always or compiling.mode == GL_COMPILE_AND_EXECUTE:
-                compiling.inside = True
-                try:
-                    return function(self, *args, **kwargs)
-                finally:
-                    compiling.inside = False
-            return None
+    def call_inside(self, names, offset_by_base: bool = False) -> None:
+        """glCallList (one name) or glCallLists (names offset by glListBase's base at playback) while
+        compiling: recorded by name; what the lists leave current is unknown."""
+        self._close_geometry()
+        self._write_view()
+        self.compiling.target.ops.append(("lists", names) if offset_by_base else ("list", names))
+        self._load(self._unknown_view())
+        self.compiling.view = self._unknown_view()
 
-        return record
+    @contextmanager
+    def _outside(self, gl):
+        """The state as it is outside the list being compiled (with GL_COMPILE_AND_EXECUTE, after
+        the list so far has run)."""
+        compiling = self.compiling
+        self._close_geometry()
+        self._write_view()
+        view = self._values()
+        self._load(compiling.real)
+        self.compiling = None
+        self.assembly.sink = self.batch
+        try:
+            if compiling.mode == GL_COMPILE_AND_EXECUTE:
+                self._play_ops(gl, compiling.target, compiling.played)
+                compiling.played = len(compiling.target.ops)
+            yield
+        finally:
+            compiling.real = self._values()
+            self.batch.flush()
+            self._load(view)
+            self.compiling = compiling
+            self.assembly.sink = self
 
-    # --- geometry -------------------------------------------------------------------------
-    def _begin_layout(self) -> str:
+    def outside_list(self, gl, function, args, kwargs):
+        """A command GL executes immediately even while compiling."""
+        with self._outside(gl):
+            return function(gl, *args, **kwargs)
+
+    # --- the sink's side: primitives from assembly -------------------------------------------
+    def layout_for(self, state) -> str:
         """A list records the colour whatever the state: it may be played back with lighting off."""
-        if self._lists.compiling is not None:
-            return BASIC
-        return super()._begin_layout()
+        return BASIC
 
-    def _outlines_wanted(self) -> bool:
+    def wants_edge_flags(self, state) -> bool:
         """A list may be played back in line mode: it keeps its polygons' edge flags whatever the mode."""
-        return self._lists.compiling is not None or super()._outlines_wanted()
+        return True
 
-    def _primitive_done(
+    def add(
         self, kind: str, layout: str, vertices: list, indices: np.ndarray, clipped=None, edges=None
     ) -> None:
-        compiling = self._lists.compiling
-        if compiling is None:
-            return self._batch_add(kind, vertices, indices, layout, clipped, edges)
+        compiling = self.compiling
         key = (kind, layout)
         if compiling.geometry_key != key:
             self._close_geometry()
@@ -205,24 +246,9 @@ class DisplayListCalls:
         compiling.geometry.append((to_array([vertices], FLOATS[layout]), chosen))
         flags = None if edges is None else edges[0 if clipped is None else 1]
         compiling.edge_flags.append((len(chosen), flags))
-        if compiling.mode == GL_COMPILE_AND_EXECUTE:
-            self._batch_add(kind, vertices, indices, layout, clipped, edges)
-
-    def glEnd(self) -> None:
-        compiling = self._lists.compiling
-        material_changed = compiling is not None and self._material_start is not None
-        super().glEnd()
-        if compiling is not None:
-            # The current colour, normal (and material) after the primitive, as playback leaves them.
-            lit = self.state.lighting
-            materials = (lit.front.copy(), lit.back.copy()) if material_changed else None
-            ops = compiling.target.ops
-            if ops and ops[-1][0] == "current":  # only the last primitive's attributes matter
-                materials = materials or ops.pop()[3]
-            ops.append(("current", self.state.color, self.state.normal, materials))
 
     def _close_geometry(self) -> None:
-        compiling = self._lists.compiling
+        compiling = self.compiling
         if compiling is None or not compiling.geometry:
             return
         kind, layout = compiling.geometry_key
@@ -231,9 +257,9 @@ class DisplayListCalls:
         offsets = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
         indices = np.concatenate([i.astype(np.int64) + o for (_, i), o in zip(parts, offsets, strict=True)])
         indices = np.ascontiguousarray(indices, dtype=index_dtype(len(vertices)))
-        target = compiling.target
-        target.buffers += [self.ctx.buffer(vertices.tobytes()), self.ctx.buffer(indices.tobytes())]
-        outline = None  # the polygons' edge flags and their triangles' corners, for line mode
+        inherited = np.isnan(vertices)
+        inherited[:, :4] = False  # positions are the program's own
+        flags = None
         if any(f is not None for _, f in compiling.edge_flags):
             flags = np.concatenate(
                 [
@@ -241,75 +267,147 @@ class DisplayListCalls:
                     for corners, f in compiling.edge_flags
                 ]
             )
-            outline = (flags, vertices[indices])
-        buffer = len(target.buffers) - 2
-        target.ops.append(("draw", kind, layout, buffer, indices.itemsize, len(indices), outline))
+        run = ListDraw(kind, layout, vertices, indices, inherited if inherited.any() else None, flags)
+        run.drawn = vertices
+        target = compiling.target
+        run.buffer, run.index_buffer = self.ctx.buffer(vertices.tobytes()), self.ctx.buffer(indices.tobytes())
+        target.buffers += [run.buffer, run.index_buffer]
+        target.ops.append(("draw", run))
         compiling.geometry, compiling.geometry_key, compiling.edge_flags = [], None, []
 
     # --- playback -------------------------------------------------------------------------
-    @command()
-    def glCallList(self, name) -> None:
-        if self._lists.compiling is not None:
-            self._close_geometry()
-            self._lists.compiling.target.ops.append(("list", int(name)))
-            if self._lists.compiling.mode == GL_COMPILE:
-                return
-        self._play(int(name))
-
-    def _play(self, name: int) -> None:
-        dl = self._lists.lists.get(name)
-        if dl is None or self._lists.depth >= 64:
+    def play(self, gl, name: int) -> None:
+        display_list = self.lists.get(name)
+        if display_list is None or self.depth >= MAX_LIST_NESTING:
             return
-        self._lists.depth += 1
+        self._play_ops(gl, display_list, 0)
+
+    def _play_ops(self, gl, display_list: DisplayList, start: int) -> None:
+        self.depth += 1
         try:
-            for op in dl.ops:
-                self._play_op(dl, op)
+            for index in range(start, len(display_list.ops)):
+                op = display_list.ops[index]
+                what = op[0]
+                if what == "call":
+                    op[1](gl, *op[2], **op[3])
+                elif what == "draw":
+                    self._play_draw(display_list, index, op[1])
+                elif what == "current":
+                    self._play_current(*op[1:])
+                elif what == "list":
+                    self.play(gl, op[1])
+                elif what == "lists":
+                    for offset in op[1]:
+                        self.play(gl, self.base + offset)
         finally:
-            self._lists.depth -= 1
+            self.depth -= 1
 
-    def _play_op(self, dl: DisplayList, op) -> None:
-        what = op[0]
-        if what == "call":
-            op[1](self, *op[2], **op[3])
-        elif what == "draw":
-            _, kind, layout, index, index_size, count, outline = op
-            self._flush()
-            per_vertex = layout == WITH_MATERIAL
-            program = self._geometry_program(per_vertex, False, kind)
-            vao = dl.arrays.get((index, program.glo))
-            if vao is None:
-                vertices, indices = dl.buffers[index], dl.buffers[index + 1]
-                vao = dl.arrays[(index, program.glo)] = vertex_array(
-                    self.ctx, program, vertices, layout, indices, index_size
-                )
-            outlines = None
-            if outline is not None:
+    def _current_row(self, layout: str) -> np.ndarray:
+        """A whole vertex of `layout` holding the current values (the position is never used)."""
+        lit = self.state.lighting
+        row = (0.0, 0.0, 0.0, 0.0) + self.state.current.color + self.state.current.normal
+        if layout == WITH_MATERIAL:
+            row += lit.front.values() + lit.back.values()
+        return np.array(row, dtype=np.float32)
 
-                def outlines():
-                    flags, corners = outline
-                    return self._outline_arrays(per_vertex, layout, self.ctx.buffer(corners), flags)
+    def _play_draw(self, display_list: DisplayList, index: int, run: ListDraw) -> None:
+        self.batch.flush()
+        if run.inherited is not None:
+            run.bring_up_to_date(self._current_row(run.layout))
+        shape = DrawShape(run.kind, material_per_vertex=run.layout == WITH_MATERIAL)
+        program = self.draw.program(shape)
+        vao = display_list.arrays.get((index, program.glo))
+        if vao is None:
+            vao = display_list.arrays[(index, program.glo)] = vertex_array(
+                self.ctx, program, run.buffer, run.layout, run.index_buffer, run.indices.itemsize
+            )
+        outlines = None
+        if run.edge_flags is not None:
 
-            self._draw(kind, program, vao, count, outlines)
-        elif what == "current":
-            _, color, normal, materials = op
-            self.state.color, self.state.normal = color, normal
-            self._attributes = color + normal
-            if materials is not None:
-                lit = self.state.lighting
-                lit.front, lit.back = materials[0].copy(), materials[1].copy()
-                lit.touch()
-        elif what == "list":
-            self._play(op[1])
+            def outlines():
+                corners = self.ctx.buffer(run.drawn[run.indices])
+                return self.draw.outlines(shape, run.layout, corners, run.edge_flags)
 
-    @command()
+        self.draw.draw(run.kind, vao, len(run.indices), outlines)
+
+    def _play_current(self, color, normal, materials) -> None:
+        current = self.state.current
+        current.load(color or current.color, normal or current.normal)
+        if materials is not None:
+            lit = self.state.lighting
+            for played, live in zip(materials, (lit.front, lit.back), strict=True):
+                for name in (*MATERIAL_PROPERTIES, "shininess"):
+                    value = getattr(played, name)
+                    if _known(value if name != "shininess" else (value,)):
+                        setattr(live, name, value)
+            lit.touch_material()
+
+
+class DisplayListCalls:
+    @command(flush=False, compiled=IMMEDIATE)
+    def glGenLists(self, count) -> int:
+        if count < 0:
+            self.errors.record("GL_INVALID_VALUE", "glGenLists with a negative range")
+            return 0
+        if count == 0:
+            return 0
+        used = self.lists.lists
+        first = 1
+        while any(first + i in used for i in range(count)):
+            first += 1
+        for i in range(count):
+            used[first + i] = DisplayList()
+        return first
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glIsList(self, name) -> bool:
+        return int(name) in self.lists.lists
+
+    @command(compiled=IMMEDIATE)
+    def glDeleteLists(self, name, count) -> None:
+        if count < 0:
+            return self.errors.record("GL_INVALID_VALUE", "glDeleteLists with a negative range")
+        for n in range(int(name), int(name) + int(count)):
+            dl = self.lists.lists.pop(n, None)
+            if dl is not None:
+                dl.release()
+
+    @command(compiled=LIST)
+    def glNewList(self, name, mode) -> None:
+        if name == 0:
+            return self.errors.record("GL_INVALID_VALUE", "glNewList(0)")
+        if mode not in (GL_COMPILE, GL_COMPILE_AND_EXECUTE):
+            return self.errors.record("GL_INVALID_ENUM", f"glNewList mode {mode}")
+        if self.lists.compiling is not None:
+            return self.errors.record("GL_INVALID_OPERATION", "glNewList inside glNewList")
+        self.lists.begin(int(name), int(mode))
+
+    @command(compiled=LIST)
+    def glEndList(self) -> None:
+        if self.lists.compiling is None:
+            return self.errors.record("GL_INVALID_OPERATION", "glEndList without glNewList")
+        self.lists.end(self)
+
+    @command(compiled=LIST)
+    def glCallList(self, name) -> None:
+        if self.lists.compiling is not None:
+            return self.lists.call_inside(int(name))
+        self.lists.play(self, int(name))
+
+    @command(flush=False)
     def glListBase(self, base) -> None:
-        self._lists.base = int(base)
+        self.lists.base = int(base)
 
+    @command(compiled=LIST)
     def glCallLists(self, *args) -> None:
-        """PyOpenGL's glCallLists(lists) and C's glCallLists(n, type, lists)."""
+        """PyOpenGL's glCallLists(lists) and C's glCallLists(n, type, lists); glListBase's offset is
+        added when the lists are called (in a list: when it plays)."""
         lists = args[0] if len(args) == 1 else args[2]
         names = np.asarray(lists).reshape(-1)
         if len(args) == 3:
             names = names[: int(args[0])]
-        for name in names:
-            self.glCallList(self._lists.base + int(name))
+        offsets = tuple(int(name) for name in names)
+        if self.lists.compiling is not None:
+            return self.lists.call_inside(offsets, offset_by_base=True)
+        for offset in offsets:
+            self.lists.play(self, self.lists.base + offset)

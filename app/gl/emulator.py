@@ -1,7 +1,25 @@
 """`EmulatedGL`: the lecture's GL 1.x subset with PyOpenGL's names, drawn with moderngl.
 
-Everything is drawn into an offscreen framebuffer (colour texture + depth), which headless
-runs read back and the window blits to its screen. The calls live in mixins, one per concept.
+The emulation is a pipeline of stages, each an object that owns its state and caches; `__init__`
+below composes them in the order a vertex goes through them (docs/emulation.md draws it):
+
+  entry points        the gl* methods: one mixin per concept (state_calls.py, matrix_calls.py,
+                      lighting_calls.py, raster.py, display_lists.py, ...), thin, calling the
+                      stages' public methods; every command passes the seam of commands.py, and
+                      the generated spellings are one table (entry_points.py)
+  current             the current colour, normal (and material) vertices carry   current.py
+  assembly            glBegin/glEnd: vertices into primitives, handed to a sink  assembly.py
+  batch               immediate mode's sink: primitives batched into one draw    draw_batch.py
+  lists               display lists: the sink while compiling, and playback      display_lists.py
+  meshes              GLUT solids, uploaded once                                 meshes.py
+  draw                program for the state, uniforms, fragment state, draw      drawing.py
+    selection           the shader key's inputs -> (key, program)                program_selection.py
+    uniforms            values of the state, written when they changed           lighting_uniforms.py
+  pixels              the pixel-rectangle path of raster operations              pixel_rectangles.py
+  framebuffer         the colour and depth buffers drawn into                    framebuffer.py
+
+Everything is drawn into an offscreen framebuffer (colour texture + depth), which headless runs read
+back and the window blits to its screen.
 """
 
 from __future__ import annotations
@@ -11,21 +29,24 @@ import numpy as np
 
 from app.context import CoreContext
 from app.enums import GL, extensions
-from app.gl.batch import Batch, VertexStream
+from app.gl.assembly import PrimitiveAssembly
 from app.gl.display_lists import DisplayListCalls, DisplayLists
-from app.gl.drawing import DrawCalls
+from app.gl.draw_batch import DrawBatch
+from app.gl.drawing import Draw
 from app.gl.driver import Driver
+from app.gl.entry_points import install_on_class, install_on_namespace
 from app.gl.errors import ErrorFlag
+from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
-from app.gl.lighting_uniforms import UniformCache
 from app.gl.matrix_calls import MatrixCalls
-from app.gl.primitives import IndexCache
-from app.gl.programs import ProgramCache
+from app.gl.meshes import MeshCache
+from app.gl.pixel_rectangles import PixelRectangles
+from app.gl.program_selection import ProgramSelection
+from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
-from app.gl.raster_variants import install_raster_variants
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
 
@@ -38,54 +59,45 @@ class EmulatedGL(
     ImmediateCalls,
     GluCalls,
     GlutCalls,
-    DrawCalls,
     RasterCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int]):
         self.core = core
         self.ctx: moderngl.Context = core.ctx
-        self._driver = Driver(core.get_proc_address)
-        self._errors = ErrorFlag()
+        self.driver = Driver(core.get_proc_address)
+        self.errors = ErrorFlag()
+        self.state = State(*size)
+        self.current = self.state.current
         self.programs = ProgramCache(self.ctx)
-        self._stream = VertexStream(self.ctx)
-        self._batch = Batch()
-        self._index_cache = IndexCache()
-        self._begin_mode: int | None = None
-        self._vertices: list = []
-        self._uniforms = UniformCache()
-        self._programs_by_stamp: dict = {}  # state stamp -> (shader key, program), see _geometry_program
-        self._keys_used: dict = {}  # shader keys drawn with, in first-use order (generated_shaders)
-        self._lists = DisplayLists()
-        self._meshes: dict = {}  # GLUT meshes uploaded once: Mesh -> MeshBuffers
-        self._pixel_textures: dict[bool, moderngl.Texture] = {}
-        self._empty_arrays: dict[int, moderngl.VertexArray] = {}
-        self._luminance: tuple[moderngl.Texture, moderngl.Framebuffer] | None = None
+        # The pipeline, in a vertex's order.
+        self.assembly = PrimitiveAssembly(self.state, self.current, self.errors)
+        self.draw = Draw(self.ctx, self.driver, self.state, ProgramSelection(self.programs))
+        self.batch = DrawBatch(self.ctx, self.driver, self.state, self.draw)
+        self.assembly.sink = self.batch  # display lists take its place while they compile
+        self.lists = DisplayLists(self.ctx, self.state, self.assembly, self.batch, self.draw)
+        self.meshes = MeshCache(self.ctx, self.state, self.draw)
+        self.framebuffer = Framebuffer(self.ctx, size)
+        self.pixels = PixelRectangles(
+            self.ctx, self.driver, self.state, self.programs, self.draw, self.framebuffer
+        )
+        install_on_namespace(self)
         self.ctx.enable_only(moderngl.PROGRAM_POINT_SIZE)
-        self.resize(size)
 
     # --- the framebuffer -----------------------------------------------------------------
     def resize(self, size: tuple[int, int]) -> None:
         """A new framebuffer of `size` (the window's reshape); GL state is kept."""
-        width, height = size
-        if getattr(self, "fbo", None) is not None:
-            self._flush()
-            self.fbo.release()
-            self.color_texture.release()
-            self.depth_buffer.release()
-        self.color_texture = self.ctx.texture((width, height), 4)
-        self.depth_buffer = self.ctx.depth_renderbuffer((width, height))
-        self.fbo = self.ctx.framebuffer([self.color_texture], self.depth_buffer)
-        self.fbo.use()
-        if getattr(self, "state", None) is None:
-            self.state = State(width, height)
-            self._attributes = self.state.color + self.state.normal
-        else:
-            self.state.width, self.state.height = width, height
-        if self._luminance is not None:
-            for item in self._luminance:
-                item.release()
-            self._luminance = None
-        self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        self.batch.flush()
+        self.framebuffer.resize(size)
+        self.state.width, self.state.height = size
+        self.pixels.forget_luminance()
+
+    @property
+    def fbo(self) -> moderngl.Framebuffer | None:
+        return self.framebuffer.fbo
+
+    @property
+    def color_texture(self) -> moderngl.Texture:
+        return self.framebuffer.color_texture
 
     @property
     def size(self) -> tuple[int, int]:
@@ -93,12 +105,11 @@ class EmulatedGL(
 
     def read_image(self) -> np.ndarray:
         """The framebuffer as an (h, w, 4) uint8 array, row 0 at the top."""
-        self._flush()
-        data = self.fbo.read(components=4, alignment=1)
-        return np.frombuffer(data, np.uint8).reshape(self.state.height, self.state.width, 4)[::-1].copy()
+        self.batch.flush()
+        return self.framebuffer.read()
 
     def finish(self) -> None:
-        self._flush()
+        self.batch.flush()
         self.ctx.finish()
 
     def release(self) -> None:
@@ -108,37 +119,40 @@ class EmulatedGL(
         Vertex arrays go before the programs and buffers they name. A second call does nothing."""
         if self.fbo is None:
             return
-        self._flush()
-        self._stream.release()
-        for mesh in self._meshes.values():
-            mesh.release()
-        self._meshes.clear()
-        self._lists.release()
-        for vao in self._empty_arrays.values():
-            vao.release()
-        self._empty_arrays.clear()
-        owned = [self.fbo, self.color_texture, self.depth_buffer, *self._pixel_textures.values()]
-        if self._luminance is not None:
-            owned += [self._luminance[1], self._luminance[0]]
-        for obj in owned:
-            obj.release()
-        self._pixel_textures.clear()
-        self._luminance = None
-        self.programs.release()
-        self._programs_by_stamp.clear()
-        self._uniforms.clear()
-        self.fbo = None
+        self.batch.flush()
+        self.batch.release()
+        self.meshes.release()
+        self.lists.release()
+        self.pixels.release()
+        self.framebuffer.release()
+        self.draw.release()  # the programs last
 
-    # --- shared by the pixel and luminance passes -----------------------------------------
-    def _attribute_free_array(self, program: moderngl.Program) -> moderngl.VertexArray:
-        vao = self._empty_arrays.get(program.glo)
-        if vao is None:
-            vao = self._empty_arrays[program.glo] = self.ctx.vertex_array(program, [])
-        return vao
+    # --- what `python -m app shader SCENE` prints ------------------------------------------
+    def generated_shaders(self) -> list[tuple[str, str, str, str | None]]:
+        """(key, vertex source, fragment source, geometry source or None) of every geometry program
+        this context has drawn with since the last call of `reset_generated_shaders` (or since it
+        was made)."""
+        self.batch.flush()
+        out = []
+        for key in self.draw.selection.keys_used:
+            variant = key.variant()
+            out.append(
+                (
+                    repr(key),
+                    stage_source(variant, "VERTEX_SHADER"),
+                    stage_source(variant, "FRAGMENT_SHADER"),
+                    stage_source(variant, "GEOMETRY_SHADER") if variant.geometry else None,
+                )
+            )
+        return out
+
+    def reset_generated_shaders(self) -> None:
+        self.batch.flush()
+        self.draw.selection.keys_used.clear()
 
 
 for _name, _value in GL.items():
     setattr(EmulatedGL, _name, _value)
 for _name in extensions.NAMES:
     setattr(EmulatedGL, _name, getattr(extensions, _name))
-install_raster_variants(EmulatedGL)
+install_on_class(EmulatedGL)

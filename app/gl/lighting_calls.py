@@ -2,11 +2,9 @@
 
 Positions and spot directions are transformed by the modelview matrix current at the call and
 stored in eye coordinates, as GL specifies. Material changes between glBegin and glEnd are legal
-and travel with the vertices (app/gl/immediate.py, `_material_in_begin`).
+and travel with the vertices (app/gl/assembly.py, `before_material_change`).
 
-GL_COLOR_MATERIAL is kept lazily: while it is enabled the tracked properties *are* the current
-colour (the shader reads the vertex colour), and the stored material catches up only where GL
-would let anyone see it — glGetMaterial, disabling it, or changing glColorMaterial.
+GL_COLOR_MATERIAL is kept lazily (app/gl/lighting_state.py, `Lighting.take_tracked_color`).
 """
 
 from __future__ import annotations
@@ -14,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL, extensions
-from app.gl.commands import command, unsupported
+from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.lighting import COLOR_MATERIAL_PROPERTIES, LIGHT_ENUMS
 
 COLORS = {GL["GL_AMBIENT"]: "ambient", GL["GL_DIFFUSE"]: "diffuse", GL["GL_SPECULAR"]: "specular"}
@@ -45,7 +43,7 @@ class LightingCalls:
     @command()
     def glLightfv(self, light, pname, params) -> None:
         if light not in LIGHT_ENUMS:
-            return self._errors.record("GL_INVALID_ENUM", f"glLight light {light}")
+            return self.errors.record("GL_INVALID_ENUM", f"glLight light {light}")
         source = self.state.lighting.lights[light - GL["GL_LIGHT0"]]
         if pname in COLORS:
             setattr(source, COLORS[pname], _floats(params, 4))
@@ -58,21 +56,21 @@ class LightingCalls:
         elif pname in SCALAR_LIGHT:
             return self._light_scalar(source, pname, _floats(params, 1)[0])
         else:
-            return self._errors.record("GL_INVALID_ENUM", f"glLight pname {pname}")
+            return self.errors.record("GL_INVALID_ENUM", f"glLight pname {pname}")
         self.state.lighting.touch()
 
     def _light_scalar(self, source, pname, value: float) -> None:
         if pname == GL["GL_SPOT_EXPONENT"]:
             if not 0.0 <= value <= 128.0:
-                return self._errors.record("GL_INVALID_VALUE", f"GL_SPOT_EXPONENT {value}")
+                return self.errors.record("GL_INVALID_VALUE", f"GL_SPOT_EXPONENT {value}")
             source.spot_exponent = value
         elif pname == GL["GL_SPOT_CUTOFF"]:
             if not (0.0 <= value <= 90.0 or value == 180.0):
-                return self._errors.record("GL_INVALID_VALUE", f"GL_SPOT_CUTOFF {value}")
+                return self.errors.record("GL_INVALID_VALUE", f"GL_SPOT_CUTOFF {value}")
             source.spot_cutoff = value
         else:
             if value < 0.0:
-                return self._errors.record("GL_INVALID_VALUE", f"attenuation {value}")
+                return self.errors.record("GL_INVALID_VALUE", f"attenuation {value}")
             k = list(source.attenuation)
             k[ATTENUATIONS[pname]] = value
             source.attenuation = tuple(k)
@@ -81,9 +79,9 @@ class LightingCalls:
     @command()
     def glLightf(self, light, pname, param) -> None:
         if pname not in SCALAR_LIGHT:
-            return self._errors.record("GL_INVALID_ENUM", f"glLightf pname {pname}")
+            return self.errors.record("GL_INVALID_ENUM", f"glLightf pname {pname}")
         if light not in LIGHT_ENUMS:
-            return self._errors.record("GL_INVALID_ENUM", f"glLight light {light}")
+            return self.errors.record("GL_INVALID_ENUM", f"glLight light {light}")
         self._light_scalar(self.state.lighting.lights[light - GL["GL_LIGHT0"]], pname, float(param))
 
     glLighti = glLightf
@@ -94,10 +92,10 @@ class LightingCalls:
             values = np.maximum(values / 2147483647.0, -1.0)
         self.glLightfv(light, pname, values)
 
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glGetLightfv(self, light, pname):
         if light not in LIGHT_ENUMS:
-            self._errors.record("GL_INVALID_ENUM", f"glGetLight light {light}")
+            self.errors.record("GL_INVALID_ENUM", f"glGetLight light {light}")
             return None
         source = self.state.lighting.lights[light - GL["GL_LIGHT0"]]
         if pname in COLORS:
@@ -113,15 +111,15 @@ class LightingCalls:
         elif pname in ATTENUATIONS:
             value = (source.attenuation[ATTENUATIONS[pname]],)
         else:
-            self._errors.record("GL_INVALID_ENUM", f"glGetLight pname {pname}")
+            self.errors.record("GL_INVALID_ENUM", f"glGetLight pname {pname}")
             return None
         return np.array(value, dtype=np.float32)
 
     # --- glMaterial --------------------------------------------------------------------
-    @command(flush=False, inside_begin=True)
+    @command(flush=False, inside_begin=True, attribute=True)
     def glMaterialfv(self, face, pname, params) -> None:
         if face not in FACES:
-            return self._errors.record("GL_INVALID_ENUM", f"glMaterial face {face}")
+            return self.errors.record("GL_INVALID_ENUM", f"glMaterial face {face}")
         if pname in MATERIAL_COLORS or pname == GL["GL_AMBIENT_AND_DIFFUSE"]:
             value = _floats(params, 4)
             names = (
@@ -130,26 +128,27 @@ class LightingCalls:
         elif pname == GL["GL_SHININESS"]:
             value = _floats(params, 1)[0]
             if not 0.0 <= value <= 128.0:
-                return self._errors.record("GL_INVALID_VALUE", f"GL_SHININESS {value}")
+                return self.errors.record("GL_INVALID_VALUE", f"GL_SHININESS {value}")
             names = ("shininess",)
         elif pname == GL["GL_COLOR_INDEXES"]:
             raise unsupported("glMaterial", "GL_COLOR_INDEXES (colour-index mode)")
         else:
-            return self._errors.record("GL_INVALID_ENUM", f"glMaterial pname {pname}")
-        if self._begin_mode is None:
-            self._flush()
+            return self.errors.record("GL_INVALID_ENUM", f"glMaterial pname {pname}")
+        inside = self.assembly.mode is not None
+        if inside:
+            self.assembly.before_material_change()
         else:
-            self._before_material_in_begin()
+            self.batch.flush()
         for material in self.state.lighting.materials(face):
             for name in names:
                 setattr(material, name, value)
         self.state.lighting.touch_material()
-        if self._begin_mode is not None:
-            self._material_in_begin()
+        if inside:
+            self.assembly.after_material_change()
 
     def glMaterialf(self, face, pname, param) -> None:
         if pname != GL["GL_SHININESS"]:
-            return self._errors.record("GL_INVALID_ENUM", f"glMaterialf pname {pname}")
+            return self.errors.record("GL_INVALID_ENUM", f"glMaterialf pname {pname}")
         self.glMaterialfv(face, pname, (float(param),))
 
     glMateriali = glMaterialf
@@ -160,39 +159,33 @@ class LightingCalls:
             values = np.maximum(values / 2147483647.0, -1.0)
         self.glMaterialfv(face, pname, values)
 
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glGetMaterialfv(self, face, pname):
         if face not in (GL["GL_FRONT"], GL["GL_BACK"]):
-            self._errors.record("GL_INVALID_ENUM", f"glGetMaterial face {face}")
+            self.errors.record("GL_INVALID_ENUM", f"glGetMaterial face {face}")
             return None
-        self._sync_color_material()
+        self._catch_up_color_material()
         material = self.state.lighting.materials(face)[0]
         if pname in MATERIAL_COLORS:
             return np.array(getattr(material, MATERIAL_COLORS[pname]), dtype=np.float32)
         if pname == GL["GL_SHININESS"]:
             return np.array([material.shininess], dtype=np.float32)
-        self._errors.record("GL_INVALID_ENUM", f"glGetMaterial pname {pname}")
+        self.errors.record("GL_INVALID_ENUM", f"glGetMaterial pname {pname}")
         return None
 
     # --- glColorMaterial and its lazy tracking -------------------------------------------
     @command()
     def glColorMaterial(self, face, mode) -> None:
         if face not in FACES or mode not in COLOR_MATERIAL_PROPERTIES:
-            return self._errors.record("GL_INVALID_ENUM", f"glColorMaterial({face}, {mode})")
-        self._sync_color_material()
+            return self.errors.record("GL_INVALID_ENUM", f"glColorMaterial({face}, {mode})")
+        self._catch_up_color_material()
         self.state.lighting.color_material_face = int(face)
         self.state.lighting.color_material_mode = int(mode)
         self.state.lighting.touch()
 
-    def _sync_color_material(self) -> None:
-        """Write the current colour into the tracked material properties (GL does it eagerly)."""
-        if GL["GL_COLOR_MATERIAL"] not in self.state.enabled:
-            return
-        lit = self.state.lighting
-        for material in lit.materials(lit.color_material_face):
-            for name in COLOR_MATERIAL_PROPERTIES[lit.color_material_mode]:
-                setattr(material, name, tuple(self.state.color))
-        lit.touch_material()
+    def _catch_up_color_material(self) -> None:
+        if GL["GL_COLOR_MATERIAL"] in self.state.enabled:
+            self.state.lighting.take_tracked_color(self.state.current.color)
 
     # --- glLightModel ------------------------------------------------------------------
     @command()
@@ -207,16 +200,16 @@ class LightingCalls:
         elif pname == GL["GL_LIGHT_MODEL_COLOR_CONTROL"]:
             value = int(_floats(params, 1)[0])
             if value not in (GL["GL_SINGLE_COLOR"], GL["GL_SEPARATE_SPECULAR_COLOR"]):
-                return self._errors.record("GL_INVALID_ENUM", f"GL_LIGHT_MODEL_COLOR_CONTROL {value}")
+                return self.errors.record("GL_INVALID_ENUM", f"GL_LIGHT_MODEL_COLOR_CONTROL {value}")
             lit.separate_specular = value == GL["GL_SEPARATE_SPECULAR_COLOR"]
         elif pname == extensions.LIGHT_MODEL_SPECULAR:
             value = int(_floats(params, 1)[0])
             forms = {extensions.SPECULAR_HALF_VECTOR: "half", extensions.SPECULAR_REFLECT: "reflect"}
             if value not in forms:
-                return self._errors.record("GL_INVALID_ENUM", f"LIGHT_MODEL_SPECULAR {value}")
+                return self.errors.record("GL_INVALID_ENUM", f"LIGHT_MODEL_SPECULAR {value}")
             lit.specular_form = forms[value]
         else:
-            return self._errors.record("GL_INVALID_ENUM", f"glLightModel pname {pname}")
+            return self.errors.record("GL_INVALID_ENUM", f"glLightModel pname {pname}")
         lit.touch()
 
     def glLightModelf(self, pname, param) -> None:

@@ -17,6 +17,14 @@ WHITE = (1.0, 1.0, 1.0, 1.0)
 BLACK = (0.0, 0.0, 0.0, 1.0)
 # The order of a material's properties in uniforms and per-vertex attributes.
 MATERIAL_PROPERTIES = ("ambient", "diffuse", "specular", "emission")
+# glColorMaterial's mode -> the material properties the current colour replaces.
+COLOR_MATERIAL_PROPERTIES = {
+    GL["GL_AMBIENT"]: ("ambient",),
+    GL["GL_DIFFUSE"]: ("diffuse",),
+    GL["GL_SPECULAR"]: ("specular",),
+    GL["GL_EMISSION"]: ("emission",),
+    GL["GL_AMBIENT_AND_DIFFUSE"]: ("ambient", "diffuse"),
+}
 
 
 @dataclass
@@ -98,3 +106,12 @@ class Lighting:
         if face == GL["GL_BACK"]:
             return [self.back]
         return [self.front, self.back]
+
+    def take_tracked_color(self, color: tuple) -> None:
+        """GL_COLOR_MATERIAL kept lazily: while it is on, the tracked properties *are* the current
+        colour (the shader reads the vertex colour); they catch up with `color` only where GL would
+        let anyone see it — glGetMaterial, disabling it, or changing glColorMaterial."""
+        for material in self.materials(self.color_material_face):
+            for name in COLOR_MATERIAL_PROPERTIES[self.color_material_mode]:
+                setattr(material, name, tuple(color))
+        self.touch_material()

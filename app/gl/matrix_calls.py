@@ -13,7 +13,7 @@ class MatrixCalls:
     @command()
     def glMatrixMode(self, mode) -> None:
         if mode not in MATRIX_MODES:
-            return self._errors.record("GL_INVALID_ENUM", f"glMatrixMode({mode})")
+            return self.errors.record("GL_INVALID_ENUM", f"glMatrixMode({mode})")
         self.state.matrix_mode = int(mode)
 
     @command()
@@ -23,12 +23,12 @@ class MatrixCalls:
     @command()
     def glPushMatrix(self) -> None:
         if not self.state.current_stack.push():
-            self._errors.record("GL_STACK_OVERFLOW", "glPushMatrix")
+            self.errors.record("GL_STACK_OVERFLOW", "glPushMatrix")
 
     @command()
     def glPopMatrix(self) -> None:
         if not self.state.current_stack.pop():
-            self._errors.record("GL_STACK_UNDERFLOW", "glPopMatrix")
+            self.errors.record("GL_STACK_UNDERFLOW", "glPopMatrix")
 
     @command()
     def glLoadMatrixd(self, m) -> None:
@@ -66,13 +66,13 @@ class MatrixCalls:
     @command()
     def glOrtho(self, left, right, bottom, top, near, far) -> None:
         if left == right or bottom == top or near == far:
-            return self._errors.record("GL_INVALID_VALUE", "glOrtho with an empty volume")
+            return self.errors.record("GL_INVALID_VALUE", "glOrtho with an empty volume")
         self._multiply(transforms.ortho(left, right, bottom, top, near, far))
 
     @command()
     def glFrustum(self, left, right, bottom, top, near, far) -> None:
         if near <= 0 or far <= 0 or left == right or bottom == top or near == far:
-            return self._errors.record(
+            return self.errors.record(
                 "GL_INVALID_VALUE", "glFrustum needs 0 < near != far and a non-empty window"
             )
         self._multiply(transforms.frustum(left, right, bottom, top, near, far))
@@ -80,7 +80,7 @@ class MatrixCalls:
     @command()
     def glViewport(self, x, y, width, height) -> None:
         if width < 0 or height < 0:
-            return self._errors.record("GL_INVALID_VALUE", "glViewport with a negative size")
+            return self.errors.record("GL_INVALID_VALUE", "glViewport with a negative size")
         self.state.viewport = (int(x), int(y), int(width), int(height))
 
     @command()

@@ -12,24 +12,14 @@ import ctypes
 import math
 from dataclasses import replace
 
-import moderngl
 import numpy as np
 
 from app.enums import GL
-from app.gl.commands import command, unsupported
+from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
-from app.gl.programs import Variant
 from app.gl.state import RasterPosition
 
 GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
-TEXTURE_KINDS = {  # kind -> (components, moderngl dtype, internal format)
-    "unorm8": (4, "f1", None),
-    "snorm8": (4, "f1", GL["GL_RGBA8_SNORM"]),
-    "float": (4, "f4", None),
-    # RGB bytes keep three components: the driver stores them as given (no expansion to RGBA).
-    "rgb_unorm8": (3, "f1", None),
-    "rgb_snorm8": (3, "f1", GL["GL_RGB8_SNORM"]),
-}
 TEXTURE_KIND_BY_TYPE = {GL["GL_UNSIGNED_BYTE"]: "unorm8", GL["GL_BYTE"]: "snorm8"}
 # A signed byte (indexed by its bits) as the 8-bit colour buffer stores it: c/127, −128 as −1,
 # clamped to [0, 1], times 255 rounded. No value falls near a rounding tie (k·255/127 is never
@@ -37,9 +27,6 @@ TEXTURE_KIND_BY_TYPE = {GL["GL_UNSIGNED_BYTE"]: "unorm8", GL["GL_BYTE"]: "snorm8
 _SIGNED = np.arange(256) - 256 * (np.arange(256) >= 128)
 SIGNED_TO_BUFFER = np.rint(np.clip(np.maximum(_SIGNED / 127.0, -1.0), 0.0, 1.0) * 255.0).astype(np.uint8)
 SIGNED_TO_BUFFER.setflags(write=False)
-# Upload textures kept between glDrawPixels calls, least recently used released first: 32 MiB holds
-# a scene's labels many times over, or a few full-window float images.
-PIXEL_TEXTURE_BYTES = 32 * 2**20
 # Upload format and swizzle for each glDrawPixels format, on a core profile.
 UPLOAD = {
     GL["GL_RGBA"]: (GL["GL_RGBA"], "RGBA"),
@@ -64,8 +51,9 @@ LUMINANCE_READ = {GL["GL_LUMINANCE"]: GL["GL_RED"], GL["GL_LUMINANCE_ALPHA"]: GL
 
 class RasterCalls:
     # --- the raster position ---------------------------------------------------------
-    def _set_raster_position(self, x, y, z, w) -> None:
-        """GL 2.13 in single precision, step by step as Mesa does it (object -> eye -> clip ->
+    @command()
+    def glRasterPos4d(self, x, y, z, w) -> None:
+        """Every spelling of glRasterPos comes here (app/gl/entry_points.py). GL 2.13 in single precision, step by step as Mesa does it (object -> eye -> clip ->
         window), so that a position on a pixel boundary rounds the same way."""
         s = self.state
         f4 = np.float32
@@ -86,34 +74,34 @@ class RasterCalls:
             float(ndc[1] * half_h + (half_h + f4(vy))),
             float(ndc[2] * half_d + (f4(far) + f4(near)) / f4(2)),
         )
-        s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.color)
+        s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.current.color)
 
     @command()
     def glWindowPos3d(self, x, y, z) -> None:
         near, far = self.state.depth_range
         depth = near + min(max(float(z), 0.0), 1.0) * (far - near)
         self.state.raster = RasterPosition(
-            window=(float(x), float(y), depth), valid=True, color=self.state.color
+            window=(float(x), float(y), depth), valid=True, color=self.state.current.color
         )
 
     # --- glPixelStore, glPixelZoom -----------------------------------------------------
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glPixelStorei(self, pname, value) -> None:
         for store in (self.state.pack, self.state.unpack):
             if set_store(store, pname, value):
                 return
         if pname in STORE_NAMES:
-            return self._errors.record("GL_INVALID_VALUE", f"glPixelStorei({pname}, {value})")
+            return self.errors.record("GL_INVALID_VALUE", f"glPixelStorei({pname}, {value})")
         if pname in NO_EFFECT_ON_2D:
             # Only 3D images use these; glDrawPixels / glReadPixels never do (PyOpenGL sets them).
             if value < 0:
-                return self._errors.record("GL_INVALID_VALUE", f"glPixelStorei({pname}, {value})")
+                return self.errors.record("GL_INVALID_VALUE", f"glPixelStorei({pname}, {value})")
             return
         if pname in UNSUPPORTED_STORE:
             if not value:
                 return
             raise unsupported("glPixelStorei", f"pname {pname} = {value}")
-        return self._errors.record("GL_INVALID_ENUM", f"glPixelStorei pname {pname}")
+        return self.errors.record("GL_INVALID_ENUM", f"glPixelStorei pname {pname}")
 
     glPixelStoref = glPixelStorei
 
@@ -131,11 +119,11 @@ class RasterCalls:
     def _check_pixel_args(self, function: str, width, height, fmt, gl_type, formats) -> bool:
         if fmt not in formats or gl_type not in TYPES:
             if fmt in COMPONENTS or gl_type in TYPES:
-                self._errors.record("GL_INVALID_ENUM", f"{function} format {fmt} / type {gl_type}")
+                self.errors.record("GL_INVALID_ENUM", f"{function} format {fmt} / type {gl_type}")
                 return False
             raise unsupported(function, f"format {fmt} / type {gl_type}")
         if width < 0 or height < 0:
-            self._errors.record("GL_INVALID_VALUE", f"{function} with a negative size")
+            self.errors.record("GL_INVALID_VALUE", f"{function} with a negative size")
             return False
         return True
 
@@ -157,15 +145,15 @@ class RasterCalls:
         kind = TEXTURE_KIND_BY_TYPE.get(gl_type, "float")
         if fmt == GL["GL_RGB"] and kind != "float":
             kind = "rgb_" + kind
-        texture = self._pixel_texture(kind, width, height)
-        self._bind_for_upload(texture)
+        texture = self.pixels.texture(kind, width, height)
+        self.pixels.bind_for_upload(texture)
         for pname, value in self.state.unpack.items():
-            self._driver.glPixelStorei(pname, value)
-        self._driver.glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, upload_format, gl_type, pointer)
-        self._reset_client_store("UNPACK")
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, upload_format, gl_type, pointer)
+        self.pixels.reset_client_store("UNPACK")
         del keep_alive
         texture.swizzle = swizzle
-        self._draw_pixel_rectangle(texture, width, height)
+        self.pixels.draw_rectangle(texture, width, height)
 
     def _draws_pixels_directly(self, fmt, gl_type) -> bool:
         """Whether the image can go straight into the colour buffer: unzoomed, each pixel lands on
@@ -196,13 +184,13 @@ class RasterCalls:
         store[GL["GL_UNPACK_ROW_LENGTH"]] = unpack.row_length or width
         store[GL["GL_UNPACK_SKIP_PIXELS"]] = unpack.skip_pixels + (left - x0)
         store[GL["GL_UNPACK_SKIP_ROWS"]] = unpack.skip_rows + (bottom - y0)
-        self._bind_for_upload(self.color_texture)
+        self.pixels.bind_for_upload(self.color_texture)
         for pname, value in store.items():
-            self._driver.glPixelStorei(pname, value)
-        self._driver.glTexSubImage2D(
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexSubImage2D(
             GL_TEXTURE_2D, 0, left, bottom, right - left, top - bottom, fmt, gl_type, pointer
         )
-        self._reset_client_store("UNPACK")
+        self.pixels.reset_client_store("UNPACK")
 
     # --- glCopyPixels -------------------------------------------------------------------
     @command()
@@ -210,35 +198,32 @@ class RasterCalls:
         if kind != GL["GL_COLOR"]:
             if kind in (GL["GL_DEPTH"], GL["GL_STENCIL"]):
                 raise unsupported("glCopyPixels", "GL_DEPTH / GL_STENCIL")
-            return self._errors.record("GL_INVALID_ENUM", f"glCopyPixels type {kind}")
+            return self.errors.record("GL_INVALID_ENUM", f"glCopyPixels type {kind}")
         if width < 0 or height < 0:
-            return self._errors.record("GL_INVALID_VALUE", "glCopyPixels with a negative size")
+            return self.errors.record("GL_INVALID_VALUE", "glCopyPixels with a negative size")
         s = self.state
         if not s.raster.valid or width == 0 or height == 0:
             return
         if s.zoom == (1.0, 1.0) and GL["GL_DEPTH_TEST"] not in s.enabled:
             return self._blit_copy(int(x), int(y), width, height)
         # Reading the whole source first is what makes overlapping copies behave.
-        texture = self._pixel_texture("unorm8", width, height)
+        texture = self.pixels.texture("unorm8", width, height)
         self.fbo.use()
-        self._bind_for_upload(texture)
-        self._driver.glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, int(x), int(y), width, height)
+        self.pixels.bind_for_upload(texture)
+        self.driver.glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, int(x), int(y), width, height)
         texture.swizzle = "RGBA"
-        self._draw_pixel_rectangle(texture, width, height)
+        self.pixels.draw_rectangle(texture, width, height)
 
     def _blit_copy(self, x: int, y: int, width: int, height: int) -> None:
         """An unzoomed copy with no fragment operations is two framebuffer blits (plain memory
         copies in the driver): the source into a scratch target first, so overlaps behave, then
         to the rounded raster position. GL clips both rectangles to the framebuffers."""
         s = self.state
-        key = ("copy", width, height)
-        scratch = self._pixel_textures.get(key)
-        if scratch is None:
-            scratch = self._pixel_textures[key] = CopyTarget(self.ctx, width, height)
+        scratch = self.pixels.copy_target(width, height)
         rx, ry, _ = s.raster.window
         x0, y0 = math.floor(rx + 0.5), math.floor(ry + 0.5)
-        blit = self._driver.glBlitFramebuffer
-        bind = self._driver.glBindFramebuffer
+        blit = self.driver.glBlitFramebuffer
+        bind = self.driver.glBindFramebuffer
         bind(GL["GL_READ_FRAMEBUFFER"], self.fbo.glo)
         bind(GL["GL_DRAW_FRAMEBUFFER"], scratch.fbo.glo)
         blit(x, y, x + width, y + height, 0, 0, width, height, GL["GL_COLOR_BUFFER_BIT"], GL["GL_NEAREST"])
@@ -250,7 +235,7 @@ class RasterCalls:
         self.fbo.use()
 
     # --- glReadPixels -------------------------------------------------------------------
-    @command()
+    @command(compiled=IMMEDIATE)
     def glReadPixels(self, x, y, width, height, fmt, gl_type, array=None, outputType=None):  # noqa: N803
         read_formats = READ_DIRECT + tuple(LUMINANCE_READ) + (GL["GL_DEPTH_COMPONENT"],)
         if not self._check_pixel_args("glReadPixels", width, height, fmt, gl_type, read_formats):
@@ -266,94 +251,16 @@ class RasterCalls:
         pointer = writable_pointer(result, needed, "glReadPixels")
         source, source_format = self.fbo, fmt
         if fmt in LUMINANCE_READ:
-            source, source_format = self._luminance_framebuffer(), LUMINANCE_READ[fmt]
+            source, source_format = self.pixels.luminance_framebuffer(), LUMINANCE_READ[fmt]
         source.use()
         for pname, value in store.items():
-            self._driver.glPixelStorei(pname, value)
-        self._driver.glReadPixels(int(x), int(y), width, height, source_format, gl_type, pointer)
-        self._reset_client_store("PACK")
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glReadPixels(int(x), int(y), width, height, source_format, gl_type, pointer)
+        self.pixels.reset_client_store("PACK")
         self.fbo.use()
         if array is not None:
             return array  # PyOpenGL hands back the array it wrote into
         return _like_pyopengl(result, width, height, fmt, gl_type, store)
-
-    # --- pixel rectangles: upload textures and the zoomed quad ------------------------------
-    def _pixel_texture(self, kind: str, width: int, height: int) -> moderngl.Texture:
-        """A persistent upload texture of exactly width x height: Mesa samples a texture of the
-        image's own size, and the same size gives the same texel at every interpolated
-        coordinate. `kind` picks the storage the driver converts into cheaply: "unorm8" for
-        GL_UNSIGNED_BYTE, "snorm8" for GL_BYTE (a plain byte copy; the sampler maps c to c/127
-        as Mesa's own texture for it does), "float" for the rest."""
-        key = (kind, width, height)
-        texture = self._pixel_textures.pop(key, None)  # put back last: the most recently used
-        if texture is None:
-            components, dtype, internal = TEXTURE_KINDS[kind]
-            texture = self.ctx.texture((width, height), components, dtype=dtype, internal_format=internal)
-            texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-            self._make_room_for_pixels(_texture_bytes(texture))
-        self._pixel_textures[key] = texture
-        return texture
-
-    def _make_room_for_pixels(self, incoming: int) -> None:
-        """Release the least recently used upload textures until `incoming` more bytes fit the budget:
-        a scene's labels are a few dozen sizes drawn every frame, and making a texture per label per
-        frame cost more than the label's upload."""
-        textures = [(key, t) for key, t in self._pixel_textures.items() if key[0] in TEXTURE_KINDS]
-        total = incoming + sum(_texture_bytes(t) for _, t in textures)
-        for key, texture in textures:
-            if total <= PIXEL_TEXTURE_BYTES:
-                break
-            total -= _texture_bytes(texture)
-            self._pixel_textures.pop(key).release()
-
-    def _bind_for_upload(self, texture: moderngl.Texture) -> None:
-        self._driver.glActiveTexture(GL["GL_TEXTURE0"])
-        self._driver.glBindTexture(GL["GL_TEXTURE_2D"], texture.glo)
-
-    def _draw_pixel_rectangle(self, texture: moderngl.Texture, width: int, height: int) -> None:
-        s = self.state
-        zx, zy = s.zoom
-        if zx == 0 or zy == 0:
-            return
-        program = self.programs.get(Variant("pixel_rectangle.glsl"))
-        x, y, z = s.raster.window
-        # Mesa rounds the raster position to a pixel first ("to satisfy conformance tests"), then
-        # spans the zoomed rectangle and converts it to clip space in single precision.
-        x0, y0 = np.float32(math.floor(x + 0.5)), np.float32(math.floor(y + 0.5))
-        x1, y1 = x0 + np.float32(width * zx), y0 + np.float32(height * zy)
-        fw, fh = np.float32(s.width), np.float32(s.height)
-        one, two = np.float32(1.0), np.float32(2.0)
-        rect = (x0 / fw * two - one, y0 / fh * two - one, x1 / fw * two - one, y1 / fh * two - one)
-        program["u_rect"].value = tuple(float(v) for v in rect)
-        program["u_depth"].value = float(np.float32(z) * two - one)
-        program["u_max_coord"].value = (width / texture.width, height / texture.height)
-        texture.use(0)
-        self._apply_fragment_state(polygons=False)
-        self._attribute_free_array(program).render(moderngl.TRIANGLE_STRIP, vertices=4)
-
-    def _luminance_framebuffer(self) -> moderngl.Framebuffer:
-        """The colour buffer as (L = R + G + B, A) in a float target, for GL_LUMINANCE reads."""
-        if self._luminance is None:
-            texture = self.ctx.texture(self.size, 4, dtype="f4")
-            self._luminance = (texture, self.ctx.framebuffer([texture]))
-        program = self.programs.get(Variant("luminance.glsl"))
-        program["u_color"].value = 0
-        self._luminance[1].use()
-        self.ctx.viewport = (0, 0, *self.size)
-        self.ctx.enable_only(moderngl.NOTHING)
-        self.color_texture.use(0)
-        self._attribute_free_array(program).render(moderngl.TRIANGLE_STRIP, vertices=4)
-        return self._luminance[1]
-
-    def _reset_client_store(self, prefix: str) -> None:
-        """moderngl sets the alignments itself but assumes the other parameters are zero."""
-        for name in ("ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS"):
-            self._driver.glPixelStorei(GL[f"GL_{prefix}_{name}"], 0)
-        self._driver.glPixelStorei(GL[f"GL_{prefix}_ALIGNMENT"], 4)
-
-
-def _texture_bytes(texture: moderngl.Texture) -> int:
-    return texture.width * texture.height * texture.components * int(texture.dtype[1])
 
 
 def _like_pyopengl(raw: np.ndarray, width, height, fmt, gl_type, pack):
@@ -371,15 +278,3 @@ def _like_pyopengl(raw: np.ndarray, width, height, fmt, gl_type, pack):
         if COMPONENTS[fmt] > 1
         else values.reshape(width, height)
     )
-
-
-class CopyTarget:
-    """A scratch colour target for glCopyPixels' source rectangle."""
-
-    def __init__(self, ctx: moderngl.Context, width: int, height: int):
-        self.texture = ctx.texture((width, height), 4)
-        self.fbo = ctx.framebuffer([self.texture])
-
-    def release(self) -> None:
-        self.fbo.release()
-        self.texture.release()

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.enums import GL
+from app.gl.current import CurrentAttributes
 from app.gl.lighting_state import Lighting
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
@@ -34,8 +35,7 @@ class State:
     depth_range: tuple[float, float] = (0.0, 1.0)
     clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     clear_depth: float = 1.0
-    color: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
-    normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    current: CurrentAttributes = field(default_factory=CurrentAttributes)  # colour, normal (§2.7)
     shade_model: int = GL["GL_SMOOTH"]
     point_size: float = 1.0
     line_width: float = 1.0

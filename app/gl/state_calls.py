@@ -6,16 +6,9 @@ import numpy as np
 
 from app.enums import GL, extensions
 from app.gl import transforms
-from app.gl.commands import command, unsupported
-from app.gl.lighting import LIGHT_ENUMS
+from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.lighting import LIGHTING_CAPABILITIES
 
-LIGHTING_CAPABILITIES = {
-    GL["GL_LIGHTING"],
-    *LIGHT_ENUMS,
-    GL["GL_NORMALIZE"],
-    GL["GL_RESCALE_NORMAL"],
-    GL["GL_COLOR_MATERIAL"],
-}
 # Capabilities the emulation implements.
 CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], *LIGHTING_CAPABILITIES}
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
@@ -32,8 +25,8 @@ QUERIES = {
     GL["GL_TEXTURE_MATRIX"]: lambda s: transforms.to_gl(s.texture.top, np.float64),
     GL["GL_VIEWPORT"]: lambda s: np.array(s.viewport, dtype=np.float64),
     GL["GL_DEPTH_RANGE"]: lambda s: np.array(s.depth_range),
-    GL["GL_CURRENT_COLOR"]: lambda s: np.array(s.color),
-    GL["GL_CURRENT_NORMAL"]: lambda s: np.array(s.normal),
+    GL["GL_CURRENT_COLOR"]: lambda s: np.array(s.current.color),
+    GL["GL_CURRENT_NORMAL"]: lambda s: np.array(s.current.normal),
     GL["GL_COLOR_CLEAR_VALUE"]: lambda s: np.array(s.clear_color),
     GL["GL_DEPTH_CLEAR_VALUE"]: lambda s: s.clear_depth,
     GL["GL_CURRENT_RASTER_POSITION"]: lambda s: np.array(s.raster.window + (s.raster.clip_w,)),
@@ -97,7 +90,7 @@ class StateCalls:
     def glClear(self, mask) -> None:
         color, depth = bool(mask & GL["GL_COLOR_BUFFER_BIT"]), bool(mask & GL["GL_DEPTH_BUFFER_BIT"])
         if mask & ~(GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"]):
-            return self._errors.record("GL_INVALID_VALUE", f"glClear mask {mask:#x}")
+            return self.errors.record("GL_INVALID_VALUE", f"glClear mask {mask:#x}")
         if color or depth:
             self.fbo.color_mask = (color,) * 4
             self.fbo.depth_mask = depth
@@ -121,29 +114,29 @@ class StateCalls:
         if cap not in self.capabilities:
             if cap in GL.values():
                 raise unsupported(function, f"capability {cap}")
-            return self._errors.record("GL_INVALID_ENUM", f"{function}({cap})")
+            return self.errors.record("GL_INVALID_ENUM", f"{function}({cap})")
         if cap in LIGHTING_CAPABILITIES:
-            if cap == GL["GL_COLOR_MATERIAL"] and not on:
-                self._sync_color_material()  # the material keeps the last tracked colour
+            if cap == GL["GL_COLOR_MATERIAL"] and not on and cap in self.state.enabled:
+                self.state.lighting.take_tracked_color(self.state.current.color)  # it keeps the last one
             self.state.lighting.touch()  # which lights are uploaded, and in what order
         (self.state.enabled.add if on else self.state.enabled.discard)(int(cap))
 
     @command()
     def glFrontFace(self, mode) -> None:
         if mode not in (GL["GL_CW"], GL["GL_CCW"]):
-            return self._errors.record("GL_INVALID_ENUM", f"glFrontFace({mode})")
+            return self.errors.record("GL_INVALID_ENUM", f"glFrontFace({mode})")
         self.state.front_face = int(mode)
 
     @command()
     def glCullFace(self, mode) -> None:
         if mode not in FACES:
-            return self._errors.record("GL_INVALID_ENUM", f"glCullFace({mode})")
+            return self.errors.record("GL_INVALID_ENUM", f"glCullFace({mode})")
         self.state.cull_face = int(mode)
 
     @command()
     def glPolygonMode(self, face, mode) -> None:
         if face not in FACES or mode not in POLYGON_MODES:
-            return self._errors.record("GL_INVALID_ENUM", f"glPolygonMode({face}, {mode})")
+            return self.errors.record("GL_INVALID_ENUM", f"glPolygonMode({face}, {mode})")
         front, back = self.state.polygon_mode
         if face != GL["GL_BACK"]:
             front = int(mode)
@@ -151,46 +144,46 @@ class StateCalls:
             back = int(mode)
         self.state.polygon_mode = (front, back)
 
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glIsEnabled(self, cap) -> bool:
         return int(cap) in self.state.enabled
 
     @command()
     def glDepthFunc(self, func) -> None:
         if func not in DEPTH_FUNCS:
-            return self._errors.record("GL_INVALID_ENUM", f"glDepthFunc({func})")
+            return self.errors.record("GL_INVALID_ENUM", f"glDepthFunc({func})")
         self.state.depth_func = int(func)
 
     @command()
     def glShadeModel(self, mode) -> None:
         if mode not in self.shade_models:
-            return self._errors.record("GL_INVALID_ENUM", f"glShadeModel({mode})")
+            return self.errors.record("GL_INVALID_ENUM", f"glShadeModel({mode})")
         self.state.shade_model = int(mode)
 
     @command()
     def glPointSize(self, size) -> None:
         if size <= 0:
-            return self._errors.record("GL_INVALID_VALUE", "glPointSize must be positive")
+            return self.errors.record("GL_INVALID_VALUE", "glPointSize must be positive")
         self.state.point_size = float(size)
 
     @command()
     def glLineWidth(self, width) -> None:
         if width <= 0:
-            return self._errors.record("GL_INVALID_VALUE", "glLineWidth must be positive")
+            return self.errors.record("GL_INVALID_VALUE", "glLineWidth must be positive")
         self.state.line_width = float(width)
 
-    @command()
+    @command(compiled=IMMEDIATE)
     def glFlush(self) -> None:
-        self._driver.glFlush()  # moderngl has no flush of its own
+        self.driver.glFlush()  # moderngl has no flush of its own
 
-    @command()
+    @command(compiled=IMMEDIATE)
     def glFinish(self) -> None:
         self.ctx.finish()
 
     def glGetError(self) -> int:
-        if self._begin_mode is not None:
+        if self.assembly.mode is not None:
             return GL["GL_INVALID_OPERATION"]
-        return self._errors.take()
+        return self.errors.take()
 
     # --- glGet* ----------------------------------------------------------------------
     def _query(self, pname) -> np.ndarray | float:
@@ -201,21 +194,21 @@ class StateCalls:
             raise unsupported("glGet", f"pname {pname}")
         return query(self.state)
 
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glGetDoublev(self, pname):
         return self._query(pname)
 
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glGetFloatv(self, pname):
         value = self._query(pname)
         return value.astype(np.float32) if isinstance(value, np.ndarray) else np.float32(value)
 
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glGetIntegerv(self, pname):
         value = self._query(pname)
         return np.rint(value).astype(np.int32) if isinstance(value, np.ndarray) else np.int32(round(value))
 
-    @command(flush=False)
+    @command(flush=False, compiled=IMMEDIATE)
     def glGetBooleanv(self, pname):
         value = self._query(pname)
         return (value != 0).astype(np.uint8) if isinstance(value, np.ndarray) else np.uint8(value != 0)

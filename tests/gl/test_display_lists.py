@@ -70,7 +70,7 @@ def test_list_geometry_is_uploaded_once():
         gl.glNewList(name, gl.GL_COMPILE)
         sphere(gl, 0.5, 8, 6)
         gl.glEndList()
-        compiled = gl._lists.lists[name]
+        compiled = gl.lists.lists[name]
         assert len(compiled.buffers) == 2  # all quad strips merged: one vertex and one index buffer
         vertices, indices = (buffer.size for buffer in compiled.buffers)
         assert vertices == 6 * 18 * 11 * 4  # each strip's vertices once (11 floats), not per triangle

@@ -1,4 +1,4 @@
-"""Batches drawn early (app/gl/drawing.py, EARLY_DRAW_VERTICES): a long run of glBegin/glEnd is
+"""Batches drawn early (app/gl/draw_batch.py, EARLY_DRAW_VERTICES): a long run of glBegin/glEnd is
 drawn in pieces so llvmpipe can rasterise while Python goes on — with the same pixels as one draw,
 against Mesa too, and never for quads whose split Mesa decides per draw."""
 
@@ -9,7 +9,7 @@ import pytest
 from lighting_harness import assert_matches, camera, sphere
 
 import app
-from app.gl import drawing
+from app.gl import draw_batch
 
 
 def lit_spheres(gl, mode_quads: bool = False) -> None:
@@ -35,14 +35,14 @@ def lit_spheres(gl, mode_quads: bool = False) -> None:
 
 
 def pictures(program, threshold: int) -> np.ndarray:
-    original = drawing.EARLY_DRAW_VERTICES
-    drawing.EARLY_DRAW_VERTICES = threshold
+    original = draw_batch.EARLY_DRAW_VERTICES
+    draw_batch.EARLY_DRAW_VERTICES = threshold
     try:
         with app.headless((96, 96)) as gl:
             program(gl)
             return gl.read_image()
     finally:
-        drawing.EARLY_DRAW_VERTICES = original
+        draw_batch.EARLY_DRAW_VERTICES = original
 
 
 @pytest.mark.parametrize("threshold", [64, 1024])
@@ -59,14 +59,14 @@ def test_pieces_match_mesa():
 def test_smooth_quads_stay_one_draw(monkeypatch):
     """Mesa splits smooth quads by whether the whole draw is clipped: pieces could split apart."""
     draws = []
-    original = drawing.DrawCalls._flush
+    original = draw_batch.DrawBatch.flush
 
     def counting(self):
-        draws.append(self._batch.count)
+        draws.append(self.batch.count)
         original(self)
 
-    monkeypatch.setattr(drawing.DrawCalls, "_flush", counting)
-    monkeypatch.setattr(drawing, "EARLY_DRAW_VERTICES", 64)
+    monkeypatch.setattr(draw_batch.DrawBatch, "flush", counting)
+    monkeypatch.setattr(draw_batch, "EARLY_DRAW_VERTICES", 64)
     with app.headless((96, 96)) as gl:
         lit_spheres(gl, mode_quads=True)
         gl.finish()

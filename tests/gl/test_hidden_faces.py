@@ -329,10 +329,10 @@ def test_leaving_hidden_faces_out_changes_no_pixel(seed):
 
 def test_most_random_scenes_leave_faces_out():
     """The identity above is worth something only if the saving ran: count the scenes where it did."""
-    from app.gl import glut_calls
+    from app.gl import meshes
 
     calls = {"left out": 0, "draws": 0}
-    original = glut_calls._visible_indices
+    original = meshes._visible_indices
 
     def counting(buffers, state):
         visible = original(buffers, state)
@@ -340,14 +340,14 @@ def test_most_random_scenes_leave_faces_out():
         calls["left out"] += visible is not None and len(visible) < len(buffers.solid.triangles)
         return visible
 
-    glut_calls._visible_indices = counting
+    meshes._visible_indices = counting
     try:
         for seed in range(24):
             with app.headless(SIZE, fixed_function="emulated") as gl:
                 random_scene(seed)(gl)
                 gl.finish()
     finally:
-        glut_calls._visible_indices = original
+        meshes._visible_indices = original
     assert calls["draws"] == 24
     assert calls["left out"] >= 18, calls
 

@@ -1,11 +1,11 @@
-"""glDrawPixels' upload textures (app/gl/raster.py): kept between calls, least recently used first out."""
+"""glDrawPixels' upload textures (app/gl/pixel_rectangles.py): kept between calls, least recently used first out."""
 
 from __future__ import annotations
 
 import numpy as np
 
 import app
-from app.gl import raster
+from app.gl import pixel_rectangles as raster
 
 
 def draw_sizes(gl, sizes) -> None:
@@ -19,7 +19,7 @@ def draw_sizes(gl, sizes) -> None:
 
 
 def upload_textures(gl) -> dict:
-    return {key: t for key, t in gl._pixel_textures.items() if key[0] in raster.TEXTURE_KINDS}
+    return {key: t for key, t in gl.pixels.textures.items() if key[0] in raster.TEXTURE_KINDS}
 
 
 def test_thirty_label_sizes_are_made_once(monkeypatch):

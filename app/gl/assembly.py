@@ -1,0 +1,143 @@
+"""Primitive assembly: glBegin/glEnd collect vertices — each its position followed by the current
+attributes (app/gl/current.py) on one flat list of floats — and glEnd hands the primitive, with its
+(cached) indices, to the sink: the draw batch in immediate mode (app/gl/batch.py), the list being
+compiled while glNewList is in effect (app/gl/display_lists.py). Both take primitives through the
+same three calls (`layout_for`, `wants_edge_flags`, `add`).
+
+Per-vertex Python work is two list extends — the position, then the current attributes; glEnd
+does no per-vertex work at all. A flat list packs in one pass at the flush, twice as fast as a
+list of per-vertex tuples (measured: 0.09 against 0.18 ms for 2112 vertices), for about 13 ns more
+per glVertex.
+
+glMaterial between glBegin and glEnd (GL allows it, and lights each vertex with the material
+current at that vertex): from the first such call on, every vertex also carries both faces'
+materials (34 floats); at glEnd the vertices before it (`_material_start` floats, BASIC ones) are
+padded with the material current at glBegin, and the primitive goes to the sink in the "material"
+layout, which selects the MATERIAL_PER_VERTEX shader variant. Primitives without glMaterial inside
+never pay for it."""
+
+from __future__ import annotations
+
+from app.enums import GL
+from app.gl.batch import BASIC, FLOATS, LIT, WITH_MATERIAL
+from app.gl.polygon_edges import POLYGON_MODES
+from app.gl.primitives import ASSEMBLY, IndexCache
+
+GL_QUADS, GL_FLAT = GL["GL_QUADS"], GL["GL_FLAT"]
+
+
+class PrimitiveAssembly:
+    def __init__(self, state, current, errors) -> None:
+        self.state = state
+        self.current = current
+        self.errors = errors
+        self.indices = IndexCache()
+        self.sink = None  # set by the composition (app/gl/emulator.py), switched by display lists
+        self.mode: int | None = None  # the glBegin mode while a primitive is open
+        self.floats: list = []
+        self.layout = BASIC  # the primitive's vertex layout, chosen at glBegin
+        self._material_start: int | None = None  # where the first vertex after a glMaterial starts
+        self._material_pad: tuple = ()
+
+    # --- glBegin / glEnd ---------------------------------------------------------------
+    def begin(self, mode) -> None:
+        if self.mode is not None:
+            return self.errors.record("GL_INVALID_OPERATION", "glBegin inside glBegin")
+        if mode not in ASSEMBLY:
+            return self.errors.record("GL_INVALID_ENUM", f"glBegin({mode})")
+        self.mode = int(mode)
+        self.floats = []
+        self._material_start = None
+        self.layout = self.sink.layout_for(self.state)
+        self.current.carry_color(self.layout != LIT)
+
+    def end(self) -> None:
+        if self.mode is None:
+            return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
+        mode, vertices = self.mode, self.floats
+        self.mode, self.floats = None, []
+        layout = self.layout
+        if self._material_start is not None:
+            vertices = _padded(vertices, self._material_start, FLOATS[BASIC], self._material_pad)
+            self._material_start = None
+            self.current.set_material_tail(())
+            layout = WITH_MATERIAL
+        if not vertices:
+            return
+        count = len(vertices) // FLOATS[layout]
+        shade_model = self.state.shade_model
+        kind, indices = self.indices.get(mode, count, shade_model)
+        if indices.size:
+            clipped = self._clipped_indices(mode, count, shade_model)
+            edges = self._edge_flags(mode, count, shade_model, clipped is not None)
+            self.sink.add(kind, layout, vertices, indices, clipped, edges)
+
+    def _edge_flags(self, mode: int, count: int, shade_model: int, has_clipped: bool):
+        """The polygon's edge flags for its triangles (and for the clipped ones), only where the sink
+        will read them (app/gl/polygon_edges.py); None otherwise."""
+        if mode not in POLYGON_MODES or not self.sink.wants_edge_flags(self.state):
+            return None
+        cache = self.indices
+        clipped = cache.edges(mode, count, GL_FLAT) if has_clipped else None
+        return cache.edges(mode, count, shade_model), clipped
+
+    def _clipped_indices(self, mode: int, count: int, shade_model: int):
+        """Smooth GL_QUADS take the other diagonal when Mesa clips the draw (app/gl/primitives.py)."""
+        if mode == GL_QUADS and shade_model != GL_FLAT:
+            return self.indices.get(mode, count, GL_FLAT)[1]
+        return None
+
+    # --- glVertex: the hot path --------------------------------------------------------
+    def vertex2(self, x, y) -> None:
+        if self.mode is not None:
+            floats = self.floats
+            floats += (x, y, 0.0, 1.0)
+            floats += self.current.values
+
+    def vertex3(self, x, y, z) -> None:
+        if self.mode is not None:
+            floats = self.floats
+            floats += (x, y, z, 1.0)
+            floats += self.current.values
+
+    def vertex4(self, x, y, z, w) -> None:
+        if self.mode is not None:
+            floats = self.floats
+            floats += (x, y, z, w)
+            floats += self.current.values
+
+    # --- glMaterial inside glBegin/glEnd -------------------------------------------------
+    def _materials(self) -> tuple[float, ...]:
+        lit = self.state.lighting
+        return lit.front.values() + lit.back.values()
+
+    def before_material_change(self) -> None:
+        """Called before a glMaterial changes the materials while a primitive is open."""
+        if self._material_start is not None:
+            return
+        if self.layout == LIT:  # the material layout extends BASIC: give the vertices a colour
+            color = self.current.color  # read by no variant here (lighting on, no colour material)
+            flat, basic = self.floats, []
+            for i in range(0, len(flat), FLOATS[LIT]):
+                basic += flat[i : i + 4]
+                basic += color
+                basic += flat[i + 4 : i + FLOATS[LIT]]
+            self.floats = basic
+            self.layout = BASIC
+            self.current.carry_color(True)
+        self._material_start = len(self.floats)
+        self._material_pad = self._materials()
+
+    def after_material_change(self) -> None:
+        """From here on the primitive's vertices carry the materials as they now are."""
+        self.current.set_material_tail(self._materials())
+
+
+def _padded(flat: list, start: int, width: int, pad: tuple) -> list:
+    """`flat` with `pad` after each `width`-float vertex of its first `start` floats."""
+    out: list = []
+    for i in range(0, start, width):
+        out += flat[i : i + width]
+        out += pad
+    out += flat[start:]
+    return out

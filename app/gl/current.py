@@ -1,0 +1,87 @@
+"""The current vertex attributes (GL 1.x §2.7): the current colour and normal, and while a glMaterial
+inside glBegin/glEnd is in effect both faces' materials, kept as the one tuple of floats that every
+glVertex appends after its position (app/gl/assembly.py), rebuilt whenever one of them changes.
+
+With lighting on and GL_COLOR_MATERIAL off no shader variant reads the current colour, so the
+primitive's vertices leave it out (the LIT layout: 7 floats instead of 11): `carry_color(False)`.
+glColor still sets the current colour.
+
+The hot spellings (glColor3f, glColor4f, glNormal3f: `color3`, `color4`, `normal3`) keep the
+caller's numbers as they are: numpy converts them at the flush, so a per-call float() would only
+cost time. The other spellings convert through `set_color` / `set_normal`
+(app/gl/entry_points.py)."""
+
+from __future__ import annotations
+
+WHITE = (1.0, 1.0, 1.0, 1.0)
+# Integer colour and normal components map to [-1, 1] or [0, 1] as Mesa maps them
+# (signed: c / (2^(b-1) - 1), with the most negative value clamped to -1).
+SIGNED_SCALE = {"b": 127.0, "s": 32767.0, "i": 2147483647.0}
+UNSIGNED_SCALE = {"ub": 255.0, "us": 65535.0, "ui": 4294967295.0}
+
+
+def normalised(values, suffix: str) -> tuple[float, ...]:
+    """A colour's or normal's components as floats, integers mapped as GL maps them."""
+    if suffix in SIGNED_SCALE:
+        scale = SIGNED_SCALE[suffix]
+        return tuple(max(float(v) / scale, -1.0) for v in values)
+    if suffix in UNSIGNED_SCALE:
+        scale = UNSIGNED_SCALE[suffix]
+        return tuple(float(v) / scale for v in values)
+    return tuple(float(v) for v in values)
+
+
+class CurrentAttributes:
+    def __init__(self) -> None:
+        self.color: tuple = WHITE
+        self.normal: tuple = (0.0, 0.0, 1.0)
+        self._carry_color = True
+        self._color_part: tuple = self.color  # the colour as vertices carry it: () in the LIT layout
+        self.material_tail: tuple = ()  # both faces' materials, after a glMaterial inside glBegin
+        self.values: tuple = self.color + self.normal  # what a glVertex appends to its position
+
+    def carry_color(self, on: bool) -> None:
+        """Whether vertices carry the colour (chosen at glBegin)."""
+        self._carry_color = on
+        self._color_part = self.color if on else ()
+        self.values = self._color_part + self.normal + self.material_tail
+
+    def set_material_tail(self, values: tuple) -> None:
+        self.material_tail = values
+        self.values = self._color_part + self.normal + values
+
+    def load(self, color: tuple, normal: tuple) -> None:
+        """Both at once, as a display list's playback or its compilation sets them."""
+        self.color, self.normal = color, normal
+        self._color_part = color if self._carry_color else ()
+        self.values = self._color_part + normal + self.material_tail
+
+    def set_color(self, rgba: tuple) -> None:
+        self.color = rgba
+        if self._carry_color:
+            self._color_part = rgba
+        self.values = self._color_part + self.normal + self.material_tail
+
+    def set_normal(self, xyz: tuple) -> None:
+        self.normal = xyz
+        self.values = self._color_part + xyz + self.material_tail
+
+    # --- the hot spellings, inlined --------------------------------------------------------
+    def color3(self, r, g, b) -> None:
+        color = (r, g, b, 1.0)
+        self.color = color
+        if self._carry_color:
+            self._color_part = color
+        self.values = self._color_part + self.normal + self.material_tail
+
+    def color4(self, r, g, b, a) -> None:
+        color = (r, g, b, a)
+        self.color = color
+        if self._carry_color:
+            self._color_part = color
+        self.values = self._color_part + self.normal + self.material_tail
+
+    def normal3(self, x, y, z) -> None:
+        normal = (x, y, z)
+        self.normal = normal
+        self.values = self._color_part + normal + self.material_tail

@@ -1,0 +1,97 @@
+"""The batch stage, immediate mode's sink for assembled primitives (app/gl/assembly.py): primitives
+of one kind and layout collect in a `Batch` (app/gl/batch.py) and go to the draw stage
+(app/gl/drawing.py) as one draw when state that a draw needs changes (every state-changing entry
+point flushes first, app/gl/commands.py), at read-back, or early when the batch is large.
+
+A batch this large is drawn and flushed to the rasteriser at the next glEnd rather than at the
+frame's end: llvmpipe then fills it on its threads while the program's Python makes the next
+vertices, instead of after all of them. Measured on the lecture's immediate 32×32 sphere (2112
+vertices, 512², three interleaved runs): 2.83–3.31 -> 2.76–3.02 ms filling the view and
+1.76–1.81 -> 1.46–1.56 ms at 64 px across; 512 and 1600 gain less, as each flush's tile loads and
+stores cost more than the overlap brings, or the overlap shrinks."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.batch import BASIC, LIT, WITH_MATERIAL, Batch
+from app.gl.polygon_edges import corner_flags
+from app.gl.shader_key import DrawShape
+from app.gl.vertex_stream import VertexStream
+
+EARLY_DRAW_VERTICES = 1024
+GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
+GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
+
+
+class DrawBatch:
+    def __init__(self, ctx, driver, state, draw) -> None:
+        self.ctx = ctx
+        self.driver = driver
+        self.state = state
+        self.draw = draw
+        self.batch = Batch()
+        self.stream = VertexStream(ctx)
+
+    # --- the sink's side: what primitive assembly asks and hands over ---------------------
+    def layout_for(self, state) -> str:
+        """LIT where the colour is read by no variant: lit, and no colour material."""
+        enabled = state.enabled
+        if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:
+            return LIT
+        return BASIC
+
+    def wants_edge_flags(self, state) -> bool:
+        """Line mode on either face: polygons are then drawn as their outlines."""
+        return GL_LINE in state.polygon_mode
+
+    def add(
+        self, kind: str, layout: str, vertices: list, indices: np.ndarray, clipped=None, edges=None
+    ) -> None:
+        """One primitive's vertices (a flat list of floats) and its indices into them, provoking vertex
+        last; `clipped`: other indices for when Mesa would clip the draw (smooth GL_QUADS); `edges`:
+        the polygon's edge flags for both (app/gl/polygon_edges.py), where line mode needs them."""
+        batch = self.batch
+        if not batch.add((kind, layout), vertices, indices, clipped, edges):
+            self.flush()
+            batch.add((kind, layout), vertices, indices, clipped, edges)
+        if batch.count >= EARLY_DRAW_VERTICES and batch.divisible:
+            self.flush()
+            self.driver.glFlush()
+
+    # --- the draw -----------------------------------------------------------------------
+    def _takes_pipeline(self, vertices: np.ndarray) -> bool:
+        """Whether Mesa sends the draw through its draw pipeline, which splits quads its own way:
+        a face in line or point mode (its unfilled stage), or a vertex to clip."""
+        front, back = self.state.polygon_mode
+        return front != GL_FILL or back != GL_FILL or _is_clipped(vertices, self.state)
+
+    def flush(self) -> None:
+        taken = self.batch.take(self._takes_pipeline)
+        if taken is None:
+            return
+        (kind, layout), vertices, indices, edges = taken
+        shape = DrawShape(kind, material_per_vertex=layout == WITH_MATERIAL)
+        program = self.draw.program(shape)
+        index_size = self.stream.upload(vertices, indices, layout)
+        outlines = None
+        if edges is not None:
+
+            def outlines():
+                corners = self.ctx.buffer(vertices[indices.reshape(-1)])
+                return self.draw.outlines(shape, layout, corners, corner_flags(edges))
+
+        vao = self.stream.array_for(program, layout, index_size)
+        self.draw.draw(kind, vao, len(indices), outlines)
+
+    def release(self) -> None:
+        self.stream.release()
+
+
+def _is_clipped(vertices: np.ndarray, state) -> bool:
+    """Whether any vertex lies outside the view volume, which sends Mesa's whole draw through its
+    clipping pipeline (-w <= x, y, z <= w in clip coordinates; positions are each layout's first 4)."""
+    clip = vertices[:, :4].astype(np.float64) @ state.clip_from_object().T
+    w = clip[:, 3:4]
+    return bool(np.any(np.abs(clip[:, :3]) > w) or np.any(w <= 0))
