@@ -18,6 +18,11 @@ or material current at that moment (`ListDraw.bring_up_to_date`, a rewrite only 
 since the last call). The list's own settings persist after it, as in GL: where the view changed,
 a "current" entry sets the known values, at the next command, nested call or glEndList.
 
+Where a run's vertices leave an attribute to the caller only in part (a glColor after the run's
+first vertex), Mesa's lists cannot hold it as a vertex attribute ("dangling" references) and play
+the run back through immediate mode, whose GL_QUADS split is the per-draw one of immediate mode
+(app/gl/primitives.py); such a run keeps both splits and chooses as the batch does.
+
 GL_COMPILE_AND_EXECUTE runs the list's commands as they would run after a GL_COMPILE: the list is
 played up to where it was compiled before any command GL executes immediately (a glGet sees the
 effects of the commands before it) and at glEndList."""
@@ -32,6 +37,7 @@ import numpy as np
 
 from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, index_dtype, to_array, vertex_array
 from app.gl.commands import IMMEDIATE, LIST, command
+from app.gl.draw_batch import takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES, Material
 from app.gl.polygon_edges import corner_flags
 from app.gl.shader_key import DrawShape
@@ -61,8 +67,10 @@ class ListDraw:
     indices: np.ndarray
     inherited: np.ndarray | None  # (n, floats) bool: entries taken from the current values at playback
     edge_flags: np.ndarray | None  # one float per triangle corner (line mode), None if all are edges
+    # Played back as immediate mode plays it: the split of an unclipped draw, and its edge flags.
+    unclipped: tuple[np.ndarray, np.ndarray | None] | None = None
     buffer: object = None
-    index_buffer: object = None
+    index_buffers: tuple = ()  # the indices' buffer, and the unclipped ones' where they differ
     written: bytes | None = None  # the current values the buffer last received for `inherited`
     drawn: np.ndarray | None = None  # the vertices as the buffer holds them
 
@@ -243,9 +251,10 @@ class DisplayLists:
         # Smooth quads take the 1–3 diagonal, as Mesa's compiled lists have them whether or not the
         # draw is clipped (measured: immediate mode's 0–2 split differs inside the view).
         chosen = indices if clipped is None else clipped
-        compiling.geometry.append((to_array([vertices], FLOATS[layout]), chosen))
+        compiling.geometry.append((to_array([vertices], FLOATS[layout]), chosen, indices))
         flags = None if edges is None else edges[0 if clipped is None else 1]
-        compiling.edge_flags.append((len(chosen), flags))
+        unclipped_flags = None if edges is None else edges[0]
+        compiling.edge_flags.append((len(chosen), flags, unclipped_flags))
 
     def _close_geometry(self) -> None:
         compiling = self.compiling
@@ -253,25 +262,31 @@ class DisplayLists:
             return
         kind, layout = compiling.geometry_key
         parts = compiling.geometry
-        vertices = np.ascontiguousarray(np.concatenate([v for v, _ in parts]), dtype=np.float32)
-        offsets = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
-        indices = np.concatenate([i.astype(np.int64) + o for (_, i), o in zip(parts, offsets, strict=True)])
-        indices = np.ascontiguousarray(indices, dtype=index_dtype(len(vertices)))
+        vertices = np.ascontiguousarray(np.concatenate([p[0] for p in parts]), dtype=np.float32)
+        offsets = np.cumsum([0] + [len(p[0]) for p in parts[:-1]])
+        dtype = index_dtype(len(vertices))
+        indices, unclipped = (
+            np.ascontiguousarray(
+                np.concatenate([p[which].astype(np.int64) + o for p, o in zip(parts, offsets, strict=True)]),
+                dtype=dtype,
+            )
+            for which in (1, 2)
+        )
         inherited = np.isnan(vertices)
         inherited[:, :4] = False  # positions are the program's own
-        flags = None
-        if any(f is not None for _, f in compiling.edge_flags):
-            flags = np.concatenate(
-                [
-                    np.ones(corners, np.float32) if f is None else corner_flags(f)
-                    for corners, f in compiling.edge_flags
-                ]
-            )
+        flags, unclipped_flags = (
+            _corner_flags([(e[0], e[which]) for e in compiling.edge_flags]) for which in (1, 2)
+        )
         run = ListDraw(kind, layout, vertices, indices, inherited if inherited.any() else None, flags)
+        if _in_part(inherited) and not np.array_equal(indices, unclipped):
+            run.unclipped = (unclipped, unclipped_flags)
         run.drawn = vertices
         target = compiling.target
-        run.buffer, run.index_buffer = self.ctx.buffer(vertices.tobytes()), self.ctx.buffer(indices.tobytes())
-        target.buffers += [run.buffer, run.index_buffer]
+        run.buffer = self.ctx.buffer(vertices.tobytes())
+        run.index_buffers = (self.ctx.buffer(indices.tobytes()),)
+        if run.unclipped is not None:
+            run.index_buffers += (self.ctx.buffer(unclipped.tobytes()),)
+        target.buffers += [run.buffer, *run.index_buffers]
         target.ops.append(("draw", run))
         compiling.geometry, compiling.geometry_key, compiling.edge_flags = [], None, []
 
@@ -314,21 +329,24 @@ class DisplayLists:
         self.batch.flush()
         if run.inherited is not None:
             run.bring_up_to_date(self._current_row(run.layout))
+        which, indices, flags = 0, run.indices, run.edge_flags
+        if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
+            which, (indices, flags) = 1, run.unclipped
         shape = DrawShape(run.kind, material_per_vertex=run.layout == WITH_MATERIAL)
         program = self.draw.program(shape)
-        vao = display_list.arrays.get((index, program.glo))
+        vao = display_list.arrays.get((index, which, program.glo))
         if vao is None:
-            vao = display_list.arrays[(index, program.glo)] = vertex_array(
-                self.ctx, program, run.buffer, run.layout, run.index_buffer, run.indices.itemsize
+            vao = display_list.arrays[(index, which, program.glo)] = vertex_array(
+                self.ctx, program, run.buffer, run.layout, run.index_buffers[which], indices.itemsize
             )
         outlines = None
-        if run.edge_flags is not None:
+        if flags is not None:
 
             def outlines():
-                corners = self.ctx.buffer(run.drawn[run.indices])
-                return self.draw.outlines(shape, run.layout, corners, run.edge_flags)
+                corners = self.ctx.buffer(run.drawn[indices])
+                return self.draw.outlines(shape, run.layout, corners, flags)
 
-        self.draw.draw(run.kind, vao, len(run.indices), outlines)
+        self.draw.draw(run.kind, vao, len(indices), outlines)
 
     def _play_current(self, color, normal, materials) -> None:
         current = self.state.current
@@ -341,6 +359,25 @@ class DisplayLists:
                     if _known(value if name != "shininess" else (value,)):
                         setattr(live, name, value)
             lit.touch_material()
+
+
+def _corner_flags(per_primitive: list) -> np.ndarray | None:
+    """One float per triangle corner for a run's primitives, (corners, flags or None) each; None
+    where every edge is a boundary edge."""
+    if all(flags is None for _, flags in per_primitive):
+        return None
+    return np.concatenate(
+        [
+            np.ones(corners, np.float32) if flags is None else corner_flags(flags)
+            for corners, flags in per_primitive
+        ]
+    )
+
+
+def _in_part(inherited: np.ndarray) -> bool:
+    """Whether some attribute is left to the caller by some of the run's vertices but not all."""
+    column_any, column_all = inherited.any(axis=0), inherited.all(axis=0)
+    return bool(np.any(column_any & ~column_all))
 
 
 class DisplayListCalls:

@@ -62,10 +62,7 @@ class DrawBatch:
 
     # --- the draw -----------------------------------------------------------------------
     def _takes_pipeline(self, vertices: np.ndarray) -> bool:
-        """Whether Mesa sends the draw through its draw pipeline, which splits quads its own way:
-        a face in line or point mode (its unfilled stage), or a vertex to clip."""
-        front, back = self.state.polygon_mode
-        return front != GL_FILL or back != GL_FILL or _is_clipped(vertices, self.state)
+        return takes_pipeline(vertices, self.state)
 
     def flush(self) -> None:
         taken = self.batch.take(self._takes_pipeline)
@@ -89,7 +86,14 @@ class DrawBatch:
         self.stream.release()
 
 
-def _is_clipped(vertices: np.ndarray, state) -> bool:
+def takes_pipeline(vertices: np.ndarray, state) -> bool:
+    """Whether Mesa sends the draw through its draw pipeline, which splits quads its own way:
+    a face in line or point mode (its unfilled stage), or a vertex to clip."""
+    front, back = state.polygon_mode
+    return front != GL_FILL or back != GL_FILL or takes_clipping(vertices, state)
+
+
+def takes_clipping(vertices: np.ndarray, state) -> bool:
     """Whether any vertex lies outside the view volume, which sends Mesa's whole draw through its
     clipping pipeline (-w <= x, y, z <= w in clip coordinates; positions are each layout's first 4)."""
     clip = vertices[:, :4].astype(np.float64) @ state.clip_from_object().T
