@@ -1,0 +1,163 @@
+"""One shader key, one stamp (app/gl/shader_key.py, app/gl/program_selection.py): every state that
+shapes the key selects another program when it changes, a state that shapes nothing keeps the
+program, and the cached answer is always the key built afresh from the state."""
+
+from __future__ import annotations
+
+import pytest
+
+import app
+from app.gl.shader_key import DrawShape, shader_key
+
+
+def triangle(gl, mode=None) -> None:
+    gl.glBegin(gl.GL_TRIANGLES if mode is None else mode)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    gl.glVertex3f(-0.5, -0.5, 0.0)
+    gl.glVertex3f(0.5, -0.5, 0.0)
+    gl.glVertex3f(0.0, 0.5, 0.0)
+    gl.glEnd()
+
+
+def quad(gl) -> None:
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)):
+        gl.glVertex3f(x, y, 0.0)
+    gl.glEnd()
+
+
+def base(gl) -> None:
+    """Lit by one directional light, smooth, shininess 10 (so the shininess-0 quirk is off)."""
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 10.0)
+
+
+def material_inside(gl) -> None:
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex3f(-0.5, -0.5, 0.0)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1.0, 0.0, 0.0, 1.0))
+    gl.glVertex3f(0.5, -0.5, 0.0)
+    gl.glVertex3f(0.0, 0.5, 0.0)
+    gl.glEnd()
+
+
+def spot_with_shininess_zero(gl) -> None:
+    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 40.0)
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 0.0)
+
+
+# Each: (the change, what it draws with; None = the triangle), the key field that must follow.
+SHAPING = {
+    "flat shading": (lambda gl: gl.glShadeModel(gl.GL_FLAT), None, "shading"),
+    "Phong shading": (lambda gl: gl.glShadeModel(gl.PHONG), None, "shading"),
+    "lighting off": (lambda gl: gl.glDisable(gl.GL_LIGHTING), None, "lighting"),
+    "a second light": (lambda gl: gl.glEnable(gl.GL_LIGHT1), None, "lights"),
+    "a positional light": (
+        lambda gl: gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 2, 1)),
+        None,
+        "lights",
+    ),
+    "a spotlight": (lambda gl: gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 40.0), None, "lights"),
+    "attenuation": (
+        lambda gl: (
+            gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (0, 0, 2, 1)),
+            gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 0.5),
+            gl.glEnable(gl.GL_LIGHT1),
+        ),
+        None,
+        "lights",
+    ),
+    "two-sided": (lambda gl: gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1), None, "two_side"),
+    "local viewer": (lambda gl: gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, 1), None, "local_viewer"),
+    "separate specular": (
+        lambda gl: gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR),
+        None,
+        "separate_specular",
+    ),
+    "reflection specular": (
+        lambda gl: gl.glLightModeli(gl.LIGHT_MODEL_SPECULAR, gl.SPECULAR_REFLECT),
+        None,
+        "specular",
+    ),
+    "GL_NORMALIZE": (lambda gl: gl.glEnable(gl.GL_NORMALIZE), None, "normals"),
+    "GL_RESCALE_NORMAL": (lambda gl: gl.glEnable(gl.GL_RESCALE_NORMAL), None, "normals"),
+    "colour material": (lambda gl: gl.glEnable(gl.GL_COLOR_MATERIAL), None, "color_material"),
+    "colour material mode": (
+        lambda gl: (gl.glEnable(gl.GL_COLOR_MATERIAL), gl.glColorMaterial(gl.GL_FRONT, gl.GL_SPECULAR)),
+        None,
+        "color_material",
+    ),
+    "shininess 0 under a spotlight": (spot_with_shininess_zero, None, "shininess_zero_quirk"),
+    "glMaterial inside glBegin": (lambda gl: None, material_inside, "material_per_vertex"),
+    "a GLUT solid": (lambda gl: None, lambda gl: gl.glutSolidCube(0.5), "color_uniform"),
+    "points": (lambda gl: None, lambda gl: triangle(gl, gl.GL_POINTS), "point_snap"),
+    "polygons in line mode": (
+        lambda gl: gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE),
+        quad,
+        "polygon_lines",
+    ),
+}
+# States that are values, not code: the program stays.
+NOT_SHAPING = {
+    "light colour": lambda gl: gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.5, 0.2, 0.1, 1.0)),
+    "light direction": lambda gl: gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1, 1, 1, 0)),
+    "material colour": lambda gl: gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.1, 0.9, 0.1, 1.0)),
+    "shininess 10 to 50": lambda gl: gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 50.0),
+    "current colour": lambda gl: gl.glColor3f(0.3, 0.2, 0.1),
+    "modelview": lambda gl: gl.glRotatef(30.0, 0.0, 1.0, 0.0),
+    "depth test": lambda gl: gl.glEnable(gl.GL_DEPTH_TEST),
+    "culling": lambda gl: gl.glEnable(gl.GL_CULL_FACE),
+    "point size": lambda gl: gl.glPointSize(3.0),
+    "model ambient": lambda gl: gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.1, 0.1, 1.0)),
+}
+
+
+def drawn_with(gl, draw=None):
+    """(key, program) of the draw `draw` makes (the triangle by default)."""
+    (draw or triangle)(gl)
+    gl.finish()
+    return gl.draw.selection.last
+
+
+@pytest.mark.parametrize("change", list(SHAPING))
+def test_each_shaping_state_selects_another_program(change):
+    setup, draw, field = SHAPING[change]
+    with app.headless((8, 8)) as gl:
+        base(gl)
+        key_before, program_before = drawn_with(gl)
+        setup(gl)
+        key_after, program_after = drawn_with(gl, draw)
+        assert program_after is not program_before
+        assert getattr(key_after, field) != getattr(key_before, field), (key_before, key_after)
+        if draw is None:  # the key the cache handed out is the one the state makes
+            assert key_after == shader_key(gl.state, DrawShape("triangles"))
+        setup(gl)  # the same change again: nothing new to select
+        assert drawn_with(gl, draw)[1] is program_after
+        assert gl.glGetError() == 0
+
+
+@pytest.mark.parametrize("change", list(NOT_SHAPING))
+def test_a_value_keeps_the_program(change):
+    with app.headless((8, 8)) as gl:
+        base(gl)
+        key_before, program_before = drawn_with(gl)
+        compiled = len(gl.programs)
+        NOT_SHAPING[change](gl)
+        key_after, program_after = drawn_with(gl)
+        assert program_after is program_before and key_after == key_before
+        assert len(gl.programs) == compiled
+        assert gl.glGetError() == 0
+
+
+def test_going_back_finds_the_first_program():
+    with app.headless((8, 8)) as gl:
+        base(gl)
+        first = drawn_with(gl)[1]
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glEnable(gl.GL_LIGHT2)
+        assert drawn_with(gl)[1] is not first
+        gl.glShadeModel(gl.GL_SMOOTH)
+        gl.glDisable(gl.GL_LIGHT2)
+        assert drawn_with(gl)[1] is first
+        assert gl.glGetError() == 0
