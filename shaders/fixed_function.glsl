@@ -1,7 +1,7 @@
 // GL 1.x vertex processing as fixed-function hardware (and Mesa's ffvertex_prog.c) does it: transform,
 // light (OpenGL 2.1 specification §2.14.1, term for term), clamp, then interpolate or not.
 //
-// Every feature is a #define chosen by app/gl/lighting.py from the GL state; values are uniforms.
+// Every feature is a #define chosen by app/gl/shader_key.py from the GL state; values are uniforms.
 // Undefined features compile to nothing, so the program below is exactly what the state needs.
 //   LIGHTING           the lighting equation; without it the current colour passes through
 //   FLAT_SHADING       glShadeModel(GL_FLAT): the provoking vertex's colour (the emulation puts it last)
@@ -11,7 +11,7 @@
 //   TWO_SIDE, LOCAL_VIEWER, SEPARATE_SPECULAR, SPECULAR_REFLECT (the lecture's (R·V)^n),
 //   NORMALIZE, RESCALE_NORMAL, COLOR_MATERIAL_<FACE>_<PROPERTY>, MATERIAL_PER_VERTEX
 //   (glMaterial between glBegin and glEnd), COLOR_UNIFORM (meshes: the current colour is a uniform),
-//   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/lighting_model.py),
+//   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/oracle/lighting_model.py),
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges).
 //

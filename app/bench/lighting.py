@@ -34,7 +34,7 @@ same.
 The immediate sphere has no such saving: nothing says the program's quads close a convex solid.
 Its floor is the shared draw (the display-list row: about 1.5 ms, 0.3 of PyOpenGL's frame) plus
 the scene's loop and calls (about 0.77 ms; 0.23 ms of that is the loop and the call dispatch, the
-same with empty methods). A batch drawn early (app/gl/drawing.py, EARLY_DRAW_VERTICES) lets
+same with empty methods). A batch drawn early (app/gl/draw_batch.py, EARLY_DRAW_VERTICES) lets
 llvmpipe's threads fill the first half while Python makes the second, but on two cores the work
 adds up to about 3.7 core-ms — 0.77 of Python, 0.3 of packing, upload and vertex work, about 2.6 of
 rasterising — so even a perfect overlap would leave about 0.36 of PyOpenGL's 5.2 ms; measured

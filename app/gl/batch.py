@@ -10,7 +10,7 @@ in up to six), and no per-primitive numpy work happens beyond one small index ad
 Vertex layouts (float32 throughout):
   BASIC          position (4), colour (4), normal (3) — 11 floats
   LIT            position (4), normal (3) — 7 floats; lighting on and GL_COLOR_MATERIAL off, where
-                 no shader variant reads the current colour (app/gl/immediate.py, `_begin_layout`)
+                 no shader variant reads the current colour (app/gl/draw_batch.py, `layout_for`)
   WITH_MATERIAL  BASIC, then the front and back materials (ambient, diffuse, specular, emission,
                  shininess each: 17 floats a face) — 45 floats; only for glMaterial inside glBegin
 """

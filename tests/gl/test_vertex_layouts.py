@@ -1,7 +1,7 @@
 """The immediate-mode vertex layouts against Mesa: lit primitives leave the colour out of their
-vertices (app/gl/immediate.py), which must not show — not when glMaterial inside glBegin switches
-to the material layout, not in a display list compiled lit and played back unlit — and glTranslate
-and glScale, which change the matrix top in place, leave the stack as GL leaves it."""
+vertices (app/gl/assembly.py, app/gl/current.py), which must not show — not when glMaterial inside
+glBegin switches to the material layout, not in a display list compiled lit and played back unlit —
+and glTranslate and glScale, which change the matrix top in place, leave the stack as GL leaves it."""
 
 from __future__ import annotations
 
