@@ -1,13 +1,12 @@
-"""Primitive assembly: glBegin/glEnd collect vertices — each its position followed by the current
-attributes (app/gl/current.py) on one flat list of floats — and glEnd hands the primitive, with its
-(cached) indices, to the sink: the draw batch in immediate mode (app/gl/batch.py), the list being
-compiled while glNewList is in effect (app/gl/display_lists.py). Both take primitives through the
-same three calls (`layout_for`, `wants_edge_flags`, `add`).
+"""Primitive assembly: between glBegin and glEnd the vertices collect in vertex specification
+(app/gl/current.py) — each its position followed by the current attributes, on one flat list of
+floats — and glEnd hands the primitive, with its (cached) indices, to the sink: the draw batch in
+immediate mode (app/gl/draw_batch.py), the list being compiled while glNewList is in effect
+(app/gl/display_lists.py). Both take primitives through the same three calls (`layout_for`,
+`wants_edge_flags`, `add`).
 
 Per-vertex Python work is two list extends — the position, then the current attributes; glEnd
-does no per-vertex work at all. A flat list packs in one pass at the flush, twice as fast as a
-list of per-vertex tuples (measured: 0.09 against 0.18 ms for 2112 vertices), for about 13 ns more
-per glVertex.
+does no per-vertex work at all.
 
 glMaterial between glBegin and glEnd (GL allows it, and lights each vertex with the material
 current at that vertex): from the first such call on, every vertex also carries both faces'
@@ -34,7 +33,6 @@ class PrimitiveAssembly:
         self.indices = IndexCache()
         self.sink = None  # set by the composition (app/gl/emulator.py), switched by display lists
         self.mode: int | None = None  # the glBegin mode while a primitive is open
-        self.floats: list = []
         self.layout = BASIC  # the primitive's vertex layout, chosen at glBegin
         self._material_start: int | None = None  # where the first vertex after a glMaterial starts
         self._material_pad: tuple = ()
@@ -46,16 +44,15 @@ class PrimitiveAssembly:
         if mode not in ASSEMBLY:
             return self.errors.record("GL_INVALID_ENUM", f"glBegin({mode})")
         self.mode = int(mode)
-        self.floats = []
         self._material_start = None
         self.layout = self.sink.layout_for(self.state)
-        self.current.carry_color(self.layout != LIT)
+        self.current.start(self.layout != LIT)
 
     def end(self) -> None:
         if self.mode is None:
             return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
-        mode, vertices = self.mode, self.floats
-        self.mode, self.floats = None, []
+        mode, vertices = self.mode, self.current.take()
+        self.mode = None
         layout = self.layout
         if self._material_start is not None:
             vertices = _padded(vertices, self._material_start, FLOATS[BASIC], self._material_pad)
@@ -87,25 +84,6 @@ class PrimitiveAssembly:
             return self.indices.get(mode, count, GL_FLAT)[1]
         return None
 
-    # --- glVertex: the hot path --------------------------------------------------------
-    def vertex2(self, x, y) -> None:
-        if self.mode is not None:
-            floats = self.floats
-            floats += (x, y, 0.0, 1.0)
-            floats += self.current.values
-
-    def vertex3(self, x, y, z) -> None:
-        if self.mode is not None:
-            floats = self.floats
-            floats += (x, y, z, 1.0)
-            floats += self.current.values
-
-    def vertex4(self, x, y, z, w) -> None:
-        if self.mode is not None:
-            floats = self.floats
-            floats += (x, y, z, w)
-            floats += self.current.values
-
     # --- glMaterial inside glBegin/glEnd -------------------------------------------------
     def _materials(self) -> tuple[float, ...]:
         lit = self.state.lighting
@@ -117,15 +95,15 @@ class PrimitiveAssembly:
             return
         if self.layout == LIT:  # the material layout extends BASIC: give the vertices a colour
             color = self.current.color  # read by no variant here (lighting on, no colour material)
-            flat, basic = self.floats, []
+            flat, basic = self.current.floats, []
             for i in range(0, len(flat), FLOATS[LIT]):
                 basic += flat[i : i + 4]
                 basic += color
                 basic += flat[i + 4 : i + FLOATS[LIT]]
-            self.floats = basic
+            self.current.floats = basic
             self.layout = BASIC
             self.current.carry_color(True)
-        self._material_start = len(self.floats)
+        self._material_start = len(self.current.floats)
         self._material_pad = self._materials()
 
     def after_material_change(self) -> None:

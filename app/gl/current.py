@@ -1,6 +1,12 @@
-"""The current vertex attributes (GL 1.x §2.7): the current colour and normal, and while a glMaterial
-inside glBegin/glEnd is in effect both faces' materials, kept as the one tuple of floats that every
-glVertex appends after its position (app/gl/assembly.py), rebuilt whenever one of them changes.
+"""Vertex specification (GL 1.x §2.7): the current colour and normal, and while a glMaterial inside
+glBegin/glEnd is in effect both faces' materials, kept as the one tuple of floats that every
+glVertex appends after its position, rebuilt whenever one of them changes; and, while a primitive
+is open, its vertices so far, which primitive assembly (app/gl/assembly.py) takes at glEnd.
+
+The vertices are kept here, beside the attributes, because glVertex is the hottest call there is
+(the lecture's immediate sphere makes 2112 a frame): each is two list extends on this one object.
+A flat list packs in one pass at the flush, twice as fast as a list of per-vertex tuples (measured:
+0.09 against 0.18 ms for 2112 vertices), for about 13 ns more per glVertex.
 
 With lighting on and GL_COLOR_MATERIAL off no shader variant reads the current colour, so the
 primitive's vertices leave it out (the LIT layout: 7 floats instead of 11): `carry_color(False)`.
@@ -39,6 +45,38 @@ class CurrentAttributes:
         self._color_part: tuple = self.color  # the colour as vertices carry it: () in the LIT layout
         self.material_tail: tuple = ()  # both faces' materials, after a glMaterial inside glBegin
         self.values: tuple = self.color + self.normal  # what a glVertex appends to its position
+        self.open = False  # between glBegin and glEnd
+        self.floats: list = []  # the open primitive's vertices, floats in a row
+
+    def start(self, carry_color: bool) -> None:
+        """glBegin: a new primitive, whose vertices carry the colour or not."""
+        self.open = True
+        self.floats = []
+        self.carry_color(carry_color)
+
+    def take(self) -> list:
+        """glEnd: the primitive's vertices."""
+        floats, self.floats, self.open = self.floats, [], False
+        return floats
+
+    # --- glVertex: the hot path --------------------------------------------------------
+    def vertex2(self, x, y) -> None:
+        if self.open:
+            floats = self.floats
+            floats += (x, y, 0.0, 1.0)
+            floats += self.values
+
+    def vertex3(self, x, y, z) -> None:
+        if self.open:
+            floats = self.floats
+            floats += (x, y, z, 1.0)
+            floats += self.values
+
+    def vertex4(self, x, y, z, w) -> None:
+        if self.open:
+            floats = self.floats
+            floats += (x, y, z, w)
+            floats += self.values
 
     def carry_color(self, on: bool) -> None:
         """Whether vertices carry the colour (chosen at glBegin)."""

@@ -37,10 +37,9 @@ import numpy as np
 
 from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, index_dtype, to_array, vertex_array
 from app.gl.commands import IMMEDIATE, LIST, command
-from app.gl.draw_batch import takes_pipeline
+from app.gl.draw_batch import SHAPES, takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES, Material
 from app.gl.polygon_edges import corner_flags
-from app.gl.shader_key import DrawShape
 
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
 MAX_LIST_NESTING = 64  # GL_MAX_LIST_NESTING
@@ -332,7 +331,7 @@ class DisplayLists:
         which, indices, flags = 0, run.indices, run.edge_flags
         if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
             which, (indices, flags) = 1, run.unclipped
-        shape = DrawShape(run.kind, material_per_vertex=run.layout == WITH_MATERIAL)
+        shape = SHAPES[run.kind, run.layout]
         program = self.draw.program(shape)
         vao = display_list.arrays.get((index, which, program.glo))
         if vao is None:

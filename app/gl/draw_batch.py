@@ -17,10 +17,17 @@ import numpy as np
 from app.enums import GL
 from app.gl.batch import BASIC, LIT, WITH_MATERIAL, Batch
 from app.gl.polygon_edges import corner_flags
+from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
 from app.gl.vertex_stream import VertexStream
 
 EARLY_DRAW_VERTICES = 1024
+# The shape of each batch's draw, by (kind, layout): made once, not per flush.
+SHAPES = {
+    (kind, layout): DrawShape(kind, material_per_vertex=layout == WITH_MATERIAL)
+    for kind in (TRIANGLES, LINES, POINTS)
+    for layout in (BASIC, LIT, WITH_MATERIAL)
+}
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
 GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
 
@@ -69,7 +76,7 @@ class DrawBatch:
         if taken is None:
             return
         (kind, layout), vertices, indices, edges = taken
-        shape = DrawShape(kind, material_per_vertex=layout == WITH_MATERIAL)
+        shape = SHAPES[kind, layout]
         program = self.draw.program(shape)
         index_size = self.stream.upload(vertices, indices, layout)
         outlines = None

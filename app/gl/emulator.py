@@ -148,7 +148,7 @@ class EmulatedGL(
 
     def reset_generated_shaders(self) -> None:
         self.batch.flush()
-        self.draw.selection.keys_used.clear()
+        self.draw.selection.forget_keys_used()
 
 
 for _name, _value in GL.items():

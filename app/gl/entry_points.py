@@ -2,8 +2,8 @@
 glWindowPos — in one table that names each function, and how each one reaches its stage.
 
 The hot spellings (`direct`) are the stage's own method, bound on each namespace as it is made
-(app/gl/emulator.py): a call of glVertex3f is then one call into primitive assembly, with nothing in
-between (the immediate sphere makes 4224 such calls a frame). The other spellings convert their
+(app/gl/emulator.py): a call of glVertex3f is then one call into vertex specification, with nothing
+in between (the immediate sphere makes 4224 such calls a frame). The other spellings convert their
 arguments first — floats, integer colours normalised, vectors unpacked, positions padded — as
 PyOpenGL's spellings accept them. The class also gets each name (`install_on_class`), calling the
 namespace's own binding, so `EmulatedGL.glVertex3d` exists for whoever looks it up on the class."""
@@ -30,7 +30,7 @@ ENTRY_POINTS = {
     "glVertex2sv": Spelling("vertex", 2, "s", vector=True),
     "glVertex2i": Spelling("vertex", 2, "i"),
     "glVertex2iv": Spelling("vertex", 2, "i", vector=True),
-    "glVertex2f": Spelling("vertex", 2, "f", direct=("assembly", "vertex2")),
+    "glVertex2f": Spelling("vertex", 2, "f", direct=("current", "vertex2")),
     "glVertex2fv": Spelling("vertex", 2, "f", vector=True),
     "glVertex2d": Spelling("vertex", 2, "d"),
     "glVertex2dv": Spelling("vertex", 2, "d", vector=True),
@@ -38,7 +38,7 @@ ENTRY_POINTS = {
     "glVertex3sv": Spelling("vertex", 3, "s", vector=True),
     "glVertex3i": Spelling("vertex", 3, "i"),
     "glVertex3iv": Spelling("vertex", 3, "i", vector=True),
-    "glVertex3f": Spelling("vertex", 3, "f", direct=("assembly", "vertex3")),
+    "glVertex3f": Spelling("vertex", 3, "f", direct=("current", "vertex3")),
     "glVertex3fv": Spelling("vertex", 3, "f", vector=True),
     "glVertex3d": Spelling("vertex", 3, "d"),
     "glVertex3dv": Spelling("vertex", 3, "d", vector=True),
@@ -46,7 +46,7 @@ ENTRY_POINTS = {
     "glVertex4sv": Spelling("vertex", 4, "s", vector=True),
     "glVertex4i": Spelling("vertex", 4, "i"),
     "glVertex4iv": Spelling("vertex", 4, "i", vector=True),
-    "glVertex4f": Spelling("vertex", 4, "f", direct=("assembly", "vertex4")),
+    "glVertex4f": Spelling("vertex", 4, "f", direct=("current", "vertex4")),
     "glVertex4fv": Spelling("vertex", 4, "f", vector=True),
     "glVertex4d": Spelling("vertex", 4, "d"),
     "glVertex4dv": Spelling("vertex", 4, "d", vector=True),
@@ -151,7 +151,7 @@ def bind(gl, name: str, spelling: Spelling):
         return getattr(getattr(gl, stage), method)
     family, n = spelling.family, spelling.components
     if family == "vertex":
-        vertex = gl.assembly.vertex4
+        vertex = gl.current.vertex4
         pad = (0.0, 1.0)[n - 2 :] if n < 4 else ()
 
         def call(*args):

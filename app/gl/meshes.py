@@ -16,8 +16,11 @@ import numpy as np
 
 from app.gl import hidden_faces
 from app.gl.batch import BASIC, index_dtype, vertex_array
-from app.gl.primitives import TRIANGLES, assemble
+from app.gl.primitives import LINES, POINTS, TRIANGLES, assemble
 from app.gl.shader_key import DrawShape
+
+# A mesh's draws: its colour is a uniform (freeglut's arrays carry none).
+MESH_SHAPES = {kind: DrawShape(kind, color_uniform=True) for kind in (TRIANGLES, LINES, POINTS)}
 
 
 @dataclass
@@ -94,7 +97,7 @@ class MeshCache:
     def draw_mesh(self, mesh) -> None:
         buffers = self.buffers(mesh)
         for kind, (index_buffer, count) in buffers.indices.items():
-            program = self.draw.program(DrawShape(kind, color_uniform=True))
+            program = self.draw.program(MESH_SHAPES[kind])
             if kind == TRIANGLES and self.hide_back_faces:
                 visible = _visible_indices(buffers, self.state)
                 if visible is not None:

@@ -22,31 +22,33 @@ class ProgramSelection:
     def __init__(self, programs: ProgramCache) -> None:
         self.programs = programs
         self._by_inputs: dict[tuple, tuple[ShaderKey, moderngl.Program]] = {}
-        self._lighting_stamp: tuple | None = None
+        self._lit = None  # the Lighting whose part below is kept, and its light_version then
+        self._light_version = -1
         self._lighting_part: tuple | None = None
         self.keys_used: dict[ShaderKey, None] = {}  # in first-use order (`python -m app shader`)
         self.last: tuple[ShaderKey, moderngl.Program] | None = None  # what the latest draw used
 
-    def _lighting(self, state) -> tuple:
-        lit = state.lighting
-        stamp = (id(lit), lit.light_version)
-        if stamp != self._lighting_stamp:
-            self._lighting_part = lighting_inputs(state)
-            self._lighting_stamp = stamp
-        return self._lighting_part
-
     def select(self, state, shape: DrawShape) -> tuple[ShaderKey, moderngl.Program]:
         """(key, program) for drawing `shape` in `state`."""
-        inputs = key_inputs(state, shape, self._lighting(state))
+        lit = state.lighting
+        if lit.light_version != self._light_version or lit is not self._lit:
+            self._lighting_part = lighting_inputs(state)
+            self._lit, self._light_version = lit, lit.light_version
+        inputs = key_inputs(state, shape, self._lighting_part)
         found = self._by_inputs.get(inputs)
         if found is None:
             if len(self._by_inputs) >= REMEMBERED:
                 self._by_inputs.clear()
             key = key_from_inputs(inputs)
             found = self._by_inputs[inputs] = (key, self.programs.get(key.variant()))
-        self.keys_used[found[0]] = None
-        self.last = found
+        if found is not self.last:  # consecutive draws mostly share one: no key hashed for them
+            self.keys_used[found[0]] = None
+            self.last = found
         return found
+
+    def forget_keys_used(self) -> None:
+        self.keys_used.clear()
+        self.last = None
 
     def release(self) -> None:
         self._by_inputs.clear()
