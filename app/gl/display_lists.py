@@ -29,6 +29,7 @@ effects of the commands before it) and at glEndList."""
 
 from __future__ import annotations
 
+import ctypes
 import math
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -186,7 +187,7 @@ class DisplayLists:
     def record(self, gl, function, args, kwargs, attribute: bool):
         self._close_geometry()
         self._write_view()
-        self.compiling.target.ops.append(("call", function, args, kwargs))
+        self.compiling.target.ops.append(("call", function, _copied(args), kwargs))
         if attribute:  # runs on the list's view: later vertices of the list carry its values
             return function(gl, *args, **kwargs)
         return None
@@ -358,6 +359,21 @@ class DisplayLists:
                     if _known(value if name != "shininess" else (value,)):
                         setattr(live, name, value)
             lit.touch_material()
+
+
+def _copied(args: tuple) -> tuple:
+    """The arguments as they are now: GL copies what a command reads when the list is compiled, so
+    a caller's array changed afterwards does not change the list."""
+    out = []
+    for arg in args:
+        if isinstance(arg, np.ndarray):
+            arg = arg.copy()
+        elif isinstance(arg, (list, bytearray)):
+            arg = type(arg)(arg)
+        elif isinstance(arg, ctypes.Array):
+            arg = type(arg).from_buffer_copy(arg)
+        out.append(arg)
+    return tuple(out)
 
 
 def _corner_flags(per_primitive: list) -> np.ndarray | None:

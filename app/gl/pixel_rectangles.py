@@ -23,6 +23,7 @@ TEXTURE_KINDS = {  # kind -> (components, moderngl dtype, internal format)
 # Upload textures kept between glDrawPixels calls, least recently used released first: 32 MiB holds
 # a scene's labels many times over, or a few full-window float images.
 PIXEL_TEXTURE_BYTES = 32 * 2**20
+GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
 
 
 class PixelRectangles:
@@ -73,6 +74,74 @@ class PixelRectangles:
         if scratch is None:
             scratch = self.textures[key] = CopyTarget(self.ctx, width, height)
         return scratch
+
+    def write_into_framebuffer(self, width: int, height: int, fmt, gl_type, pointer) -> None:
+        """The image written into the colour buffer's texture at the rounded raster position, clipped
+        to the window: the clipped-off rows and columns are skipped with the unpack parameters."""
+        s = self.state
+        x, y, _ = s.raster.window
+        x0, y0 = math.floor(x + 0.5), math.floor(y + 0.5)  # as `draw_rectangle` rounds it
+        left, bottom = max(x0, 0), max(y0, 0)
+        right, top = min(x0 + width, s.width), min(y0 + height, s.height)
+        if right <= left or top <= bottom:
+            return
+        unpack = s.unpack
+        store = dict(unpack.items())
+        store[GL["GL_UNPACK_ROW_LENGTH"]] = unpack.row_length or width
+        store[GL["GL_UNPACK_SKIP_PIXELS"]] = unpack.skip_pixels + (left - x0)
+        store[GL["GL_UNPACK_SKIP_ROWS"]] = unpack.skip_rows + (bottom - y0)
+        self.bind_for_upload(self.framebuffer.color_texture)
+        for pname, value in store.items():
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexSubImage2D(
+            GL_TEXTURE_2D, 0, left, bottom, right - left, top - bottom, fmt, gl_type, pointer
+        )
+        self.reset_client_store("UNPACK")
+
+    def copy_by_blits(self, x: int, y: int, width: int, height: int) -> None:
+        """An unzoomed copy with no fragment operations is two framebuffer blits (plain memory
+        copies in the driver): the source into a scratch target first, so overlaps behave, then
+        to the rounded raster position. GL clips both rectangles to the framebuffers."""
+        s = self.state
+        scratch = self.copy_target(width, height)
+        rx, ry, _ = s.raster.window
+        x0, y0 = math.floor(rx + 0.5), math.floor(ry + 0.5)
+        blit = self.driver.glBlitFramebuffer
+        bind = self.driver.glBindFramebuffer
+        bind(GL["GL_READ_FRAMEBUFFER"], self.framebuffer.fbo.glo)
+        bind(GL["GL_DRAW_FRAMEBUFFER"], scratch.fbo.glo)
+        blit(x, y, x + width, y + height, 0, 0, width, height, GL["GL_COLOR_BUFFER_BIT"], GL["GL_NEAREST"])
+        bind(GL["GL_READ_FRAMEBUFFER"], scratch.fbo.glo)
+        bind(GL["GL_DRAW_FRAMEBUFFER"], self.framebuffer.fbo.glo)
+        blit(
+            0, 0, width, height, x0, y0, x0 + width, y0 + height, GL["GL_COLOR_BUFFER_BIT"], GL["GL_NEAREST"]
+        )
+        self.framebuffer.fbo.use()
+
+    def upload(self, texture: moderngl.Texture, width: int, height: int, fmt, gl_type, pointer) -> None:
+        """The caller's pixels into `texture`, unpacked by the driver with the GL_UNPACK_* state."""
+        self.bind_for_upload(texture)
+        for pname, value in self.state.unpack.items():
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, fmt, gl_type, pointer)
+        self.reset_client_store("UNPACK")
+
+    def copy_into(self, texture: moderngl.Texture, x: int, y: int, width: int, height: int) -> None:
+        """The colour buffer's rectangle into `texture` (glCopyPixels' source, read whole first)."""
+        self.framebuffer.fbo.use()
+        self.bind_for_upload(texture)
+        self.driver.glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, x, y, width, height)
+
+    def read(self, x, y, width, height, fmt, gl_type, pointer, store, luminance: bool = False) -> None:
+        """glReadPixels into `pointer`, packed by the driver with `store`; `luminance` reads the
+        (R + G + B, A) target instead of the colour buffer."""
+        source = self.luminance_framebuffer() if luminance else self.framebuffer.fbo
+        source.use()
+        for pname, value in store.items():
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glReadPixels(int(x), int(y), width, height, fmt, gl_type, pointer)
+        self.reset_client_store("PACK")
+        self.framebuffer.fbo.use()
 
     def bind_for_upload(self, texture: moderngl.Texture) -> None:
         self.driver.glActiveTexture(GL["GL_TEXTURE0"])

@@ -9,7 +9,6 @@ window-space quad sampled with the spec's zoom rule, as Mesa's own glDrawPixels 
 from __future__ import annotations
 
 import ctypes
-import math
 from dataclasses import replace
 
 import numpy as np
@@ -19,7 +18,6 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
 from app.gl.state import RasterPosition
 
-GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
 TEXTURE_KIND_BY_TYPE = {GL["GL_UNSIGNED_BYTE"]: "unorm8", GL["GL_BYTE"]: "snorm8"}
 # A signed byte (indexed by its bits) as the 8-bit colour buffer stores it: c/127, −128 as −1,
 # clamped to [0, 1], times 255 rounded. No value falls near a rounding tie (k·255/127 is never
@@ -140,17 +138,13 @@ class RasterCalls:
                 # Each byte converts on its own, wherever it sits: so the whole span at once.
                 keep_alive = np.take(SIGNED_TO_BUFFER, keep_alive.view(np.uint8).reshape(-1)[:needed])
                 pointer, gl_type = keep_alive.ctypes.data_as(ctypes.c_void_p), GL["GL_UNSIGNED_BYTE"]
-            return self._draw_pixels_into_framebuffer(width, height, fmt, gl_type, pointer)
+            return self.pixels.write_into_framebuffer(width, height, fmt, gl_type, pointer)
         upload_format, swizzle = UPLOAD[fmt]
         kind = TEXTURE_KIND_BY_TYPE.get(gl_type, "float")
         if fmt == GL["GL_RGB"] and kind != "float":
             kind = "rgb_" + kind
         texture = self.pixels.texture(kind, width, height)
-        self.pixels.bind_for_upload(texture)
-        for pname, value in self.state.unpack.items():
-            self.driver.glPixelStorei(pname, value)
-        self.driver.glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, width, height, upload_format, gl_type, pointer)
-        self.pixels.reset_client_store("UNPACK")
+        self.pixels.upload(texture, width, height, upload_format, gl_type, pointer)
         del keep_alive
         texture.swizzle = swizzle
         self.pixels.draw_rectangle(texture, width, height)
@@ -169,29 +163,6 @@ class RasterCalls:
             and fmt in (GL["GL_RGBA"], GL["GL_RGB"])
         )
 
-    def _draw_pixels_into_framebuffer(self, width: int, height: int, fmt, gl_type, pointer) -> None:
-        """The image written into the colour buffer's texture at the rounded raster position, clipped
-        to the window: the clipped-off rows and columns are skipped with the unpack parameters."""
-        s = self.state
-        x, y, _ = s.raster.window
-        x0, y0 = math.floor(x + 0.5), math.floor(y + 0.5)  # as `_draw_pixel_rectangle` rounds it
-        left, bottom = max(x0, 0), max(y0, 0)
-        right, top = min(x0 + width, s.width), min(y0 + height, s.height)
-        if right <= left or top <= bottom:
-            return
-        unpack = s.unpack
-        store = dict(unpack.items())
-        store[GL["GL_UNPACK_ROW_LENGTH"]] = unpack.row_length or width
-        store[GL["GL_UNPACK_SKIP_PIXELS"]] = unpack.skip_pixels + (left - x0)
-        store[GL["GL_UNPACK_SKIP_ROWS"]] = unpack.skip_rows + (bottom - y0)
-        self.pixels.bind_for_upload(self.color_texture)
-        for pname, value in store.items():
-            self.driver.glPixelStorei(pname, value)
-        self.driver.glTexSubImage2D(
-            GL_TEXTURE_2D, 0, left, bottom, right - left, top - bottom, fmt, gl_type, pointer
-        )
-        self.pixels.reset_client_store("UNPACK")
-
     # --- glCopyPixels -------------------------------------------------------------------
     @command()
     def glCopyPixels(self, x, y, width, height, kind) -> None:
@@ -205,34 +176,12 @@ class RasterCalls:
         if not s.raster.valid or width == 0 or height == 0:
             return
         if s.zoom == (1.0, 1.0) and GL["GL_DEPTH_TEST"] not in s.enabled:
-            return self._blit_copy(int(x), int(y), width, height)
+            return self.pixels.copy_by_blits(int(x), int(y), width, height)
         # Reading the whole source first is what makes overlapping copies behave.
         texture = self.pixels.texture("unorm8", width, height)
-        self.fbo.use()
-        self.pixels.bind_for_upload(texture)
-        self.driver.glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, int(x), int(y), width, height)
+        self.pixels.copy_into(texture, int(x), int(y), width, height)
         texture.swizzle = "RGBA"
         self.pixels.draw_rectangle(texture, width, height)
-
-    def _blit_copy(self, x: int, y: int, width: int, height: int) -> None:
-        """An unzoomed copy with no fragment operations is two framebuffer blits (plain memory
-        copies in the driver): the source into a scratch target first, so overlaps behave, then
-        to the rounded raster position. GL clips both rectangles to the framebuffers."""
-        s = self.state
-        scratch = self.pixels.copy_target(width, height)
-        rx, ry, _ = s.raster.window
-        x0, y0 = math.floor(rx + 0.5), math.floor(ry + 0.5)
-        blit = self.driver.glBlitFramebuffer
-        bind = self.driver.glBindFramebuffer
-        bind(GL["GL_READ_FRAMEBUFFER"], self.fbo.glo)
-        bind(GL["GL_DRAW_FRAMEBUFFER"], scratch.fbo.glo)
-        blit(x, y, x + width, y + height, 0, 0, width, height, GL["GL_COLOR_BUFFER_BIT"], GL["GL_NEAREST"])
-        bind(GL["GL_READ_FRAMEBUFFER"], scratch.fbo.glo)
-        bind(GL["GL_DRAW_FRAMEBUFFER"], self.fbo.glo)
-        blit(
-            0, 0, width, height, x0, y0, x0 + width, y0 + height, GL["GL_COLOR_BUFFER_BIT"], GL["GL_NEAREST"]
-        )
-        self.fbo.use()
 
     # --- glReadPixels -------------------------------------------------------------------
     @command(compiled=IMMEDIATE)
@@ -249,15 +198,12 @@ class RasterCalls:
         if array is None:
             result = np.empty(max(needed, 1), dtype=np.uint8)
         pointer = writable_pointer(result, needed, "glReadPixels")
-        source, source_format = self.fbo, fmt
         if fmt in LUMINANCE_READ:
-            source, source_format = self.pixels.luminance_framebuffer(), LUMINANCE_READ[fmt]
-        source.use()
-        for pname, value in store.items():
-            self.driver.glPixelStorei(pname, value)
-        self.driver.glReadPixels(int(x), int(y), width, height, source_format, gl_type, pointer)
-        self.pixels.reset_client_store("PACK")
-        self.fbo.use()
+            self.pixels.read(
+                x, y, width, height, LUMINANCE_READ[fmt], gl_type, pointer, store, luminance=True
+            )
+        else:
+            self.pixels.read(x, y, width, height, fmt, gl_type, pointer, store)
         if array is not None:
             return array  # PyOpenGL hands back the array it wrote into
         return _like_pyopengl(result, width, height, fmt, gl_type, store)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 import app
@@ -146,5 +147,23 @@ def test_depth_test(func):
         sphere(gl, 1.0, 12, 8)
         gl.glTranslatef(0.5, 0.0, 0.6)
         sphere(gl, 0.6, 12, 8)
+
+    assert_matches(program)
+
+
+def test_a_list_keeps_its_arguments_as_they_were_when_compiled():
+    def program(gl):
+        lit_scene(gl)
+        position = np.array([1.0, 1.0, 1.0, 0.0])
+        diffuse = [0.9, 0.3, 0.2, 1.0]
+        name = gl.glGenLists(1)
+        gl.glNewList(name, gl.GL_COMPILE)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, position)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, diffuse)
+        sphere(gl, 0.8, 12, 8)
+        gl.glEndList()
+        position[:] = (-1.0, 0.0, 0.2, 0.0)  # changed after compiling: the list has its own copy
+        diffuse[1] = 1.0
+        gl.glCallList(name)
 
     assert_matches(program)
