@@ -23,6 +23,19 @@ class Framebuffer:
         self.fbo.use()
         self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
 
+    def clear(self, color: bool, depth: bool, clear_color: tuple, clear_depth: float) -> None:
+        """glClear of the colour buffer, the depth buffer or both."""
+        fbo = self.fbo
+        fbo.color_mask = (color,) * 4
+        fbo.depth_mask = depth
+        fbo.clear(*clear_color, depth=clear_depth)
+        fbo.color_mask = (True,) * 4
+        fbo.depth_mask = True
+        # moderngl's clear leaves the driver's glColorMask/glDepthMask at the masks used for the
+        # clear; binding again applies the restored ones (a depth-only clear otherwise masks every
+        # later colour write).
+        fbo.use()
+
     def read(self) -> np.ndarray:
         """The colour buffer as an (h, w, 4) uint8 array, row 0 at the top."""
         width, height = self.size

@@ -92,15 +92,7 @@ class StateCalls:
         if mask & ~(GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"]):
             return self.errors.record("GL_INVALID_VALUE", f"glClear mask {mask:#x}")
         if color or depth:
-            self.fbo.color_mask = (color,) * 4
-            self.fbo.depth_mask = depth
-            self.fbo.clear(*self.state.clear_color, depth=self.state.clear_depth)
-            self.fbo.color_mask = (True,) * 4
-            self.fbo.depth_mask = True
-            # moderngl's clear leaves the driver's glColorMask/glDepthMask at the masks used for
-            # the clear; binding again applies the restored ones (a depth-only clear otherwise
-            # masks every later colour write).
-            self.fbo.use()
+            self.framebuffer.clear(color, depth, self.state.clear_color, self.state.clear_depth)
 
     @command()
     def glEnable(self, cap) -> None:
