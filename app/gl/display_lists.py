@@ -1,5 +1,5 @@
-"""Display lists (GL 1.x §5.4): the stage that compiles and plays them, and their entry points
-glGenLists, glNewList, glEndList, glCallList(s), glListBase, glDeleteLists, glIsList.
+"""Display lists (GL 1.x §5.4): the stage that compiles and plays them (its entry points are in
+app/gl/display_list_calls.py).
 
 Compiling records what GL records, through the pipeline's own seams: commands arrive from the
 command seam (app/gl/commands.py) as (function, arguments), replayed on glCallList; geometry arrives
@@ -37,7 +37,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, index_dtype, to_array, vertex_array
-from app.gl.commands import IMMEDIATE, LIST, command
 from app.gl.draw_batch import SHAPES, takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES, Material
 from app.gl.polygon_edges import corner_flags
@@ -393,73 +392,3 @@ def _in_part(inherited: np.ndarray) -> bool:
     """Whether some attribute is left to the caller by some of the run's vertices but not all."""
     column_any, column_all = inherited.any(axis=0), inherited.all(axis=0)
     return bool(np.any(column_any & ~column_all))
-
-
-class DisplayListCalls:
-    @command(flush=False, compiled=IMMEDIATE)
-    def glGenLists(self, count) -> int:
-        if count < 0:
-            self.errors.record("GL_INVALID_VALUE", "glGenLists with a negative range")
-            return 0
-        if count == 0:
-            return 0
-        used = self.lists.lists
-        first = 1
-        while any(first + i in used for i in range(count)):
-            first += 1
-        for i in range(count):
-            used[first + i] = DisplayList()
-        return first
-
-    @command(flush=False, compiled=IMMEDIATE)
-    def glIsList(self, name) -> bool:
-        return int(name) in self.lists.lists
-
-    @command(compiled=IMMEDIATE)
-    def glDeleteLists(self, name, count) -> None:
-        if count < 0:
-            return self.errors.record("GL_INVALID_VALUE", "glDeleteLists with a negative range")
-        for n in range(int(name), int(name) + int(count)):
-            dl = self.lists.lists.pop(n, None)
-            if dl is not None:
-                dl.release()
-
-    @command(compiled=LIST)
-    def glNewList(self, name, mode) -> None:
-        if name == 0:
-            return self.errors.record("GL_INVALID_VALUE", "glNewList(0)")
-        if mode not in (GL_COMPILE, GL_COMPILE_AND_EXECUTE):
-            return self.errors.record("GL_INVALID_ENUM", f"glNewList mode {mode}")
-        if self.lists.compiling is not None:
-            return self.errors.record("GL_INVALID_OPERATION", "glNewList inside glNewList")
-        self.lists.begin(int(name), int(mode))
-
-    @command(compiled=LIST)
-    def glEndList(self) -> None:
-        if self.lists.compiling is None:
-            return self.errors.record("GL_INVALID_OPERATION", "glEndList without glNewList")
-        self.lists.end(self)
-
-    @command(compiled=LIST)
-    def glCallList(self, name) -> None:
-        if self.lists.compiling is not None:
-            return self.lists.call_inside(int(name))
-        self.lists.play(self, int(name))
-
-    @command(flush=False)
-    def glListBase(self, base) -> None:
-        self.lists.base = int(base)
-
-    @command(compiled=LIST)
-    def glCallLists(self, *args) -> None:
-        """PyOpenGL's glCallLists(lists) and C's glCallLists(n, type, lists); glListBase's offset is
-        added when the lists are called (in a list: when it plays)."""
-        lists = args[0] if len(args) == 1 else args[2]
-        names = np.asarray(lists).reshape(-1)
-        if len(args) == 3:
-            names = names[: int(args[0])]
-        offsets = tuple(int(name) for name in names)
-        if self.lists.compiling is not None:
-            return self.lists.call_inside(offsets, offset_by_base=True)
-        for offset in offsets:
-            self.lists.play(self, self.lists.base + offset)

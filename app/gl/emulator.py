@@ -4,7 +4,7 @@ The emulation is a pipeline of stages, each an object that owns its state and ca
 below composes them in the order a vertex goes through them (docs/emulation.md draws it):
 
   entry points        the gl* methods: one mixin per concept (state_calls.py, matrix_calls.py,
-                      lighting_calls.py, raster.py, display_lists.py, ...), thin, calling the
+                      lighting_calls.py, raster.py, display_list_calls.py, ...), thin, calling the
                       stages' public methods; every command passes the seam of commands.py, and
                       the generated spellings are one table (entry_points.py)
   current             the current colour, normal (and material) vertices carry   current.py
@@ -30,7 +30,8 @@ import numpy as np
 from app.context import CoreContext
 from app.enums import GL, extensions
 from app.gl.assembly import PrimitiveAssembly
-from app.gl.display_lists import DisplayListCalls, DisplayLists
+from app.gl.display_list_calls import DisplayListCalls
+from app.gl.display_lists import DisplayLists
 from app.gl.draw_batch import DrawBatch
 from app.gl.drawing import Draw
 from app.gl.driver import Driver
