@@ -20,9 +20,11 @@ cost time. The other spellings convert through `set_color` / `set_normal`
 from __future__ import annotations
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
-# Integer colour and normal components map to [-1, 1] or [0, 1] as Mesa maps them
-# (signed: c / (2^(b-1) - 1), with the most negative value clamped to -1).
-SIGNED_SCALE = {"b": 127.0, "s": 32767.0, "i": 2147483647.0}
+# Integer colour and normal components map to [-1, 1] or [0, 1] as Mesa's compatibility profile
+# maps them: unsigned c / (2^b - 1); signed (2c + 1) / (2^b - 1), GL 2.1's table 2.9, so that
+# -128 is -1 and 127 is 1 (not c / 127: measured, glColor3b(100, -50, 25) reads back
+# 0.7882, -0.3882, 0.2 from Mesa, tests/gl/test_entry_points.py).
+SIGNED_SCALE = {"b": 255.0, "s": 65535.0, "i": 4294967295.0}
 UNSIGNED_SCALE = {"ub": 255.0, "us": 65535.0, "ui": 4294967295.0}
 
 
@@ -30,7 +32,7 @@ def normalised(values, suffix: str) -> tuple[float, ...]:
     """A colour's or normal's components as floats, integers mapped as GL maps them."""
     if suffix in SIGNED_SCALE:
         scale = SIGNED_SCALE[suffix]
-        return tuple(max(float(v) / scale, -1.0) for v in values)
+        return tuple((2.0 * float(v) + 1.0) / scale for v in values)
     if suffix in UNSIGNED_SCALE:
         scale = UNSIGNED_SCALE[suffix]
         return tuple(float(v) / scale for v in values)
