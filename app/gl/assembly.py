@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from app.enums import GL
 from app.gl.batch import BASIC, FLOATS, LIT, WITH_MATERIAL
-from app.gl.polygon_edges import POLYGON_MODES
+from app.gl.polygon_edges import POLYGON_PRIMITIVES
 from app.gl.primitives import ASSEMBLY, IndexCache
 
 GL_QUADS, GL_FLAT = GL["GL_QUADS"], GL["GL_FLAT"]
@@ -72,7 +72,7 @@ class PrimitiveAssembly:
     def _edge_flags(self, mode: int, count: int, shade_model: int, has_clipped: bool):
         """The polygon's edge flags for its triangles (and for the clipped ones), only where the sink
         will read them (app/gl/polygon_edges.py); None otherwise."""
-        if mode not in POLYGON_MODES or not self.sink.wants_edge_flags(self.state):
+        if mode not in POLYGON_PRIMITIVES or not self.sink.wants_edge_flags(self.state):
             return None
         cache = self.indices
         clipped = cache.edges(mode, count, GL_FLAT) if has_clipped else None

@@ -17,13 +17,13 @@ import numpy as np
 
 from app.enums import GL
 
-POLYGON_MODES = (GL["GL_QUADS"], GL["GL_QUAD_STRIP"], GL["GL_POLYGON"])
+POLYGON_PRIMITIVES = (GL["GL_QUADS"], GL["GL_QUAD_STRIP"], GL["GL_POLYGON"])
 
 
 def boundary_flags(mode: int, vertex_count: int, triangles: np.ndarray) -> np.ndarray | None:
     """(m, 3) bool for the (m, 3) corner indices of one primitive's triangles; None where every
     edge is a boundary edge (every other primitive)."""
-    if mode not in POLYGON_MODES:
+    if mode not in POLYGON_PRIMITIVES:
         return None
     corners = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
     apart = np.abs(corners - np.roll(corners, -1, axis=1))
