@@ -24,8 +24,10 @@ RECORDED, IMMEDIATE, LIST = "recorded", "immediate", "list"
 def command(
     flush: bool = True, inside_begin: bool = False, compiled: str = RECORDED, attribute: bool = False
 ):
-    """`attribute`: the command also shapes the vertices a list compiles (glMaterial), so it runs on
-    the list's own view of the current values while it is recorded."""
+    """`flush`: the command changes what a draw needs, so the batch is drawn first; `inside_begin`:
+    GL allows it between glBegin and glEnd; `compiled`: RECORDED, IMMEDIATE or LIST (above);
+    `attribute`: it also shapes the vertices a list compiles (glMaterial), so it runs on the list's
+    own view of the current values while it is recorded."""
 
     def decorate(method):
         name = method.__name__
@@ -46,7 +48,6 @@ def command(
                 self.batch.flush()
             return method(self, *args, **kwargs)
 
-        wrapper.compiled = compiled
         return wrapper
 
     return decorate
