@@ -10,7 +10,7 @@ in up to six), and no per-primitive numpy work happens beyond one small index ad
 Vertex layouts (float32 throughout):
   BASIC          position (4), colour (4), normal (3) — 11 floats
   LIT            position (4), normal (3) — 7 floats; lighting on and GL_COLOR_MATERIAL off, where
-                 no shader variant reads the current colour (app/gl/immediate.py, `_begin_layout`)
+                 no shader variant reads the current colour (app/gl/draw_batch.py, `layout_for`)
   WITH_MATERIAL  BASIC, then the front and back materials (ambient, diffuse, specular, emission,
                  shininess each: 17 floats a face) — 45 floats; only for glMaterial inside glBegin
 """
@@ -152,57 +152,3 @@ class Batch:
         self.key, self.values, self.index_parts, self.clipped_parts = None, [], [], []
         self.offsets, self.count, self.divisible, self.edge_parts = [], 0, True, []
         return key, vertices, indices, edges
-
-
-class VertexStream:
-    """One growing vertex buffer per layout, one index buffer, and a vertex array per program.
-
-    Each upload orphans the buffer's storage first: the previous draw may still be reading it
-    (llvmpipe rasterises in threads), and fresh storage lets the write go ahead without waiting.
-    The fresh storage is just the batch's size: a scene's small batches (a label's quad, a few
-    lines) then cost an allocation of bytes, not of the buffer's largest size (0.5 against 3.8 µs
-    for a quad, measured with nothing pending; more while the rasteriser holds the old storage)."""
-
-    def __init__(self, ctx: moderngl.Context):
-        self.ctx = ctx
-        self._buffers: dict[str, moderngl.Buffer] = {}
-        self._index_buffer: moderngl.Buffer | None = None
-        self._arrays: dict[tuple[int, str, int], moderngl.VertexArray] = {}
-
-    def _write(self, buffer: moderngl.Buffer, raw: np.ndarray) -> None:
-        buffer.orphan(raw.nbytes)
-        buffer.write(raw)
-
-    def upload(self, vertices: np.ndarray, indices: np.ndarray, layout: str) -> int:
-        """Write the batch; returns the index size in bytes that `array_for` needs with it."""
-        raw = np.ascontiguousarray(vertices, dtype=np.float32)
-        buffer = self._buffers.get(layout)
-        if buffer is None:
-            buffer = self._buffers[layout] = self.ctx.buffer(
-                reserve=max(raw.nbytes, FLOATS[layout] * 4 * 4096), dynamic=True
-            )
-        self._write(buffer, raw)
-        if self._index_buffer is None:
-            self._index_buffer = self.ctx.buffer(reserve=max(indices.nbytes, 4 * 3 * 4096), dynamic=True)
-        packed = np.ascontiguousarray(indices, dtype=index_dtype(len(raw)))
-        self._write(self._index_buffer, packed)
-        return packed.itemsize
-
-    def release(self) -> None:
-        for vao in self._arrays.values():
-            vao.release()
-        for buffer in (*self._buffers.values(), self._index_buffer):
-            if buffer is not None:
-                buffer.release()
-        self._arrays.clear()
-        self._buffers.clear()
-        self._index_buffer = None
-
-    def array_for(self, program: moderngl.Program, layout: str, index_size: int = 4) -> moderngl.VertexArray:
-        key = (program.glo, layout, index_size)
-        vao = self._arrays.get(key)
-        if vao is None:
-            vao = self._arrays[key] = vertex_array(
-                self.ctx, program, self._buffers[layout], layout, self._index_buffer, index_size
-            )
-        return vao
