@@ -7,7 +7,13 @@ import json
 import numpy as np
 
 from app.cli.args import check_output_path, parse_drag
-from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
+from app.cli.scene_args import (
+    add_frame_arguments,
+    add_scene_arguments,
+    frame_options,
+    require_native_can_draw,
+    scene_from_args,
+)
 from app.oracle.compare import compare_images, side_by_side
 from app.pictures.files import save_png
 
@@ -23,16 +29,18 @@ def add_arguments(parser) -> None:
     parser.add_argument("--json", action="store_true", help='print {"match", "rmse", "psnr", "max"} as JSON')
     parser.add_argument("--time", type=float, default=None, help="animation time in seconds")
     parser.add_argument("--drag", action="append", default=[], help="x0,y0:x1,y1[:…] one press-move-release")
+    add_frame_arguments(parser, frames_dir=False)
 
 
 def run(args) -> int:
     import os
 
-    from app.scene.headless import render_scene
+    from app.programs.frames import render_frames
 
     scene, size = scene_from_args(args)
     require_native_can_draw(scene)
     drags = [parse_drag(d) for d in args.drag]
+    options = frame_options(args)
     output = args.output or os.path.join("out", f"compare-{scene.name}.png")
     if args.output is None:
         os.makedirs("out", exist_ok=True)
@@ -40,10 +48,10 @@ def run(args) -> int:
     from app.oracle.virtual_display import virtual_display
 
     with virtual_display():  # the oracle's GLUT solids are freeglut's, which needs an X display
-        native = render_scene(
-            type(scene)(**scene.values), size, fixed_function="native", time=args.time, drags=drags
+        native = render_frames(
+            type(scene)(**scene.values), size, fixed_function="native", time=args.time, drags=drags, **options
         )
-    emulated = render_scene(scene, size, args.backend, "emulated", time=args.time, drags=drags)
+    emulated = render_frames(scene, size, args.backend, "emulated", time=args.time, drags=drags, **options)
     metrics = compare_images(emulated, native)
     save_png(side_by_side(native, emulated), output)
     if args.json:

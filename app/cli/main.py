@@ -8,6 +8,7 @@ import sys
 from app.cli.args import CliError, OneLineParser
 from app.cli.commands import COMMANDS
 from app.context import BackendUnavailable
+from app.glut.errors import ProgramError
 from app.pictures.files import WriteError
 
 
@@ -23,7 +24,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
         return COMMANDS[args.command][2](args) or 0
-    except (CliError, WriteError) as exc:
+    except (CliError, WriteError, ProgramError) as exc:  # ProgramError: the user's file:line: message
         print(f"datorgrafik: error: {exc}", file=sys.stderr)
         return 2
     except BackendUnavailable as exc:

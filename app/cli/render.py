@@ -1,12 +1,19 @@
-"""`render SCENE -o FILE.png`: one frame headless."""
+"""`render SCENE -o FILE.png`: one frame headless (or the last of --frames N)."""
 
 from __future__ import annotations
 
 from app.cli.args import check_output_path, parse_drag
-from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
+from app.cli.scene_args import (
+    add_frame_arguments,
+    add_scene_arguments,
+    frame_options,
+    frames_dir_writer,
+    require_native_can_draw,
+    scene_from_args,
+)
 from app.pictures.files import save_png
 
-HELP = "render one frame of a scene headless to a PNG"
+HELP = "render one frame of a scene or program headless to a PNG"
 
 
 def add_arguments(parser) -> None:
@@ -14,17 +21,31 @@ def add_arguments(parser) -> None:
     parser.add_argument("-o", "--output", required=True, help="output .png")
     parser.add_argument("--time", type=float, default=None, help="animation time in seconds")
     parser.add_argument("--drag", action="append", default=[], help="x0,y0:x1,y1[:…] one press-move-release")
+    add_frame_arguments(parser)
 
 
 def run(args) -> int:
-    from app.scene.headless import render_scene
+    from app.programs.frames import render_frames
+    from app.programs.running import native_display
 
     scene, size = scene_from_args(args)
     drags = [parse_drag(d) for d in args.drag]
+    options = frame_options(args)
     if args.fixed_function == "native":
         require_native_can_draw(scene)
     check_output_path(args.output)
-    image = render_scene(scene, size, args.backend, args.fixed_function, time=args.time, drags=drags)
+    on_frame = frames_dir_writer(args.frames_dir)
+    with native_display(args.fixed_function):
+        image = render_frames(
+            scene,
+            size,
+            args.backend,
+            args.fixed_function,
+            time=args.time,
+            drags=drags,
+            on_frame=on_frame,
+            **options,
+        )
     save_png(image, args.output)
     print(f"wrote {args.output} ({size[0]}x{size[1]}, {args.fixed_function}, {scene.name})")
     return 0

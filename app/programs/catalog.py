@@ -4,6 +4,8 @@
   "raster-copy"            a shipped scene
   "path/to/my_scene.py"    every `Scene` subclass defined in that file, in the file's order
   "path/to/file.py:name"   the one scene called `name` in that file
+  "path/to/program.py"     an unmodified PyOpenGL + GLUT script (no Scene subclass, imports
+                           OpenGL.GLUT or calls glutMainLoop): one scene that runs it (app/glut/)
 A spec that names nothing raises `ProgramError` with one line saying what was wrong and what is
 accepted.
 """
@@ -12,14 +14,13 @@ from __future__ import annotations
 
 import importlib.util
 import sys
-import traceback
 from pathlib import Path
 
+from app.glut.errors import ProgramError, user_error
+from app.glut.program_scene import is_glut_program, program_scene_class
 from app.scene.base import Scene
 
-
-class ProgramError(Exception):
-    """A spec or a program file that cannot give a scene; the message is for the user."""
+__all__ = ["ProgramError", "find_scene", "find_scenes", "scenes_in_file", "user_error"]
 
 
 def find_scenes(spec: str) -> list[type[Scene]]:
@@ -58,6 +59,11 @@ def scenes_in_file(path: Path) -> dict[str, type[Scene]]:
     path = Path(path)
     if not path.is_file():
         raise ProgramError(f"no such program file: {path}")
+    source = path.read_text(encoding="utf-8", errors="replace")
+    if is_glut_program(source):
+        # A script runs at import: it is never imported here, only run by its scene's init.
+        cls = program_scene_class(path)
+        return {cls.name: cls}
     module = import_file(path)
     found = {
         value.name: value
@@ -84,12 +90,3 @@ def import_file(path: Path):
         del sys.modules[module_name]
         raise ProgramError(user_error(exc, resolved)) from exc
     return module
-
-
-def user_error(exc: BaseException, path: Path) -> str:
-    """The user's own place and message: the innermost frame in their file, or a syntax error's line."""
-    if isinstance(exc, SyntaxError):
-        return f"{exc.filename}:{exc.lineno}: {type(exc).__name__}: {exc.msg}"
-    frames = [f for f in traceback.extract_tb(exc.__traceback__) if Path(f.filename).resolve() == path]
-    where = f"{frames[-1].filename}:{frames[-1].lineno}: " if frames else f"{path}: "
-    return f"{where}{type(exc).__name__}: {exc}"

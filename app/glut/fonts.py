@@ -1,0 +1,169 @@
+"""GLUT's bitmap fonts, freeglut's own glyphs: read from the freeglut library's font tables
+(fgFontHelvetica18 …, fg_font_data.c) and drawn as freeglut's glutBitmapCharacter draws them
+(fg_font.c): one glBitmap per character at the raster position, in the raster colour, with the
+pixel-unpack state at its defaults, advancing the raster position by the glyph's width.
+
+The emulation has no glBitmap. There a glyph is drawn with what it has, to the same pixels: each run
+of set bits in a glyph row is one glDrawPixels of the raster colour at that window position
+(glWindowPos), whose fragments meet the same depth test a bitmap's fragments meet; then the raster
+position is moved on by the advance, and the raster and current colours are put back."""
+
+from __future__ import annotations
+
+import ctypes
+import ctypes.util
+import math
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+
+# GLUT's font handles (PyOpenGL's GLUT_BITMAP_* constants are the addresses of these variables)
+# and the freeglut tables behind them.
+FONTS = {
+    "glutBitmap8By13": "fgFontFixed8x13",
+    "glutBitmap9By15": "fgFontFixed9x15",
+    "glutBitmapTimesRoman10": "fgFontTimesRoman10",
+    "glutBitmapTimesRoman24": "fgFontTimesRoman24",
+    "glutBitmapHelvetica10": "fgFontHelvetica10",
+    "glutBitmapHelvetica12": "fgFontHelvetica12",
+    "glutBitmapHelvetica18": "fgFontHelvetica18",
+}
+
+
+class _SFGFont(ctypes.Structure):  # freeglut's SFG_Font (fg_internal.h)
+    _fields_ = [
+        ("name", ctypes.c_char_p),
+        ("quantity", ctypes.c_int),
+        ("height", ctypes.c_int),
+        ("characters", ctypes.POINTER(ctypes.POINTER(ctypes.c_ubyte))),
+        ("xorig", ctypes.c_float),
+        ("yorig", ctypes.c_float),
+    ]
+
+
+@dataclass(frozen=True)
+class Font:
+    name: str
+    height: int
+    xorig: float
+    yorig: float
+    glyphs: tuple  # code -> (width, packed rows bottom-up, bytes) for codes 0..quantity-1
+
+
+@cache
+def _library():
+    path = ctypes.util.find_library("glut")
+    if path is None:
+        raise NotImplementedError("GLUT bitmap fonts need freeglut's library (Debian: libglut3.12)")
+    return ctypes.CDLL(path)
+
+
+@cache
+def fonts_by_handle() -> dict[int, Font]:
+    library = _library()
+    found = {}
+    for handle_name, table_name in FONTS.items():
+        handle = ctypes.addressof(ctypes.c_void_p.in_dll(library, handle_name))
+        table = _SFGFont.in_dll(library, table_name)
+        glyphs = []
+        for code in range(table.quantity):
+            face = table.characters[code]
+            width = face[0]
+            size = math.ceil(width / 8) * table.height
+            glyphs.append((width, bytes(face[1 : 1 + size])))
+        found[handle] = Font(table.name.decode(), table.height, table.xorig, table.yorig, tuple(glyphs))
+    return found
+
+
+def font(handle) -> Font:
+    value = handle.value if isinstance(handle, ctypes.c_void_p) else handle
+    fonts = fonts_by_handle()
+    if value not in fonts:
+        raise ValueError(f"{handle!r} is not a GLUT bitmap font; accepted: the GLUT_BITMAP_* constants")
+    return fonts[value]
+
+
+def glyph(handle, character) -> tuple[Font, int, bytes] | None:
+    """freeglut draws nothing for a code outside 1..255."""
+    code = ord(character) if isinstance(character, (str, bytes)) else int(character)
+    chosen = font(handle)
+    if not 1 <= code < min(256, len(chosen.glyphs)):
+        return None
+    width, rows = chosen.glyphs[code]
+    return chosen, width, rows
+
+
+def bitmap_width(handle, character) -> int:
+    found = glyph(handle, character)
+    return found[1] if found else 0
+
+
+def bitmap_length(handle, text) -> int:
+    """freeglut's glutBitmapLength: the widest line of `text`."""
+    longest = line = 0
+    for code in text if isinstance(text, bytes) else str(text).encode("latin-1"):
+        if code == ord("\n"):
+            longest, line = max(longest, line), 0
+        else:
+            line += bitmap_width(handle, code)
+    return max(longest, line)
+
+
+def bits(width: int, height: int, rows: bytes) -> np.ndarray:
+    """(height, width) booleans, row 0 at the bottom, as glBitmap unpacks them (MSB first)."""
+    if width == 0 or height == 0:
+        return np.zeros((height, width), bool)
+    packed = np.frombuffer(rows, np.uint8).reshape(height, -1)
+    return np.unpackbits(packed, axis=1)[:, :width].astype(bool)
+
+
+def draw_native(gl, chosen: Font, width: int, rows: bytes, xmove: float, ymove: float) -> None:
+    """freeglut's glutBitmapCharacter, call for call, on Mesa."""
+    gl.glPushClientAttrib(gl.GL_CLIENT_PIXEL_STORE_BIT)
+    for pname, value in (
+        (gl.GL_UNPACK_SWAP_BYTES, 0),
+        (gl.GL_UNPACK_LSB_FIRST, 0),
+        (gl.GL_UNPACK_ROW_LENGTH, 0),
+        (gl.GL_UNPACK_SKIP_ROWS, 0),
+        (gl.GL_UNPACK_SKIP_PIXELS, 0),
+        (gl.GL_UNPACK_ALIGNMENT, 1),
+    ):
+        gl.glPixelStorei(pname, value)
+    data = np.frombuffer(rows, np.uint8) if rows else np.zeros(1, np.uint8)
+    gl.glBitmap(width, chosen.height, chosen.xorig, chosen.yorig, xmove, ymove, data)
+    gl.glPopClientAttrib()
+
+
+UNPACK = ("GL_UNPACK_ALIGNMENT", "GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS")
+
+
+def draw_emulated(gl, chosen: Font, width: int, rows: bytes, xmove: float, ymove: float) -> None:
+    """glBitmap's fragments, as glDrawPixels of the raster colour over each run of set bits."""
+    if not gl.glGetBooleanv(gl.GL_CURRENT_RASTER_POSITION_VALID):
+        return
+    zoom = (float(gl.glGetFloatv(gl.GL_ZOOM_X)), float(gl.glGetFloatv(gl.GL_ZOOM_Y)))
+    x, y, z, _w = (float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION))
+    raster_color = [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_COLOR)]
+    current_color = [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)]
+    near, far = (float(v) for v in gl.glGetFloatv(gl.GL_DEPTH_RANGE))
+    depth = (z - near) / (far - near) if far != near else 0.0  # glWindowPos maps z through the range
+    unpack = {name: int(gl.glGetIntegerv(getattr(gl, name))) for name in UNPACK}
+    if zoom != (1.0, 1.0):
+        gl.glPixelZoom(1.0, 1.0)  # a zoom scales pixel rectangles, never bitmaps
+    for name in UNPACK:
+        gl.glPixelStorei(getattr(gl, name), 1 if name == "GL_UNPACK_ALIGNMENT" else 0)
+    gl.glColor4f(*raster_color)  # glWindowPos takes the raster colour from the current colour
+    left, bottom = math.floor(x - chosen.xorig), math.floor(y - chosen.yorig)
+    for row, line in enumerate(bits(width, chosen.height, rows)):
+        edges = np.flatnonzero(np.diff(np.concatenate(([0], line.astype(np.int8), [0]))))
+        for start, stop in zip(edges[::2], edges[1::2], strict=True):
+            gl.glWindowPos3d(left + int(start), bottom + row, depth)
+            pixels = np.tile(np.array(raster_color, np.float32), int(stop - start))
+            gl.glDrawPixels(int(stop - start), 1, gl.GL_RGBA, gl.GL_FLOAT, pixels)
+    gl.glWindowPos3d(x + xmove, y + ymove, depth)
+    gl.glColor4f(*current_color)
+    for name, value in unpack.items():
+        gl.glPixelStorei(getattr(gl, name), value)
+    if zoom != (1.0, 1.0):
+        gl.glPixelZoom(*zoom)

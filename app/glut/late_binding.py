@@ -1,0 +1,166 @@
+"""The program's `OpenGL.GL`, `OpenGL.GLU` and `OpenGL.GLUT`: PyOpenGL's own modules with every GL,
+GLU and GLUT function replaced by a late-bound stand-in.
+
+`from OpenGL.GL import *` copies names once, when the program is imported; the stand-in it copies
+looks the call up at each call in the session that is current then (the program's `gl` namespace and
+its GLUT runtime), so the same script runs on the emulation and on Mesa. Constants, ctypes types and
+helpers (`GL_TRIANGLES`, `GLfloat_4`, `as_8_bit`) are PyOpenGL's own objects.
+
+A call the current namespace lacks raises NotImplementedError naming the call and the program's
+file and line, never a silent no-op; `if not glUseProgram:` asks the current namespace, as
+PyOpenGL's `bool(function)` asks the driver."""
+
+from __future__ import annotations
+
+import re
+import sys
+import types
+from pathlib import Path
+
+from app.oracle.pyopengl_platform import choose_osmesa
+
+FUNCTION_NAME = re.compile(r"glu?t?[A-Z]")
+REPLACED = ("OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT")
+
+_sessions: list = []  # the innermost is current: a program's code runs inside `Session.active()`
+
+
+class NoSession(RuntimeError):
+    pass
+
+
+def current():
+    if not _sessions:
+        raise NoSession("a GL call outside the program's callbacks: no GL context is current")
+    return _sessions[-1]
+
+
+def current_or_none():
+    return _sessions[-1] if _sessions else None
+
+
+def push(session) -> None:
+    _sessions.append(session)
+
+
+def pop(session) -> None:
+    assert _sessions and _sessions[-1] is session
+    _sessions.pop()
+
+
+class GLFunction:
+    """One GL/GLU/GLUT entry point, bound at call time."""
+
+    __slots__ = ("__name__", "__qualname__", "real_name")
+
+    def __init__(self, name: str, real_name: str | None = None):
+        self.__name__ = self.__qualname__ = name
+        self.real_name = real_name  # PyOpenGL's alias target: glTranslate is glTranslated
+
+    def __call__(self, *args, **kwargs):
+        return current().resolve(self)(*args, **kwargs)
+
+    def __bool__(self) -> bool:
+        session = current_or_none()
+        return session is None or session.has(self)
+
+    def __repr__(self) -> str:
+        return f"<late-bound {self.__name__}>"
+
+
+class HelperFunction:
+    """A PyOpenGL helper written on PyOpenGL's own GL calls (`OpenGL.GL.shaders.compileShader`):
+    real on the native pipeline; on the emulation it would call PyOpenGL with no context, so it is
+    refused by name."""
+
+    __slots__ = ("__name__", "qualified", "real")
+
+    def __init__(self, qualified: str, real):
+        self.__name__ = real.__name__
+        self.qualified = qualified
+        self.real = real
+
+    def __call__(self, *args, **kwargs):
+        session = current()
+        if session.native:
+            return self.real(*args, **kwargs)
+        raise NotImplementedError(session.missing_message(self.qualified))
+
+
+def _real(name: str) -> types.ModuleType:
+    choose_osmesa()
+    __import__(name)
+    return sys.modules[name]
+
+
+_replacements: dict[str, types.ModuleType] = {}
+
+
+def replacement(name: str) -> types.ModuleType:
+    """The stand-in for PyOpenGL module `name` (OpenGL.GL, OpenGL.GL.shaders, OpenGL.GLUT, …),
+    built once per process: its stand-ins are session-independent."""
+    module = _replacements.get(name)
+    if module is None:
+        module = _replacements[name] = _build(name, _real(name))
+    return module
+
+
+def _build(name: str, real: types.ModuleType) -> types.ModuleType:
+    module = types.ModuleType(name, real.__doc__)
+    module.__file__ = getattr(real, "__file__", None)
+    if hasattr(real, "__path__"):
+        module.__path__ = []  # a package: submodules are imported through the hook, not found here
+    for attr in dir(real):
+        if attr.startswith("__"):
+            continue
+        value = getattr(real, attr)
+        if callable(value) and not isinstance(value, type) and FUNCTION_NAME.match(attr):
+            target = getattr(value, "__name__", attr)
+            value = GLFunction(attr, target if isinstance(target, str) and target != attr else None)
+        elif isinstance(value, types.FunctionType) and value.__module__.startswith(REPLACED):
+            value = HelperFunction(f"{name.rsplit('.', 1)[-1]}.{attr}", value)
+        elif isinstance(value, types.ModuleType) and value.__name__.startswith(
+            tuple(r + "." for r in REPLACED)
+        ):
+            continue  # a submodule: `from OpenGL.GL import shaders` goes through the hook
+        setattr(module, attr, value)
+    if hasattr(real, "__all__"):
+        module.__all__ = list(real.__all__)
+    return module
+
+
+def is_replaced(name: str) -> bool:
+    return any(name == r or name.startswith(r + ".") for r in REPLACED)
+
+
+class OpenGLPackage(types.ModuleType):
+    """What `import OpenGL.GL` binds to `OpenGL` in the program: PyOpenGL's package with the GL, GLU
+    and GLUT attributes replaced; other attributes (OpenGL.ERROR_CHECKING = False) are PyOpenGL's."""
+
+    def __init__(self):
+        super().__init__("OpenGL")
+        object.__setattr__(self, "_real", _real("OpenGL"))
+
+    def __getattr__(self, attr):
+        full = f"OpenGL.{attr}"
+        if is_replaced(full):
+            return replacement(full)
+        return getattr(object.__getattribute__(self, "_real"), attr)
+
+    def __setattr__(self, attr, value):
+        setattr(object.__getattribute__(self, "_real"), attr, value)
+
+
+def program_frame(files: set[str]):
+    """The innermost frame running the program's own code (its file or a module beside it)."""
+    frame = sys._getframe(1)
+    while frame is not None:
+        if frame.f_code.co_filename in files:
+            return frame
+        frame = frame.f_back
+    return None
+
+
+def place(files: set[str]) -> str:
+    frame = program_frame(files)
+    return f"{Path(frame.f_code.co_filename).name}:{frame.f_lineno}" if frame else "the program"

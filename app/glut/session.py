@@ -1,0 +1,126 @@
+"""What a running program's GL, GLU and GLUT calls are bound to: its `gl` namespace (emulated or
+native), its GLUT runtime and its bitmap fonts. Stand-ins look each name up here once and keep it."""
+
+from __future__ import annotations
+
+from app.glut import fonts
+from app.glut.late_binding import GLFunction, place, pop, push
+
+GL_CALLS_HINT = "see `datorgrafik gl-calls` for the calls the emulation has"
+
+
+class Session:
+    def __init__(self, gl, runtime, files: set[str]):
+        from app.oracle.native import NativeGL
+
+        self.gl = gl
+        self.runtime = runtime
+        self.files = files
+        self.native = isinstance(gl, NativeGL)
+        self.bound: dict[str, object] = {}
+        self.pixel_transfer_changed = False  # glBitmap ignores it, glDrawPixels would not
+
+    def __enter__(self):
+        push(self)
+        return self
+
+    def __exit__(self, *exc):
+        pop(self)
+        return False
+
+    # --- binding -----------------------------------------------------------------------
+    def resolve(self, function: GLFunction):
+        name = function.__name__
+        target = self.bound.get(name)
+        if target is None:
+            target = self.bound[name] = self._lookup(name, function.real_name)
+        return target
+
+    def has(self, function: GLFunction) -> bool:
+        try:
+            self.resolve(function)
+        except NotImplementedError:
+            return False
+        return True
+
+    def _lookup(self, name: str, real_name: str | None):
+        if name.startswith("glut"):
+            target = getattr(self, name, None) or getattr(self.runtime, name, None)
+            if target is None and name.startswith(("glutSolid", "glutWire")):
+                target = _attribute(self.gl, name)
+            if target is None:
+                raise NotImplementedError(self.missing_message(name, "GLUT"))
+            return target
+        if name.startswith("glPixelTransfer") and not self.native:
+            return self._recording_transfer(_attribute(self.gl, name))
+        target = _attribute(self.gl, name)
+        if target is None and real_name:
+            target = _attribute(self.gl, real_name)
+        if target is None:
+            raise NotImplementedError(self.missing_message(name))
+        return target
+
+    def missing_message(self, name: str, kind: str = "GL") -> str:
+        where = place(self.files)
+        if self.native or kind == "GLUT":
+            return f"{name} ({where}) is not available to programs here ({kind})"
+        return f"{name} ({where}) is not emulated yet; {GL_CALLS_HINT}"
+
+    def _recording_transfer(self, call):
+        scales = {int(getattr(self.gl, f"GL_{c}_SCALE")) for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH")}
+
+        def glPixelTransfer(pname, value):
+            if float(value) != (1.0 if int(pname) in scales else 0.0):  # GL's defaults: scale 1, rest 0
+                self.pixel_transfer_changed = True
+            return call(pname, value)
+
+        return glPixelTransfer if call is not None else None
+
+    # --- GLUT's bitmap fonts -----------------------------------------------------------
+    def glutBitmapCharacter(self, font, character):
+        found = fonts.glyph(font, character)
+        if found is not None:
+            chosen, width, rows = found
+            self._bitmap(chosen, width, rows, float(width), 0.0)
+
+    def glutBitmapString(self, font, text):
+        chosen = fonts.font(font)
+        line = 0.0
+        for code in text if isinstance(text, bytes) else str(text).encode("latin-1"):
+            if code == ord("\n"):
+                self._bitmap(chosen, 0, b"", -line, -float(chosen.height), height=0)
+                line = 0.0
+            else:
+                found = fonts.glyph(font, code)
+                if found is not None:
+                    self._bitmap(chosen, found[1], found[2], float(found[1]), 0.0)
+                    line += found[1]
+
+    def glutBitmapWidth(self, font, character):
+        return fonts.bitmap_width(font, character)
+
+    def glutBitmapLength(self, font, text):
+        return fonts.bitmap_length(font, text)
+
+    def glutBitmapHeight(self, font):
+        return fonts.font(font).height
+
+    def _bitmap(self, chosen, width, rows, xmove, ymove, height=None):
+        if height == 0:
+            chosen = fonts.Font(chosen.name, 0, 0.0, 0.0, chosen.glyphs)
+        if self.native:
+            fonts.draw_native(self.gl, chosen, width, rows, xmove, ymove)
+            return
+        if self.pixel_transfer_changed:
+            raise NotImplementedError(
+                f"glutBitmapCharacter ({place(self.files)}) after glPixelTransfer: the emulation draws "
+                "glyphs as pixel rectangles, which the transfer would change; glBitmap is not emulated yet"
+            )
+        fonts.draw_emulated(self.gl, chosen, width, rows, xmove, ymove)
+
+
+def _attribute(gl, name: str):
+    try:
+        return getattr(gl, name)
+    except AttributeError:
+        return None
