@@ -10,6 +10,8 @@ lecture's raster-copy program draws memory: `glRasterPos2d(0, 0)` + `glDrawPixel
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from app.scene.base import Param, Scene
@@ -39,7 +41,7 @@ class RaytraceScene(Scene):
             from app.raytrace.cpu import render_cpu, to_uint8
             from app.raytrace.scene_file import load_scene
 
-            scene = load_scene(self["file"]).with_overrides(
+            scene = load_scene(scene_file(self["file"])).with_overrides(
                 size=(width, height), max_depth=None if self["depth"] < 0 else self["depth"]
             )
             image, _ = render_cpu(scene, progress=False)
@@ -58,3 +60,16 @@ class RaytraceScene(Scene):
         gl.glRasterPos2d(0, 0)
         gl.glDrawPixels(self.width, self.height, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, pixels)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+
+
+def scene_file(name: str) -> str:
+    """A relative file name is the user's, from the working directory, when it is there; else it is
+    one shipped with the scene (the default `scenes/raytrace/whitted.toml`), found from this module
+    so that `run raytrace` works from any folder."""
+    path = Path(name)
+    if path.is_absolute() or path.exists():
+        return name
+    for base in (Path(__file__).resolve().parent.parent, Path(__file__).resolve().parent):
+        if (base / path).exists():
+            return str(base / path)
+    return name

@@ -36,6 +36,7 @@ def run(args) -> int:
     import os
 
     from app.programs.frames import render_frames
+    from app.programs.running import user_code
 
     scene, size = scene_from_args(args)
     require_native_can_draw(scene)
@@ -47,11 +48,14 @@ def run(args) -> int:
     check_output_path(output)
     from app.oracle.virtual_display import virtual_display
 
-    with virtual_display():  # the oracle's GLUT solids are freeglut's, which needs an X display
+    with virtual_display(), user_code(scene):  # the oracle's GLUT solids are freeglut's: an X display
         native = render_frames(
             type(scene)(**scene.values), size, fixed_function="native", time=args.time, drags=drags, **options
         )
-    emulated = render_frames(scene, size, args.backend, "emulated", time=args.time, drags=drags, **options)
+    with user_code(scene):
+        emulated = render_frames(
+            scene, size, args.backend, "emulated", time=args.time, drags=drags, **options
+        )
     metrics = compare_images(emulated, native)
     save_png(side_by_side(native, emulated), output)
     if args.json:

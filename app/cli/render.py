@@ -26,7 +26,7 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     from app.programs.frames import render_frames
-    from app.programs.running import native_display
+    from app.programs.running import native_display, user_code
 
     scene, size = scene_from_args(args)
     drags = [parse_drag(d) for d in args.drag]
@@ -35,7 +35,7 @@ def run(args) -> int:
         require_native_can_draw(scene)
     check_output_path(args.output)
     on_frame = frames_dir_writer(args.frames_dir)
-    with native_display(args.fixed_function):
+    with native_display(args.fixed_function), user_code(scene):
         image = render_frames(
             scene,
             size,

@@ -1,36 +1,54 @@
-"""`run [SCENE]`: open the window (without a scene: every scene, Tab switches)."""
+"""`run [SCENE]`: open the window (without a scene: every scene, Tab switches). SCENE may be a name,
+a scene file (every scene in it, Tab switches; FILE.py:name one of them) or a GLUT program."""
 
 from __future__ import annotations
 
 from app.cli.args import CliError, check_output_path, parse_settings, parse_size
+from app.cli.scene_args import SCENE_HELP
 
-HELP = "open a scene in a window (no scene: the scene browser)"
+HELP = "open a scene or program in a window (no scene: the scene browser)"
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("scene", nargs="?", help="scene name (default: all, Tab switches)")
+    parser.add_argument("scene", nargs="?", help=f"{SCENE_HELP} (default: all, Tab switches)")
     parser.add_argument("--size", help="WIDTHxHEIGHT")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=VALUE")
     parser.add_argument("--screenshot", default="screenshot.png", help="where the s key saves (PNG)")
+    parser.add_argument(
+        "--fixed-function",
+        default="emulated",
+        choices=("emulated", "native"),
+        help="the window draws with the emulation; native is for render and compare",
+    )
 
 
 def run(args) -> int:
     from app.context import BackendUnavailable
+    from app.programs.catalog import ProgramError, find_scenes
     from app.scene.window import WindowApp, has_display
     from scenes import all_scenes
 
-    classes = all_scenes()
-    if args.scene is not None and args.scene not in classes:
-        raise CliError(f"unknown scene {args.scene!r}; accepted: {', '.join(classes)}")
-    if not has_display():
-        raise CliError("no display: set DISPLAY (or use `render` for headless pictures)")
-    check_output_path(args.screenshot)
+    if args.fixed_function == "native":
+        raise CliError(
+            "the window shows the emulation only; Mesa's pipeline: `render … --fixed-function native`"
+        )
     if args.scene is None:
         if args.set:
             raise CliError("--set needs a scene name")
-        scenes = [cls() for cls in classes.values()]
+        classes = list(all_scenes().values())
     else:
-        scenes = [classes[args.scene](**parse_settings(classes[args.scene], args.set))]
+        try:
+            classes = find_scenes(args.scene)
+        except ProgramError as exc:
+            raise CliError(str(exc)) from None
+    if not has_display():
+        raise CliError("no display: set DISPLAY (or use `render` for headless pictures)")
+    check_output_path(args.screenshot)
+    if args.set and len(classes) > 1:
+        raise CliError(
+            f"--set needs one scene; {args.scene} holds {len(classes)}: pick one with FILE.py:NAME"
+        )
+    scenes = [cls(**parse_settings(cls, args.set)) for cls in classes]
     try:
         WindowApp(scenes, args.screenshot, parse_size(args.size)).run()
     except BackendUnavailable as exc:

@@ -51,11 +51,12 @@ def pop(session) -> None:
 class GLFunction:
     """One GL/GLU/GLUT entry point, bound at call time."""
 
-    __slots__ = ("__name__", "__qualname__", "real_name")
+    __slots__ = ("__name__", "__qualname__", "real_name", "origin")
 
-    def __init__(self, name: str, real_name: str | None = None):
+    def __init__(self, name: str, real_name: str | None = None, origin: str = "OpenGL.GL"):
         self.__name__ = self.__qualname__ = name
         self.real_name = real_name  # PyOpenGL's alias target: glTranslate is glTranslated
+        self.origin = origin  # the PyOpenGL module it stands in for (OpenGL.GL.ARB.multitexture …)
 
     def __call__(self, *args, **kwargs):
         return current().resolve(self)(*args, **kwargs)
@@ -116,7 +117,8 @@ def _build(name: str, real: types.ModuleType) -> types.ModuleType:
         value = getattr(real, attr)
         if callable(value) and not isinstance(value, type) and FUNCTION_NAME.match(attr):
             target = getattr(value, "__name__", attr)
-            value = GLFunction(attr, target if isinstance(target, str) and target != attr else None)
+            alias = target if isinstance(target, str) and target != attr else None
+            value = GLFunction(attr, alias, name)
         elif isinstance(value, types.FunctionType) and value.__module__.startswith(REPLACED):
             value = HelperFunction(f"{name.rsplit('.', 1)[-1]}.{attr}", value)
         elif isinstance(value, types.ModuleType) and value.__name__.startswith(

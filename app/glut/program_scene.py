@@ -61,6 +61,7 @@ class ProgramScene(Scene):
         self.session: Session | None = None
         self.files = {str(self.path)}
         self.exited = False
+        self.exit_place: str | None = None
         self.menu_open = False
         self.keys = dict(type(self).keys)
 
@@ -76,8 +77,9 @@ class ProgramScene(Scene):
         try:
             with self.session:
                 yield
-        except (ProgramExited, SystemExit):
+        except (ProgramExited, SystemExit) as exc:
             self.exited = True
+            self.exit_place = user_place(exc, self.files)
         except MainLoopEntered:
             raise
         except NotImplementedError as exc:
@@ -116,8 +118,7 @@ class ProgramScene(Scene):
         except MainLoopEntered:
             entered = True
         if not entered:
-            how = "exited" if self.exited else "ran to its end"
-            raise ProgramError(f"{self.path}: the program {how} without entering glutMainLoop()")
+            self._stopped_before_main_loop()
         if self.runtime.main_window() is None:
             raise ProgramError(f"{self.path}: glutMainLoop() without a window (glutCreateWindow)")
         items = self.runtime.menu_items()
@@ -125,6 +126,19 @@ class ProgramScene(Scene):
             self.keys["menu"] = "its button, then 1-9: " + ", ".join(
                 f"{n} {label}" for n, (label, *_rest) in enumerate(items[:9], 1)
             )
+
+    def _stopped_before_main_loop(self):
+        if not self.exited:
+            raise ProgramError(f"{self.path}: the program ran to its end without entering glutMainLoop()")
+        where = f" at {self.exit_place}" if self.exit_place else ""
+        absent = self.session.found_absent
+        if absent and not self.session.native:
+            # The program looked for a call (`if not glVertexPointer:`), found it missing and stopped.
+            raise NotImplementedError(
+                f"{absent[0]} is not emulated yet: the program tested for it and exited{where} "
+                "before glutMainLoop(); see `datorgrafik gl-calls`"
+            )
+        raise ProgramError(f"{self.path}: the program exited{where} without entering glutMainLoop()")
 
     def reshape(self, gl, width: int, height: int) -> None:
         window = self.runtime.main_window()

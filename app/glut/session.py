@@ -3,6 +3,8 @@ native), its GLUT runtime and its bitmap fonts. Stand-ins look each name up here
 
 from __future__ import annotations
 
+import sys
+
 from app.glut import fonts
 from app.glut.late_binding import GLFunction, place, pop, push
 
@@ -19,6 +21,7 @@ class Session:
         self.native = isinstance(gl, NativeGL)
         self.bound: dict[str, object] = {}
         self.pixel_transfer_changed = False  # glBitmap ignores it, glDrawPixels would not
+        self.found_absent: list[str] = []  # names a program's `if not glX:` found missing, in order
 
     def __enter__(self):
         push(self)
@@ -33,17 +36,19 @@ class Session:
         name = function.__name__
         target = self.bound.get(name)
         if target is None:
-            target = self.bound[name] = self._lookup(name, function.real_name)
+            target = self.bound[name] = self._lookup(name, function.real_name, function.origin)
         return target
 
     def has(self, function: GLFunction) -> bool:
         try:
             self.resolve(function)
         except NotImplementedError:
+            if function.__name__ not in self.found_absent:
+                self.found_absent.append(function.__name__)
             return False
         return True
 
-    def _lookup(self, name: str, real_name: str | None):
+    def _lookup(self, name: str, real_name: str | None, origin: str):
         if name.startswith("glut"):
             target = getattr(self, name, None) or getattr(self.runtime, name, None)
             if target is None and name.startswith(("glutSolid", "glutWire")):
@@ -56,9 +61,30 @@ class Session:
         target = _attribute(self.gl, name)
         if target is None and real_name:
             target = _attribute(self.gl, real_name)
+        if target is None and self.native:  # an extension's call: PyOpenGL's own, on Mesa
+            target = _attribute(sys.modules.get(origin), name)
+        if target is None:
+            target = self._by_argument_count(name)
         if target is None:
             raise NotImplementedError(self.missing_message(name))
         return target
+
+    def _by_argument_count(self, name: str):
+        """PyOpenGL's suffix-free spellings (glRasterPos(x, y), glVertex(v)): the variant for the
+        number of arguments, or for one sequence, as PyOpenGL picks it."""
+        if _attribute(self.gl, f"{name}3d") is None and _attribute(self.gl, f"{name}3f") is None:
+            return None
+
+        def by_count(*args):
+            vector = len(args) == 1 and not isinstance(args[0], (int, float))
+            values = tuple(args[0]) if vector else args
+            for suffix in ("d", "f"):
+                call = _attribute(self.gl, f"{name}{len(values)}{suffix}")
+                if call is not None:
+                    return call(*values)
+            raise NotImplementedError(self.missing_message(f"{name}{len(values)}d"))
+
+        return by_count
 
     def missing_message(self, name: str, kind: str = "GL") -> str:
         where = place(self.files)

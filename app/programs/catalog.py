@@ -18,6 +18,7 @@ from pathlib import Path
 
 from app.glut.errors import ProgramError, user_error
 from app.glut.program_scene import is_glut_program, program_scene_class
+from app.programs.running import PROGRAM_MODULE_PREFIX
 from app.scene.base import Scene
 
 __all__ = ["ProgramError", "find_scene", "find_scenes", "scenes_in_file", "user_error"]
@@ -80,7 +81,7 @@ def scenes_in_file(path: Path) -> dict[str, type[Scene]]:
 
 def import_file(path: Path):
     resolved = path.resolve()
-    module_name = f"datorgrafik_program_{abs(hash(str(resolved))):x}"
+    module_name = f"{PROGRAM_MODULE_PREFIX}{abs(hash(str(resolved))):x}"
     spec = importlib.util.spec_from_file_location(module_name, resolved)
     module = importlib.util.module_from_spec(spec)
     sys.modules[module_name] = module

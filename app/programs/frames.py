@@ -29,7 +29,9 @@ def render_frames(
     drags=(),
     time: float | None = None,
     on_frame: Callable[[int, np.ndarray], None] | None = None,
+    inspect: Callable[[object], None] | None = None,
 ) -> np.ndarray:
+    """The last frame; `on_frame(n, image)` sees each, `inspect(gl)` the namespace at the end."""
     if frames < 1:
         raise ValueError(f"frames must be at least 1, not {frames}")
     width, height = size or scene.size
@@ -37,17 +39,21 @@ def render_frames(
     with app.headless((width, height), backend=backend, fixed_function=fixed_function) as gl:
         scene.init(gl)
         scene.reshape(gl, width, height)
+        if time is not None and not program:
+            scene.idle(time)
         for drag in drags:
             replay_drag(scene, drag)
         image = None
         for n in range(1, frames + 1):
             for event in (events or {}).get(n, ()):
                 event.apply(scene)
-            if not program and (time is not None or frames > 1):
+            if not program and n > 1:
                 scene.idle((time or 0.0) + (n - 1) * FRAME_S)
             scene.display(gl)
             if on_frame is not None or n == frames:
                 image = gl.read_image()
             if on_frame is not None:
                 on_frame(n, image)
+        if inspect is not None:
+            inspect(gl)
         return image

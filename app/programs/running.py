@@ -2,7 +2,13 @@
 
 from __future__ import annotations
 
-from contextlib import nullcontext
+import sys
+from contextlib import contextmanager, nullcontext
+from pathlib import Path
+
+from app.glut.errors import ProgramError, user_error
+
+PROGRAM_MODULE_PREFIX = "datorgrafik_program_"  # scene files' modules (app/programs/catalog.py)
 
 
 def native_display(fixed_function: str):
@@ -13,3 +19,20 @@ def native_display(fixed_function: str):
     from app.oracle.virtual_display import virtual_display
 
     return virtual_display()
+
+
+@contextmanager
+def user_code(scene):
+    """A scene file's own failure (an exception in its display, say) as its file:line: message, a
+    ProgramError; the shipped scenes' and the application's failures stay tracebacks."""
+    module = sys.modules.get(type(scene).__module__)
+    path = getattr(module, "__file__", None)
+    if path is None or not type(scene).__module__.startswith(PROGRAM_MODULE_PREFIX):
+        yield
+        return
+    try:
+        yield
+    except (NotImplementedError, ProgramError):
+        raise
+    except Exception as exc:
+        raise ProgramError(user_error(exc, Path(path).resolve())) from exc

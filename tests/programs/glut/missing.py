@@ -1,0 +1,16 @@
+"""A program calling what the emulation lacks (glRectf): it must stop, naming the call and line."""
+
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+
+
+def display():
+    glClear(GL_COLOR_BUFFER_BIT)
+    glRectf(-0.5, -0.5, 0.5, 0.5)
+    glFlush()
+
+
+glutInit()
+glutCreateWindow("missing")
+glutDisplayFunc(display)
+glutMainLoop()
