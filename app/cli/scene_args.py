@@ -55,6 +55,7 @@ def frames_dir_writer(folder: str | None):
     if os.path.exists(folder) and not os.path.isdir(folder):
         raise CliError(f"--frames-dir {folder!r} is a file, not a folder")
     os.makedirs(folder, exist_ok=True)
+    folder = os.path.abspath(folder)  # a scene file runs in its own folder
     return lambda n, image: save_png(image, os.path.join(folder, f"frame-{n:04d}.png"))
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from contextlib import contextmanager, nullcontext
 from pathlib import Path
@@ -23,16 +24,21 @@ def native_display(fixed_function: str):
 
 @contextmanager
 def user_code(scene):
-    """A scene file's own failure (an exception in its display, say) as its file:line: message, a
-    ProgramError; the shipped scenes' and the application's failures stay tracebacks."""
+    """A scene file runs in its own folder (its data files load from beside it), and its own failure
+    (an exception in its display, say) is its file:line: message, a ProgramError; the shipped
+    scenes' and the application's failures stay tracebacks."""
     module = sys.modules.get(type(scene).__module__)
     path = getattr(module, "__file__", None)
     if path is None or not type(scene).__module__.startswith(PROGRAM_MODULE_PREFIX):
         yield
         return
+    saved = os.getcwd()
+    os.chdir(Path(path).resolve().parent)
     try:
         yield
     except (NotImplementedError, ProgramError):
         raise
     except Exception as exc:
         raise ProgramError(user_error(exc, Path(path).resolve())) from exc
+    finally:
+        os.chdir(saved)
