@@ -1,7 +1,8 @@
 """GLUT's bitmap fonts, freeglut's own glyphs: read from the freeglut library's font tables
 (fgFontHelvetica18 …, fg_font_data.c) and drawn as freeglut's glutBitmapCharacter draws them
 (fg_font.c): one glBitmap per character at the raster position, in the raster colour, with the
-pixel-unpack state at its defaults, advancing the raster position by the glyph's width.
+pixel-unpack state at its defaults, advancing the raster position by the glyph's width. On Mesa,
+freeglut itself draws them (app/glut/session.py), which makes it the oracle for what follows.
 
 The emulation has no glBitmap. There a glyph is drawn with what it has, to the same pixels: each run
 of set bits in a glyph row is one glDrawPixels of the raster colour at that window position
@@ -102,12 +103,34 @@ def bitmap_width(handle, character) -> int:
 def bitmap_length(handle, text) -> int:
     """freeglut's glutBitmapLength: the widest line of `text`."""
     longest = line = 0
-    for code in text if isinstance(text, bytes) else str(text).encode("latin-1"):
+    for code in text_argument("glutBitmapLength", text):
         if code == ord("\n"):
             longest, line = max(longest, line), 0
         else:
             line += bitmap_width(handle, code)
     return max(longest, line)
+
+
+def text_argument(name: str, text) -> bytes:
+    """A string argument as PyOpenGL's GLUT takes it: checked by the ctypes type PyOpenGL declares
+    (glutBitmapString: c_char_p, so bytes; glutBitmapLength: an unsigned-byte array, so not bytes),
+    with ctypes' own error where PyOpenGL refuses; then read up to the first NUL."""
+    from app.glut.late_binding import _real
+
+    declared = getattr(_real("OpenGL.GLUT"), name).argtypes[1]
+    try:
+        declared.from_param(text)
+    except TypeError as exc:
+        raise ctypes.ArgumentError(f"argument 2: TypeError: {exc}") from None
+    if isinstance(text, bytes):
+        data = text
+    elif isinstance(text, ctypes.Array):
+        data = ctypes.string_at(ctypes.addressof(text), ctypes.sizeof(text))
+    elif isinstance(text, ctypes._Pointer | ctypes.c_char_p):
+        return ctypes.string_at(ctypes.cast(text, ctypes.c_void_p).value)
+    else:
+        data = np.asarray(text).astype(np.uint8).tobytes()
+    return data.split(b"\0", 1)[0]
 
 
 def bits(width: int, height: int, rows: bytes) -> np.ndarray:
@@ -116,23 +139,6 @@ def bits(width: int, height: int, rows: bytes) -> np.ndarray:
         return np.zeros((height, width), bool)
     packed = np.frombuffer(rows, np.uint8).reshape(height, -1)
     return np.unpackbits(packed, axis=1)[:, :width].astype(bool)
-
-
-def draw_native(gl, chosen: Font, width: int, rows: bytes, xmove: float, ymove: float) -> None:
-    """freeglut's glutBitmapCharacter, call for call, on Mesa."""
-    gl.glPushClientAttrib(gl.GL_CLIENT_PIXEL_STORE_BIT)
-    for pname, value in (
-        (gl.GL_UNPACK_SWAP_BYTES, 0),
-        (gl.GL_UNPACK_LSB_FIRST, 0),
-        (gl.GL_UNPACK_ROW_LENGTH, 0),
-        (gl.GL_UNPACK_SKIP_ROWS, 0),
-        (gl.GL_UNPACK_SKIP_PIXELS, 0),
-        (gl.GL_UNPACK_ALIGNMENT, 1),
-    ):
-        gl.glPixelStorei(pname, value)
-    data = np.frombuffer(rows, np.uint8) if rows else np.zeros(1, np.uint8)
-    gl.glBitmap(width, chosen.height, chosen.xorig, chosen.yorig, xmove, ymove, data)
-    gl.glPopClientAttrib()
 
 
 UNPACK = ("GL_UNPACK_ALIGNMENT", "GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS")

@@ -8,6 +8,7 @@ import sys
 from app.glut import fonts
 from app.glut.late_binding import GLFunction, place, pop, push
 
+FREEGLUT_DRAWS = ("glutSolid", "glutWire", "glutBitmap", "glutStroke")
 GL_CALLS_HINT = "see `datorgrafik gl-calls` for the calls the emulation has"
 
 
@@ -50,7 +51,10 @@ class Session:
 
     def _lookup(self, name: str, real_name: str | None, origin: str):
         if name.startswith("glut"):
-            target = getattr(self, name, None) or getattr(self.runtime, name, None)
+            if self.native and name.startswith(FREEGLUT_DRAWS):
+                target = _attribute(self.gl, name)  # on Mesa, freeglut itself draws its solids and glyphs
+            else:
+                target = getattr(self, name, None) or getattr(self.runtime, name, None)
             if target is None and name.startswith(("glutSolid", "glutWire")):
                 target = _attribute(self.gl, name)
             if target is None:
@@ -112,7 +116,7 @@ class Session:
     def glutBitmapString(self, font, text):
         chosen = fonts.font(font)
         line = 0.0
-        for code in text if isinstance(text, bytes) else str(text).encode("latin-1"):
+        for code in fonts.text_argument("glutBitmapString", text):
             if code == ord("\n"):
                 self._bitmap(chosen, 0, b"", -line, -float(chosen.height), height=0)
                 line = 0.0
@@ -134,9 +138,6 @@ class Session:
     def _bitmap(self, chosen, width, rows, xmove, ymove, height=None):
         if height == 0:
             chosen = fonts.Font(chosen.name, 0, 0.0, 0.0, chosen.glyphs)
-        if self.native:
-            fonts.draw_native(self.gl, chosen, width, rows, xmove, ymove)
-            return
         if self.pixel_transfer_changed:
             raise NotImplementedError(
                 f"glutBitmapCharacter ({place(self.files)}) after glPixelTransfer: the emulation draws "

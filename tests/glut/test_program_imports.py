@@ -1,0 +1,149 @@
+"""How a program's imports are served: every spelling of importing OpenGL gets the late-bound
+stand-ins, a module beside the program too, PyOpenGL's own objects stay PyOpenGL's, and helpers
+that would call PyOpenGL without a context are refused by name on the emulation."""
+
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+
+from app.programs.catalog import find_scene
+from app.programs.events import parse_events
+from app.programs.frames import render_frames
+
+MAIN = """
+glutInit()
+glutInitWindowSize(8, 8)
+glutCreateWindow(b"t")
+glutDisplayFunc(display)
+glutIdleFunc(glutPostRedisplay)
+glutMainLoop()
+"""
+
+
+def run(tmp_path, body: str, frames=1, fixed_function="emulated", keys=None, files=None):
+    for name, text in (files or {}).items():
+        (tmp_path / name).write_text(textwrap.dedent(text))
+    path = tmp_path / "program.py"
+    path.write_text(textwrap.dedent(body) + MAIN)
+    scene = find_scene(str(path))()
+    image = render_frames(
+        scene, (8, 8), fixed_function=fixed_function, frames=frames, events=parse_events(keys)
+    )
+    return image, scene.runtime.callback("display").__globals__
+
+
+def test_import_opengl_gl_and_from_opengl_import_gl_are_the_stand_ins(tmp_path):
+    image, _ = run(
+        tmp_path,
+        """
+        import OpenGL.GL
+        from OpenGL import GLUT as glut
+        from OpenGL.GLUT import glutInit, glutInitWindowSize, glutCreateWindow, glutDisplayFunc
+        from OpenGL.GLUT import glutIdleFunc, glutPostRedisplay, glutMainLoop
+
+        def display():
+            OpenGL.GL.glClearColor(0.0, 1.0, 0.0, 1.0)
+            OpenGL.GL.glClear(OpenGL.GL.GL_COLOR_BUFFER_BIT)
+            glut.glutSwapBuffers()
+        """,
+    )
+    assert tuple(image[0, 0]) == (0, 255, 0, 255)
+
+
+def test_pyopengls_constants_types_and_helpers_are_its_own(tmp_path):
+    import OpenGL.GL as real
+
+    _, names = run(
+        tmp_path,
+        """
+        from OpenGL.GL import *
+        from OpenGL.GLUT import *
+
+        shaders_found = bool(glUseProgram)
+        clear_found = bool(glClear)
+
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+        """,
+    )
+    assert names["GLfloat_4"] is real.GLfloat_4 and names["as_8_bit"] is real.as_8_bit
+    assert names["GL_TRIANGLES"] is real.GL_TRIANGLES
+    assert names["clear_found"] is True and names["shaders_found"] is False  # the emulation has no shaders
+
+
+def test_a_module_beside_the_program_draws_with_the_stand_ins(tmp_path):
+    image, _ = run(
+        tmp_path,
+        """
+        from OpenGL.GLUT import *
+        import painter
+
+        def display():
+            painter.paint()
+        """,
+        files={
+            "painter.py": """
+            from OpenGL.GL import *
+
+            def paint():
+                glClearColor(0.0, 0.0, 1.0, 1.0)
+                glClear(GL_COLOR_BUFFER_BIT)
+            """
+        },
+    )
+    assert tuple(image[0, 0]) == (0, 0, 255, 255)
+
+
+def test_a_shader_helper_is_refused_by_name_on_the_emulation(tmp_path):
+    with pytest.raises(NotImplementedError, match=r"shaders\.compileShader \(program\.py:7\)"):
+        run(
+            tmp_path,
+            """
+            from OpenGL.GL import *
+            from OpenGL.GLUT import *
+            from OpenGL.GL import shaders
+
+            def display():
+                shaders.compileShader("void main() {}", GL_VERTEX_SHADER)
+            """,
+        )
+
+
+def test_elapsed_time_and_time_follow_the_turns(tmp_path):
+    _, names = run(
+        tmp_path,
+        """
+        import time
+        from OpenGL.GL import *
+        from OpenGL.GLUT import *
+
+        seen = []
+        start = time.time()
+
+        def display():
+            seen.append((glutGet(GLUT_ELAPSED_TIME), round(time.time() - start, 6), time.perf_counter()))
+            time.sleep(10)  # returns at once: the clock moves by turns
+            glClear(GL_COLOR_BUFFER_BIT)
+        """,
+        frames=4,
+    )
+    assert [ms for ms, _, _ in names["seen"]] == [0, 16, 33, 50]
+    assert [s for _, s, _ in names["seen"]] == pytest.approx([0, 1 / 60, 2 / 60, 3 / 60], abs=1e-5)
+
+
+def test_an_exception_in_a_callback_is_the_programs_own_line(tmp_path):
+    from app.glut.errors import ProgramError
+
+    with pytest.raises(ProgramError, match=r"program\.py:6: ZeroDivisionError"):
+        run(
+            tmp_path,
+            """
+            from OpenGL.GL import *
+            from OpenGL.GLUT import *
+
+            def display():
+                1 / 0
+            """,
+        )
