@@ -1,15 +1,20 @@
-"""`list`: every scene with its lecture page and a one-line description."""
+"""`list [SCENE|FILE]`: every scene with its lecture page and a one-line description; with a scene,
+its parameters (as `params`)."""
 
 from __future__ import annotations
 
-HELP = "list the scenes"
+HELP = "list the scenes (with a scene or file: its parameters)"
 
 
 def add_arguments(parser) -> None:
-    pass
+    parser.add_argument("scene", nargs="?", help="a scene or file: print its parameters, as `params` does")
 
 
 def run(args) -> int:
+    if args.scene is not None:
+        from app.cli import params
+
+        return params.run(args)
     from scenes import all_scenes
 
     scenes = all_scenes()

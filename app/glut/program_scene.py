@@ -266,7 +266,9 @@ def program_scene_class(path: Path) -> type[ProgramScene]:
         f"GlutProgram_{path.stem}",
         (ProgramScene,),
         {
-            "__doc__": f"{summary or 'A PyOpenGL + GLUT program'} ({path.name})",
+            "__doc__": summary
+            if path.name in summary
+            else f"{summary or 'A PyOpenGL + GLUT program'} ({path.name})",
             "__module__": __name__,
             "name": path.stem,
             "size": _window_size(tree),

@@ -113,6 +113,9 @@ def measure(path: Path) -> dict:
             result[f"{fixed_function}_error"] = str(exc)
         except Exception as exc:  # the row says what went wrong; the corpus goes on
             result[f"{fixed_function}_error"] = f"{type(exc).__name__}: {exc}"
+    for key, text in list(result.items()):  # the program's folder is the table's, not this machine's
+        if isinstance(text, str):
+            result[key] = text.replace(f"{path.parent}/", "").replace(f"{path.resolve().parent}/", "")
     result["runs_emulated"] = len(pictures["emulated"]) == len(FRAMES)
     result["shader_variants"] = shaders[0] if shaders else None
     for frame in FRAMES:
@@ -131,9 +134,13 @@ def verdict(row: dict, frame: int) -> str:
 
 
 def stopped_by(row: dict) -> str:
+    from app.glut.session import GL_CALLS_HINT
+
     for key in ("emulated_missing", "emulated_error", "error", "native_missing", "native_error"):
         if row.get(key):
-            text = row[key].replace("|", "\\|").replace("\n", " ")
+            text = row[key].replace(f"; {GL_CALLS_HINT}", "").replace("|", "\\|").replace("\n", " ")
+            if key == "emulated_error" and row.get("native_error") == row[key]:
+                text += " (on Mesa too)"
             where = "native: " if key.startswith("native") else ""
             return where + (text if len(text) <= 110 else text[:107] + "…")
     return ""
