@@ -51,15 +51,19 @@ def pop(session) -> None:
 class GLFunction:
     """One GL/GLU/GLUT entry point, bound at call time."""
 
-    __slots__ = ("__name__", "__qualname__", "real_name", "origin")
+    __slots__ = ("__name__", "__qualname__", "real_name", "origin", "_session", "_target")
 
     def __init__(self, name: str, real_name: str | None = None, origin: str = "OpenGL.GL"):
         self.__name__ = self.__qualname__ = name
         self.real_name = real_name  # PyOpenGL's alias target: glTranslate is glTranslated
         self.origin = origin  # the PyOpenGL module it stands in for (OpenGL.GL.ARB.multitexture …)
+        self._session = self._target = None  # the last session's binding: a call is one check
 
     def __call__(self, *args, **kwargs):
-        return current().resolve(self)(*args, **kwargs)
+        session = _sessions[-1] if _sessions else current()
+        if session is not self._session:
+            self._target, self._session = session.resolve(self), session
+        return self._target(*args, **kwargs)
 
     def __bool__(self) -> bool:
         session = current_or_none()
@@ -150,6 +154,11 @@ class OpenGLPackage(types.ModuleType):
         return getattr(object.__getattribute__(self, "_real"), attr)
 
     def __setattr__(self, attr, value):
+        if attr.isupper():
+            # A configuration flag (OpenGL.ERROR_CHECKING = False): PyOpenGL read its configuration
+            # when the application imported it, so the flag is kept here for the program to read back.
+            object.__setattr__(self, attr, value)
+            return
         setattr(object.__getattribute__(self, "_real"), attr, value)
 
 

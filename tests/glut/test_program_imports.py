@@ -35,11 +35,14 @@ def run(tmp_path, body: str, frames=1, fixed_function="emulated", keys=None, fil
 
 
 def test_import_opengl_gl_and_from_opengl_import_gl_are_the_stand_ins(tmp_path):
-    image, _ = run(
+    image, names = run(
         tmp_path,
         """
+        import OpenGL
         import OpenGL.GL
         from OpenGL import GLUT as glut
+
+        OpenGL.ERROR_CHECKING = False  # read back by the program; PyOpenGL's own configuration stays
         from OpenGL.GLUT import glutInit, glutInitWindowSize, glutCreateWindow, glutDisplayFunc
         from OpenGL.GLUT import glutIdleFunc, glutPostRedisplay, glutMainLoop
 
@@ -50,6 +53,9 @@ def test_import_opengl_gl_and_from_opengl_import_gl_are_the_stand_ins(tmp_path):
         """,
     )
     assert tuple(image[0, 0]) == (0, 255, 0, 255)
+    import OpenGL
+
+    assert names["OpenGL"].ERROR_CHECKING is False and OpenGL.ERROR_CHECKING is True
 
 
 def test_pyopengls_constants_types_and_helpers_are_its_own(tmp_path):
