@@ -4,7 +4,8 @@ snapshots take it as they take the shipped scenes.
 init(gl) runs the script as `__main__` (in its own folder, with its own `sys.argv`) with the stand-in
 OpenGL modules, until glutMainLoop unwinds it; its callbacks are then the scene's:
   reshape(gl, w, h)  the reshape callback (or GLUT's default glViewport), and visibility
-  display(gl)        one turn of the main loop: due timers, display if posted, idle (1/60 s a turn)
+  display(gl)        one turn of the main loop: due timers, display if posted, idle (1/60 s a turn
+                     headless; in the window, whose idle(t) tells the time, the wall clock)
   key(k)             keyboard with `bytes` (as PyOpenGL delivers them) or special (arrow names …)
   mouse / drag / move / scroll   mouse, motion, passive motion, the wheel (buttons 3 and 4)
   menu(n)            the n-th entry of the attached menus (the window: the menu's button, then 1-9)
@@ -61,6 +62,7 @@ class ProgramScene(Scene):
         self.session: Session | None = None
         self.files = {str(self.path)}
         self.exited = False
+        self.wall_clock: float | None = None
         self.exit_place: str | None = None
         self.menu_open = False
         self.keys = dict(type(self).keys)
@@ -160,10 +162,16 @@ class ProgramScene(Scene):
         if self.exited:
             return
         with self.running():
-            self.runtime.turn()
+            if self.wall_clock is None:
+                self.runtime.turn()
+            else:
+                self.runtime.clock.now = max(self.runtime.clock.now, self.wall_clock)
+                self.runtime.turn(advance=False)
 
     def idle(self, t: float) -> None:
-        pass  # the program's idle callback runs in each turn, on the virtual clock
+        """The window tells the time before each frame: there the program's clock is the wall
+        clock, as under GLUT. Headless runs never call this: their clock is the virtual one."""
+        self.wall_clock = t
 
     # --- events ------------------------------------------------------------------------
     def _call(self, name: str, *args) -> None:

@@ -67,8 +67,9 @@ class GlutRuntime:
         window = self.main_window()
         return window.callbacks.get(name) if window else None
 
-    def turn(self) -> None:
-        """One turn of glutMainLoop after the events: timers, display, idle; then the clock."""
+    def turn(self, advance: bool = True) -> None:
+        """One turn of glutMainLoop after the events: timers, display, idle; then the clock moves
+        on 1/60 s (`advance`; the window sets the clock to the wall clock instead)."""
         now = self.clock.now + 1e-9
         due = sorted(t for t in self.timers if t[0] <= now)
         for timer in due:
@@ -84,7 +85,8 @@ class GlutRuntime:
             display()
         if self.idle is not None:
             self.idle()
-        self.clock.advance()
+        if advance:
+            self.clock.advance()
 
     def attached_menu(self, button: int) -> int | None:
         window = self.main_window()
