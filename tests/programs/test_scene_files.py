@@ -157,3 +157,16 @@ def test_bad_keys_are_one_line(tmp_path):
     result = cli("render", str(program), "-o", "h.png", "--keys", "menu=x", cwd=tmp_path)
     assert result.returncode == 2 and "--keys token 'menu=x'" in result.stderr
     assert not (tmp_path / "h.png").exists()
+
+
+def test_the_window_refuses_native_in_one_line(tmp_path):
+    program = REPO / "tests" / "programs" / "glut" / "hello.py"
+    result = cli("run", str(program), "--fixed-function", "native", cwd=tmp_path)
+    assert result.returncode == 2 and "the window shows the emulation only" in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+
+
+def test_a_path_that_is_not_there_is_one_line(tmp_path):
+    result = cli("compare", "nowhere/my_scene.py", cwd=tmp_path)
+    assert result.returncode == 2
+    assert result.stderr.strip() == "datorgrafik: error: no such program file: nowhere/my_scene.py"
