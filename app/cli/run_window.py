@@ -18,7 +18,7 @@ def add_arguments(parser) -> None:
         "--fixed-function",
         default="emulated",
         choices=("emulated", "native"),
-        help="the window draws with the emulation; native is for render and compare",
+        help="emulated: the emulation (default); native: Mesa's own pipeline, drawn offscreen and shown",
     )
 
 
@@ -28,10 +28,6 @@ def run(args) -> int:
     from app.scene.window import WindowApp, has_display
     from scenes import all_scenes
 
-    if args.fixed_function == "native":
-        raise CliError(
-            "the window shows the emulation only; Mesa's pipeline: `render … --fixed-function native`"
-        )
     if args.scene is None:
         if args.set:
             raise CliError("--set needs a scene name")
@@ -49,8 +45,17 @@ def run(args) -> int:
             f"--set needs one scene; {args.scene} holds {len(classes)}: pick one with FILE.py:NAME"
         )
     scenes = [cls(**parse_settings(cls, args.set)) for cls in classes]
+    if args.fixed_function == "native" and not all(getattr(s, "is_program", False) for s in scenes):
+        raise CliError("the window runs GLUT programs on Mesa's pipeline; a scene: `compare SCENE`")
     try:
-        WindowApp(scenes, args.screenshot, parse_size(args.size)).run()
+        if args.fixed_function == "native":
+            from app.oracle.virtual_display import virtual_display
+            from app.programs.native_window import native_window_app
+
+            with virtual_display():  # DISPLAY is set: freeglut's solids use the same X server
+                native_window_app(scenes, args.screenshot, parse_size(args.size)).run()
+        else:
+            WindowApp(scenes, args.screenshot, parse_size(args.size)).run()
     except BackendUnavailable as exc:
         raise CliError(str(exc)) from None
     return 0

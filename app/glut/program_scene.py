@@ -76,6 +76,9 @@ class ProgramScene(Scene):
         os.chdir(self.path.parent)
         sys.argv = [str(self.path)]
         sys.path.insert(0, str(self.path.parent))
+        activate = getattr(self.session.gl, "activate", None)
+        if activate is not None:
+            activate()  # a namespace that shares the GL dispatch with the window (native in the window)
         try:
             with self.session:
                 yield

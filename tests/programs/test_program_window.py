@@ -20,10 +20,10 @@ PROGRAM = Path(__file__).parent / "glut" / "keys.py"
 
 
 class ProgramWindow(RunningWindow):
-    def __init__(self, program: Path, screenshot: Path):
+    def __init__(self, program: Path, screenshot: Path, *extra: str):
         self.screenshot = screenshot
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "app", "run", str(program), "--screenshot", str(screenshot)],
+            [sys.executable, "-m", "app", "run", str(program), "--screenshot", str(screenshot), *extra],
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,
             text=True,
@@ -45,5 +45,20 @@ def test_a_key_sent_to_the_window_reaches_the_programs_keyboard_callback(private
     cls = find_scene(str(PROGRAM))
     headless = render_frames(cls(), cls.size, events=parse_events("k"))
     assert shot.shape == headless.shape
+    assert np.array_equal(shot, headless)
+    assert tuple(shot[4, 4, :3]) == (0, 0, 255)
+
+
+def test_the_window_on_mesas_pipeline_shows_the_native_render(private_display, tmp_path):
+    window = ProgramWindow(PROGRAM, tmp_path / "shot.png", "--fixed-function", "native")
+    try:
+        window.key("k")
+        time.sleep(0.5)
+        shot = np.asarray(Image.open(window.take_screenshot()))
+    finally:
+        status = window.close()
+    assert status == 0, window.process.stderr.read()
+    cls = find_scene(str(PROGRAM))
+    headless = render_frames(cls(), cls.size, fixed_function="native", events=parse_events("k"))
     assert np.array_equal(shot, headless)
     assert tuple(shot[4, 4, :3]) == (0, 0, 255)

@@ -44,9 +44,16 @@ class Broken(Scene):
 '''
 
 
-def cli(*args, cwd):
+def cli(*args, cwd, env=None):
+    import os
+
     return subprocess.run(
-        [sys.executable, "-m", "app", *args], capture_output=True, text=True, cwd=cwd, timeout=300
+        [sys.executable, "-m", "app", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=300,
+        env={**os.environ, **(env or {})},
     )
 
 
@@ -159,10 +166,9 @@ def test_bad_keys_are_one_line(tmp_path):
     assert not (tmp_path / "h.png").exists()
 
 
-def test_the_window_refuses_native_in_one_line(tmp_path):
-    program = REPO / "tests" / "programs" / "glut" / "hello.py"
-    result = cli("run", str(program), "--fixed-function", "native", cwd=tmp_path)
-    assert result.returncode == 2 and "the window shows the emulation only" in result.stderr
+def test_the_window_refuses_native_for_a_scene_in_one_line(tmp_path):
+    result = cli("run", "gl-anim", "--fixed-function", "native", cwd=tmp_path, env={"DISPLAY": ":0"})
+    assert result.returncode == 2 and "the window runs GLUT programs on Mesa's pipeline" in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
 
 
