@@ -27,6 +27,7 @@ class ProgramImports:
         if level == 0:
             if is_replaced(name):
                 if not fromlist:
+                    _link_submodules(name)  # `import OpenGL.GLUT.freeglut`: reachable as attributes
                     return self.opengl()
                 module = replacement(name)
                 for item in fromlist:
@@ -73,3 +74,10 @@ def _is_module(name: str) -> bool:
         return importlib.util.find_spec(name) is not None
     except (ImportError, ValueError):
         return False
+
+
+def _link_submodules(name: str) -> None:
+    parts = name.split(".")
+    for end in range(3, len(parts) + 1):
+        parent, child = ".".join(parts[: end - 1]), ".".join(parts[:end])
+        setattr(replacement(parent), parts[end - 1], replacement(child))

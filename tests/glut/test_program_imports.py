@@ -40,7 +40,10 @@ def test_import_opengl_gl_and_from_opengl_import_gl_are_the_stand_ins(tmp_path):
         """
         import OpenGL
         import OpenGL.GL
+        import OpenGL.GLUT.freeglut
         from OpenGL import GLUT as glut
+
+        leave = OpenGL.GLUT.freeglut.glutLeaveMainLoop
 
         OpenGL.ERROR_CHECKING = False  # read back by the program; PyOpenGL's own configuration stays
         from OpenGL.GLUT import glutInit, glutInitWindowSize, glutCreateWindow, glutDisplayFunc
@@ -56,6 +59,7 @@ def test_import_opengl_gl_and_from_opengl_import_gl_are_the_stand_ins(tmp_path):
     import OpenGL
 
     assert names["OpenGL"].ERROR_CHECKING is False and OpenGL.ERROR_CHECKING is True
+    assert bool(names["leave"]) and "late-bound glutLeaveMainLoop" in repr(names["leave"])
 
 
 def test_pyopengls_constants_types_and_helpers_are_its_own(tmp_path):
