@@ -62,3 +62,25 @@ def test_the_window_on_mesas_pipeline_shows_the_native_render(private_display, t
     headless = render_frames(cls(), cls.size, fixed_function="native", events=parse_events("k"))
     assert np.array_equal(shot, headless)
     assert tuple(shot[4, 4, :3]) == (0, 0, 255)
+
+
+def test_a_menu_opens_on_its_button_and_a_digit_picks_the_entry(private_display, tmp_path):
+    from window_driver import xdotool
+
+    window = ProgramWindow(Path(__file__).parent / "glut" / "spinning.py", tmp_path / "shot.png")
+    try:
+        xdotool("windowactivate", "--sync", window.window)
+        xdotool("mousemove", "--window", window.window, "30", "20")
+        xdotool("click", "3")  # the right button: the menu glutAttachMenu gave it
+        time.sleep(0.3)
+        window.key("2")  # its second entry, "Blue"
+        time.sleep(0.5)
+        shot = np.asarray(Image.open(window.take_screenshot())).astype(int)
+    finally:
+        status = window.close()
+    output = window.process.stdout.read()
+    assert status == 0, window.process.stderr.read()
+    assert "  menu 1: Red" in output.splitlines() and "  menu 2: Blue" in output.splitlines()
+    assert ((shot[..., 2] - shot[..., 0]) > 40).sum() > 100 and (
+        (shot[..., 0] - shot[..., 2]) > 40
+    ).sum() == 0
