@@ -3,6 +3,8 @@ a scene file (every scene in it, Tab switches; FILE.py:name one of them) or a GL
 
 from __future__ import annotations
 
+import os
+
 from app.cli.args import CliError, check_output_path, parse_settings, parse_size
 from app.cli.scene_args import SCENE_HELP
 
@@ -25,6 +27,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from app.context import BackendUnavailable
     from app.programs.catalog import ProgramError, find_scenes
+    from app.programs.running import scene_file
     from app.scene.window import WindowApp, has_display
     from scenes import all_scenes
 
@@ -40,6 +43,10 @@ def run(args) -> int:
     if not has_display():
         raise CliError("no display: set DISPLAY (or use `render` for headless pictures)")
     check_output_path(args.screenshot)
+    screenshot = os.path.abspath(args.screenshot)
+    folders = {scene_file(cls).parent for cls in classes if scene_file(cls) is not None}
+    if len(folders) == 1:
+        os.chdir(folders.pop())  # a scene file's data files load from beside it, as headless
     if args.set and len(classes) > 1:
         raise CliError(
             f"--set needs one scene; {args.scene} holds {len(classes)}: pick one with FILE.py:NAME"
@@ -53,9 +60,9 @@ def run(args) -> int:
             from app.programs.native_window import native_window_app
 
             with virtual_display():  # DISPLAY is set: freeglut's solids use the same X server
-                native_window_app(scenes, args.screenshot, parse_size(args.size)).run()
+                native_window_app(scenes, screenshot, parse_size(args.size)).run()
         else:
-            WindowApp(scenes, args.screenshot, parse_size(args.size)).run()
+            WindowApp(scenes, screenshot, parse_size(args.size)).run()
     except BackendUnavailable as exc:
         raise CliError(str(exc)) from None
     return 0

@@ -1,4 +1,4 @@
-"""What a headless run of a program needs around it."""
+"""What a run of a program needs around it: its own folder, its own error lines, an X display."""
 
 from __future__ import annotations
 
@@ -22,14 +22,21 @@ def native_display(fixed_function: str):
     return virtual_display()
 
 
+def scene_file(cls) -> Path | None:
+    """The file a scene class was loaded from by path (app/programs/catalog.py), else None."""
+    if not cls.__module__.startswith(PROGRAM_MODULE_PREFIX):
+        return None
+    path = getattr(sys.modules.get(cls.__module__), "__file__", None)
+    return Path(path).resolve() if path else None
+
+
 @contextmanager
 def user_code(scene):
     """A scene file runs in its own folder (its data files load from beside it), and its own failure
     (an exception in its display, say) is its file:line: message, a ProgramError; the shipped
     scenes' and the application's failures stay tracebacks."""
-    module = sys.modules.get(type(scene).__module__)
-    path = getattr(module, "__file__", None)
-    if path is None or not type(scene).__module__.startswith(PROGRAM_MODULE_PREFIX):
+    path = scene_file(type(scene))
+    if path is None:
         yield
         return
     saved = os.getcwd()
