@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import sys
 
-from app.glut import fonts
+from app.glut import fonts, stroke_fonts
 from app.glut.late_binding import GLFunction, place, pop, push
 
 FREEGLUT_DRAWS = ("glutSolid", "glutWire", "glutBitmap", "glutStroke")
@@ -134,6 +134,28 @@ class Session:
 
     def glutBitmapHeight(self, font):
         return fonts.font(font).height
+
+    # --- GLUT's stroke fonts ------------------------------------------------------------
+    def glutStrokeCharacter(self, font, character):
+        stroke_fonts.stroke_character(self.gl, font, character)
+
+    def glutStrokeString(self, font, text):
+        stroke_fonts.stroke_string(self.gl, font, fonts.text_argument("glutStrokeString", text))
+
+    def glutStrokeWidth(self, font, character):
+        return int(stroke_fonts.stroke_width(font, character) + 0.5)  # freeglut rounds the float
+
+    def glutStrokeWidthf(self, font, character):
+        return stroke_fonts.stroke_width(font, character)
+
+    def glutStrokeLength(self, font, text):
+        return int(stroke_fonts.stroke_length(font, fonts.text_argument("glutStrokeLength", text)) + 0.5)
+
+    def glutStrokeLengthf(self, font, text):
+        return stroke_fonts.stroke_length(font, fonts.text_argument("glutStrokeLength", text))
+
+    def glutStrokeHeight(self, font):
+        return stroke_fonts.font(font).height
 
     def _bitmap(self, chosen, width, rows, xmove, ymove, height=None):
         if height == 0:

@@ -48,3 +48,37 @@ def test_a_glyph_unpacks_most_significant_bit_first_bottom_row_first():
     assert unpacked.shape == (2, 9)
     assert unpacked[0].tolist() == [True] + [False] * 8
     assert unpacked[1].tolist() == [False, True] + [False] * 6 + [True]
+
+
+@pytest.mark.parametrize("font_name", ["GLUT_STROKE_ROMAN", "GLUT_STROKE_MONO_ROMAN"])
+def test_strokes_drawn_with_gl_calls_are_freegluts_own(xvfb, font_name):
+    """The emulation's strokes are GL calls; on Mesa the same calls give freeglut's very pixels."""
+    import numpy as np
+    from OpenGL import GLUT
+
+    import app
+    from app.glut import stroke_fonts
+
+    font = getattr(GLUT, font_name)
+    text = bytes(range(32, 127))[:40] + b"\n" + bytes(range(72, 127))
+    pictures = []
+    for ours in (False, True):
+        with app.headless((200, 60), fixed_function="native") as gl:
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glOrtho(0, 4000, 0, 1200, -1, 1)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glTranslatef(10, 1000, 0)
+            if ours:
+                stroke_fonts.stroke_string(gl, font, text)
+            else:
+                gl.glutStrokeString(font, text)
+            pictures.append(gl.read_image())
+    assert pictures[0][..., :3].max() > 0 and np.array_equal(pictures[0], pictures[1])
+    for code in range(256):
+        assert int(stroke_fonts.stroke_width(font, code) + 0.5) == native_glut.function("glutStrokeWidth")(
+            font, code
+        )
+    assert stroke_fonts.font(font).height == pytest.approx(native_glut.function("glutStrokeHeight")(font))
+    array = (ctypes.c_ubyte * (len(text) + 1)).from_buffer_copy(text + b"\0")
+    ours = int(stroke_fonts.stroke_length(font, text) + 0.5)
+    assert ours == native_glut.function("glutStrokeLength")(font, array)
