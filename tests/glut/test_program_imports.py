@@ -106,6 +106,38 @@ def test_a_module_beside_the_program_draws_with_the_stand_ins(tmp_path):
     assert tuple(image[0, 0]) == (0, 0, 255, 255)
 
 
+def test_a_package_beside_the_program_with_relative_imports_draws_with_the_stand_ins(tmp_path):
+    (tmp_path / "shapes").mkdir()
+    image, names = run(
+        tmp_path,
+        """
+        from OpenGL.GLUT import *
+        import shapes.square
+        from shapes import colour
+
+        def display():
+            shapes.square.paint()
+        """,
+        files={
+            "shapes/__init__.py": "",
+            "shapes/colour.py": "MAGENTA = (1.0, 0.0, 1.0, 1.0)\n",
+            "shapes/square.py": """
+            from OpenGL.GL import *
+            from .colour import MAGENTA
+
+            def paint():
+                glClearColor(*MAGENTA)
+                glClear(GL_COLOR_BUFFER_BIT)
+            """,
+        },
+    )
+    assert tuple(image[0, 0]) == (255, 0, 255, 255)
+    assert names["colour"].MAGENTA == (1.0, 0.0, 1.0, 1.0)
+    import sys
+
+    assert "shapes" not in sys.modules  # another program's `shapes` is another package
+
+
 def test_a_shader_helper_is_refused_by_name_on_the_emulation(tmp_path):
     with pytest.raises(NotImplementedError, match=r"shaders\.compileShader \(program\.py:7\)"):
         run(
