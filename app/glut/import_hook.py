@@ -13,7 +13,7 @@ import importlib.util
 import types
 from pathlib import Path
 
-from app.glut.late_binding import OpenGLPackage, is_replaced, replacement
+from app.glut.late_binding import OpenGLPackage, is_replaced, place, replacement
 
 
 class ProgramImports:
@@ -46,6 +46,12 @@ class ProgramImports:
                 return module
             if name == "OpenGL":
                 return self.opengl()
+            if name.split(".")[:2] in (["OpenGL", "Tk"], ["OpenGL", "GLX"], ["OpenGL", "WGL"]):
+                # Another windowing toolkit's window would open beside ours and wait for its own
+                # main loop, so it is refused by name.
+                raise NotImplementedError(
+                    f"{name} ({place(self.files)}): programs run in GLUT's window; {name} is not supported"
+                )
             if name == "time":
                 return self.time_module
             if self.is_local(name):

@@ -15,7 +15,7 @@ from pathlib import Path
 
 MATCH_NEEDED = 0.995
 FRAMES = (1, 30)
-PER_PROGRAM_S = 300
+PER_PROGRAM_S = 120  # 30 frames on both pipelines take seconds; longer is a program that waits
 
 # PyPI's pyopengl-demo 3.1.1: the 29 programs that run on PyOpenGL + freeglut.
 PYOPENGL_DEMO = (
