@@ -19,8 +19,8 @@ from pathlib import Path
 
 from app.oracle.pyopengl_platform import choose_osmesa
 
-FUNCTION_NAME = re.compile(r"glu?t?[A-Z]")
-REPLACED = ("OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT")
+FUNCTION_NAME = re.compile(r"(glu?t?|gle)[A-Z]")
+REPLACED = ("OpenGL.GL", "OpenGL.GLU", "OpenGL.GLUT", "OpenGL.GLE")  # GLE: the tubing library
 
 _sessions: list = []  # the innermost is current: a program's code runs inside `Session.active()`
 
