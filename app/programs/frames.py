@@ -57,3 +57,18 @@ def render_frames(
         if inspect is not None:
             inspect(gl)
         return image
+
+
+def render_spec(
+    spec: str, size=None, frames: int = 1, keys: str | None = None, fixed_function="emulated", backend="auto"
+) -> np.ndarray:
+    """A scene name, scene file or GLUT program (`find_scene`'s spec) rendered headless: frame
+    `frames` with `keys` scripted (app/programs/events.py), in the file's own folder, with an X
+    display for Mesa's GLUT solids. What the snapshot plugin and tests call with a path."""
+    from app.programs.catalog import find_scene
+    from app.programs.events import parse_events
+    from app.programs.running import native_display, user_code
+
+    scene = find_scene(spec)()
+    with native_display(fixed_function), user_code(scene):
+        return render_frames(scene, size, backend, fixed_function, frames=frames, events=parse_events(keys))

@@ -112,3 +112,33 @@ def test_the_native_path_leaves_pyopengl_its_own_modules(xvfb):
     from OpenGL import GL
 
     assert sys.modules["OpenGL.GL"] is GL and type(GL.glBegin).__module__.startswith("OpenGL")
+
+
+def test_render_spec_is_the_command_lines_picture(tmp_path):
+    import subprocess
+    import sys
+
+    from PIL import Image
+
+    from app.programs.frames import render_spec
+
+    program = str(PROGRAMS / "spinning.py")
+    ours = render_spec(program, frames=5, keys="@3 c")
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "app",
+            "render",
+            program,
+            "-o",
+            str(tmp_path / "s.png"),
+            "--frames",
+            "5",
+            "--keys",
+            "@3 c",
+        ],
+        check=True,
+        capture_output=True,
+    )
+    assert np.array_equal(ours, np.asarray(Image.open(tmp_path / "s.png")))
