@@ -34,7 +34,7 @@ def run(args) -> int:
     if args.fixed_function == "native":
         require_native_can_draw(scene)
     check_output_path(args.output)
-    on_frame = frames_dir_writer(args.frames_dir)
+    on_frame = frames_dir_writer(args.frames_dir, args.frames)
     with native_display(args.fixed_function), user_code(scene):
         image = render_frames(
             scene,

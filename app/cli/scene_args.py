@@ -46,17 +46,34 @@ def frame_options(args) -> dict:
     return {"frames": args.frames, "events": events}
 
 
-def frames_dir_writer(folder: str | None):
-    """on_frame for --frames-dir: DIR/frame-0001.png …; the folder is made if missing."""
-    if folder is None:
-        return None
-    from app.pictures.files import save_png
+def frames_dir_writer(folder: str | None, frames: int = 1):
+    """on_frame for --frames-dir (DIR/frame-0001.png …; the folder is made if missing), and for a
+    long run a line on stderr about once a second saying how far it is."""
+    import sys
+    import time
 
-    if os.path.exists(folder) and not os.path.isdir(folder):
-        raise CliError(f"--frames-dir {folder!r} is a file, not a folder")
-    os.makedirs(folder, exist_ok=True)
-    folder = os.path.abspath(folder)  # a scene file runs in its own folder
-    return lambda n, image: save_png(image, os.path.join(folder, f"frame-{n:04d}.png"))
+    save = None
+    if folder is not None:
+        from app.pictures.files import save_png
+
+        if os.path.exists(folder) and not os.path.isdir(folder):
+            raise CliError(f"--frames-dir {folder!r} is a file, not a folder")
+        os.makedirs(folder, exist_ok=True)
+        folder = os.path.abspath(folder)  # a scene file runs in its own folder
+
+        def save(n, image):
+            save_png(image, os.path.join(folder, f"frame-{n:04d}.png"))
+
+    shown = [time.monotonic()]
+
+    def on_frame(n, image):
+        if save is not None:
+            save(n, image)
+        if n < frames and time.monotonic() - shown[0] >= 1.0:
+            shown[0] = time.monotonic()
+            print(f"frame {n}/{frames}", file=sys.stderr, flush=True)
+
+    return on_frame if save is not None or frames > 1 else None
 
 
 def require_native_can_draw(scene) -> None:

@@ -192,10 +192,14 @@ class ProgramScene(Scene):
             if k in "123456789" and len(k) == 1 and int(k) <= len(self.runtime.menu_items()):
                 self.menu(int(k))
             return
+        # A key is a tap: pressed, then released (the window and --keys report presses only), so a
+        # program that tracks held keys with glutKeyboardUpFunc sees it let go.
         if k in SPECIAL:
             self._call("special", SPECIAL[k], x, y)
+            self._call("special_up", SPECIAL[k], x, y)
         elif len(k) == 1:
             self._call("keyboard", k.encode("latin-1"), x, y)
+            self._call("keyboard_up", k.encode("latin-1"), x, y)
 
     def mouse(self, button: int, action: int, x: int, y: int) -> None:
         glut_button = GLUT_BUTTON.get(button, button)

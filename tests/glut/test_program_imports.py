@@ -189,3 +189,33 @@ def test_an_exception_in_a_callback_is_the_programs_own_line(tmp_path):
                 1 / 0
             """,
         )
+
+
+def test_a_key_is_a_press_then_a_release(tmp_path):
+    path = tmp_path / "keys.py"
+    path.write_text(
+        textwrap.dedent(
+            """
+            from OpenGL.GL import *
+            from OpenGL.GLUT import *
+
+            seen = []
+
+            def display():
+                glClear(GL_COLOR_BUFFER_BIT)
+
+            glutInit()
+            glutCreateWindow(b"keys")
+            glutDisplayFunc(display)
+            glutKeyboardFunc(lambda key, x, y: seen.append(("down", key)))
+            glutKeyboardUpFunc(lambda key, x, y: seen.append(("up", key)))
+            glutSpecialFunc(lambda key, x, y: seen.append(("special", key)))
+            glutSpecialUpFunc(lambda key, x, y: seen.append(("special up", key)))
+            glutMainLoop()
+            """
+        )
+    )
+    scene = find_scene(str(path))()
+    render_frames(scene, (8, 8), events=parse_events("a left"))
+    seen = scene.runtime.callback("display").__globals__["seen"]
+    assert seen == [("down", b"a"), ("up", b"a"), ("special", 100), ("special up", 100)]
