@@ -115,9 +115,9 @@ def text_argument(name: str, text) -> bytes:
     """A string argument as PyOpenGL's GLUT takes it: checked by the ctypes type PyOpenGL declares
     (glutBitmapString: c_char_p, so bytes; glutBitmapLength: an unsigned-byte array, so not bytes),
     with ctypes' own error where PyOpenGL refuses; then read up to the first NUL."""
-    from app.glut.late_binding import _real
+    from app.glut.late_binding import pyopengl_module
 
-    declared = getattr(_real("OpenGL.GLUT"), name).argtypes[1]
+    declared = getattr(pyopengl_module("OpenGL.GLUT"), name).argtypes[1]
     try:
         declared.from_param(text)
     except TypeError as exc:

@@ -92,7 +92,8 @@ class HelperFunction:
         raise NotImplementedError(session.missing_message(self.qualified))
 
 
-def _real(name: str) -> types.ModuleType:
+def pyopengl_module(name: str) -> types.ModuleType:
+    """PyOpenGL's own module `name` (imported with the OSMesa platform chosen, as the oracle needs)."""
     choose_osmesa()
     __import__(name)
     return sys.modules[name]
@@ -106,7 +107,7 @@ def replacement(name: str) -> types.ModuleType:
     built once per process: its stand-ins are session-independent."""
     module = _replacements.get(name)
     if module is None:
-        module = _replacements[name] = _build(name, _real(name))
+        module = _replacements[name] = _build(name, pyopengl_module(name))
     return module
 
 
@@ -145,7 +146,7 @@ class OpenGLPackage(types.ModuleType):
 
     def __init__(self):
         super().__init__("OpenGL")
-        object.__setattr__(self, "_real", _real("OpenGL"))
+        object.__setattr__(self, "_real", pyopengl_module("OpenGL"))
 
     def __getattr__(self, attr):
         full = f"OpenGL.{attr}"

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 from app.glut.clock import VirtualClock
 from app.glut.late_binding import replacement
+from app.glut.menus import Menu, MenuCalls
 
 
 class MainLoopEntered(BaseException):
@@ -19,12 +20,6 @@ class MainLoopEntered(BaseException):
 
 class ProgramExited(BaseException):
     """glutLeaveMainLoop, glutDestroyWindow of the last window, or sys.exit() in a callback."""
-
-
-@dataclass
-class Menu:
-    callback: object
-    entries: list = field(default_factory=list)  # [label, value, submenu id or None]
 
 
 @dataclass
@@ -38,7 +33,7 @@ class Window:
     menus: dict = field(default_factory=dict)  # GLUT button -> menu id
 
 
-class GlutRuntime:
+class GlutRuntime(MenuCalls):
     def __init__(self, size: tuple[int, int]):
         self.glut = replacement("OpenGL.GLUT")  # PyOpenGL's constants, by their GLUT names
         self.clock = VirtualClock()
@@ -87,39 +82,6 @@ class GlutRuntime:
             self.idle()
         if advance:
             self.clock.advance()
-
-    def attached_menu(self, button: int) -> int | None:
-        window = self.main_window()
-        return window.menus.get(button) if window else None
-
-    def menu_items(self) -> list[tuple[str, int, int]]:
-        """Every entry of the menus attached to the window, submenus flattened depth-first:
-        (label, menu id, value). The window lists them in its help; `menu=N` picks the N-th."""
-        window = self.main_window()
-        items: list = []
-        seen: set[int] = set()
-
-        def walk(menu_id: int, prefix: str) -> None:
-            if menu_id in seen or menu_id not in self.menus:
-                return
-            seen.add(menu_id)
-            for label, value, sub in self.menus[menu_id].entries:
-                if sub is None:
-                    items.append((prefix + label, menu_id, value))
-                else:
-                    walk(sub, f"{prefix}{label} > ")
-
-        for menu_id in window.menus.values() if window else ():
-            walk(menu_id, "")
-        return items
-
-    def choose_menu_item(self, index: int) -> None:
-        items = self.menu_items()
-        if not 1 <= index <= len(items):
-            raise ValueError(f"menu={index}: the program's menus have {len(items)} entries")
-        _label, menu_id, value = items[index - 1]
-        self.menu_id = menu_id
-        self.menus[menu_id].callback(value)
 
     # --- initialisation and windows ----------------------------------------------------
     def glutInit(self, *args):
@@ -299,51 +261,3 @@ class GlutRuntime:
 
     def glutExtensionSupported(self, name):
         return 0
-
-    # --- menus -------------------------------------------------------------------------
-    def glutCreateMenu(self, callback):
-        number = max(self.menus, default=0) + 1
-        self.menus[number] = Menu(callback)
-        self.menu_id = number
-        return number
-
-    def glutDestroyMenu(self, number):
-        self.menus.pop(int(number), None)
-
-    def glutSetMenu(self, number):
-        self.menu_id = int(number)
-
-    def glutGetMenu(self):
-        return self.menu_id
-
-    def _menu(self) -> Menu:
-        if self.menu_id not in self.menus:
-            raise RuntimeError("a glut menu call with no current menu (glutCreateMenu first)")
-        return self.menus[self.menu_id]
-
-    def glutAddMenuEntry(self, label, value):
-        self._menu().entries.append([_text(label), int(value), None])
-
-    def glutAddSubMenu(self, label, submenu):
-        self._menu().entries.append([_text(label), 0, int(submenu)])
-
-    def glutChangeToMenuEntry(self, item, label, value):
-        self._menu().entries[int(item) - 1] = [_text(label), int(value), None]
-
-    def glutChangeToSubMenu(self, item, label, submenu):
-        self._menu().entries[int(item) - 1] = [_text(label), 0, int(submenu)]
-
-    def glutRemoveMenuItem(self, item):
-        del self._menu().entries[int(item) - 1]
-
-    def glutAttachMenu(self, button):
-        if self.window:
-            self.window.menus[int(button)] = self.menu_id
-
-    def glutDetachMenu(self, button):
-        if self.window:
-            self.window.menus.pop(int(button), None)
-
-
-def _text(label) -> str:
-    return label.decode("latin-1") if isinstance(label, bytes) else str(label)
