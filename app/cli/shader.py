@@ -26,10 +26,9 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import app
     from app.gl.programs import expanded
-    from app.programs.running import user_code
 
     scene, (width, height) = scene_from_args(args)
-    with user_code(scene), app.headless((width, height), backend=args.backend) as gl:
+    with app.headless((width, height), backend=args.backend) as gl:
         scene.init(gl)
         scene.reshape(gl, width, height)
         scene.display(gl)
