@@ -135,7 +135,8 @@ class GlAnim(Scene):
             gl.glutSolidSphere(RADIUS, *sphere_tessellation(gl, RADIUS, self["tolerance"]))
             gl.glPopMatrix()
         gl.glPopMatrix()
-        self.inset(gl, inset, fovy, w / h)
+        if inset[2] >= 1:  # a window one pixel wide has no room beside the view
+            self.inset(gl, inset, fovy, w / h)
         draw_label(gl, f"distance {self['distance']:g} radii, fovy {fovy:.1f} deg", 4, h - 4, anchor="ul")
 
     # What GL_LJUS changes: the light and the materials ---------------------------------------

@@ -31,7 +31,7 @@ from app.oracle import lighting_model
 from app.scene.base import Param, Scene
 from app.scene.headless import render_scene
 from app.scene.labels import draw_label
-from app.scene.viewport_grid import grid
+from app.scene.viewport_grid import drawable, grid
 
 TERMS = ("emission", "ambient", "diffuse", "specular", "sum")
 BLACK = (0.0, 0.0, 0.0, 1.0)
@@ -132,6 +132,8 @@ class LightingTerms(Scene):
         width, height = self.window
         cells = self.cells(width, height)
         for term, (x, y, w, h) in zip(TERMS, cells, strict=False):
+            if not drawable((x, y, w, h)):  # a window too small for six pictures keeps what fits
+                continue
             gl.glViewport(x, y, w, h)
             gl.glMatrixMode(gl.GL_PROJECTION)
             gl.glLoadIdentity()

@@ -21,7 +21,7 @@ from app.models import materials
 from app.models.lod import sphere_tessellation
 from app.scene.base import Param, Scene
 from app.scene.labels import draw_label
-from app.scene.viewport_grid import grid
+from app.scene.viewport_grid import drawable, grid
 
 LECTURE_NAMES = {"silver": "Silver", "copper": "Koppar", "gold": "Guld", "brass": "Mässing"}
 CHOICES = ("all", "lecture", *sorted(materials.MATERIALS))
@@ -117,10 +117,12 @@ class MaterialsScene(Scene):
             entries, self.cells(width, height), strict=True
         ):
             band = LABEL_BAND * (5 if show_values and len(entries) > 1 else 1)
-            viewports.append((x, y + band, w, h - band))
+            viewports.append((x, y + band, w, max(0, h - band)))
         return viewports
 
     def sphere(self, gl, material, viewport) -> None:
+        if not drawable(viewport):  # a window too small for this cell: the labels are all it keeps
+            return
         x, y, w, h = viewport
         gl.glViewport(x, y, w, h)
         gl.glMatrixMode(gl.GL_PROJECTION)

@@ -24,7 +24,7 @@ from app.models import materials, polygons
 from app.models.normals import face_normals, vertex_normals
 from app.scene.base import Param, Scene
 from app.scene.labels import draw_label
-from app.scene.viewport_grid import grid
+from app.scene.viewport_grid import drawable, grid
 
 MODELS = {"all": ("flat", "gouraud", "phong"), "gl": ("flat", "gouraud")}
 TITLES = {"flat": "flat (GL_FLAT)", "gouraud": "Gouraud (GL_SMOOTH)", "phong": "Phong (per fragment)"}
@@ -119,6 +119,8 @@ class Shading(Scene):
             self.models, self.models_for = self.meshes(), (self["slices"], self["stacks"])
         width, height = self.window
         for (model, obj), (x, y, w, h) in self.cells(width, height).items():
+            if not drawable((x, y, w, h)):  # a window too small for every picture keeps what fits
+                continue
             gl.glViewport(x, y, w, h)
             gl.glMatrixMode(gl.GL_PROJECTION)
             gl.glLoadIdentity()

@@ -21,20 +21,28 @@ import numpy as np
 _GLU_PI = 3.14159265358979323846
 
 
+def _c_sin(x: float) -> float:
+    return math.sin(x) if math.isfinite(x) else math.nan
+
+
+def _c_cos(x: float) -> float:
+    return math.cos(x) if math.isfinite(x) else math.nan
+
+
 def perspective(fovy_deg: float, aspect: float, z_near: float, z_far: float) -> np.ndarray:
     """The matrix gluPerspective multiplies onto the current matrix.
 
-    libGLU silently does nothing for a degenerate frustum (z_far == z_near, a zero angle, aspect 0);
-    here that is a ValueError, since there is no matrix to return.
+    libGLU returns without touching the matrix for a degenerate frustum (z_far == z_near, a zero
+    sine of the half angle, aspect 0): that is the identity here, which multiplies to no change. Its
+    tests are `==` on doubles, so NaN and infinity pass them and give what C's arithmetic gives
+    (sin(inf) is NaN in C, where Python's math.sin raises): a matrix of NaN, as Mesa then multiplies.
     """
     radians = fovy_deg / 2 * _GLU_PI / 180
     delta_z = z_far - z_near
-    sine = math.sin(radians)
+    sine = _c_sin(radians)
     if delta_z == 0 or sine == 0 or aspect == 0:
-        raise ValueError(
-            f"gluPerspective({fovy_deg}, {aspect}, {z_near}, {z_far}) is degenerate: libGLU ignores it"
-        )
-    cotangent = math.cos(radians) / sine
+        return np.identity(4)
+    cotangent = _c_cos(radians) / sine  # Python's float arithmetic past this point is C's
     m = np.zeros((4, 4))
     m[0, 0] = cotangent / aspect
     m[1, 1] = cotangent

@@ -156,10 +156,66 @@ def test_look_at_is_orthonormal_and_puts_the_eye_at_the_origin(seed):
 
 def test_degenerate_inputs_raise():
     with pytest.raises(ValueError):
-        glu.perspective(60, 1, 5, 5)
-    with pytest.raises(ValueError):
-        glu.perspective(60, 0, 1, 5)
-    with pytest.raises(ValueError):
         glu.ortho_2d(1, 1, 0, 1)
     with pytest.raises(ValueError, match="shape"):
         glu.project(np.zeros((2, 2)), np.identity(4), np.identity(4), (0, 0, 1, 1))
+
+
+# Degenerate and non-finite arguments: libGLU's own answer, read back from Mesa's matrix stack.
+DEGENERATE_PERSPECTIVES = [
+    (40.0, 0.0, 1.0, 10.0),  # aspect 0: a viewport of no width
+    (40.0, -0.0, 1.0, 10.0),
+    (0.0, 1.0, 1.0, 10.0),  # no angle
+    (360.0, 1.0, 1.0, 10.0),  # sin(180°) is not exactly 0 in double: a huge but finite matrix
+    (40.0, 1.0, 5.0, 5.0),  # near == far
+    (float("nan"), 1.0, 1.0, 10.0),
+    (40.0, float("inf"), 1.0, 10.0),
+    (float("inf"), 1.0, 1.0, 10.0),
+    (40.0, 1.0, float("-inf"), float("inf")),
+    (40.0, -1.5, -1.0, 10.0),  # a negative aspect and near: libGLU computes them without a check
+]
+
+
+def libglu_matrix(call, args):
+    """The projection matrix libGLU leaves after `call(*args)` on a matrix that was not the identity."""
+    from OpenGL import GL
+
+    with native((4, 4)) as gl:
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glScaled(2.0, 3.0, 4.0)  # so that "left the matrix alone" is not the identity
+        call(*args)
+        values = GL.glGetDoublev(GL.GL_PROJECTION_MATRIX)
+        gl.glLoadIdentity()
+        assert GL.glGetError() == 0  # a degenerate gluPerspective is not a GL error
+    return np.reshape(np.asarray(values, np.float64).ravel(), (4, 4), order="F")
+
+
+def scaled_in_float(m):
+    """diag(2, 3, 4, 1) @ m as Mesa multiplies it: stored and multiplied in single precision."""
+    return (np.diag(np.float32([2.0, 3.0, 4.0, 1.0])) @ m.astype(np.float32)).astype(np.float64)
+
+
+@pytest.mark.parametrize("args", DEGENERATE_PERSPECTIVES, ids=str)
+def test_degenerate_perspective_does_what_libglu_does(args):
+    theirs = libglu_matrix(GLU.gluPerspective, args)
+    with np.errstate(all="ignore"):
+        ours = scaled_in_float(glu.perspective(*args))
+    np.testing.assert_array_equal(ours, theirs)  # NaN where libGLU gives NaN, the scale where it returns
+
+
+@pytest.mark.parametrize(
+    "eye, centre, up",
+    [
+        ((0.0, 0.0, 5.0), (0.0, 0.0, 5.0), (0.0, 1.0, 0.0)),  # eye == centre
+        ((0.0, 0.0, 5.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)),  # up along the view
+        ((0.0, 0.0, 5.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),  # no up at all
+        ((float("nan"), 0.0, 5.0), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+    ],
+    ids=str,
+)
+def test_degenerate_look_at_does_what_libglu_does(eye, centre, up):
+    theirs = libglu_matrix(GLU.gluLookAt, (*eye, *centre, *up))
+    with np.errstate(all="ignore"):
+        ours = scaled_in_float(glu.look_at(eye, centre, up))
+    np.testing.assert_allclose(ours, theirs, rtol=1e-6, atol=1e-6)  # libGLU multiplies in float
