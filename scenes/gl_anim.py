@@ -52,9 +52,13 @@ class GlAnim(Scene):
     size = (640, 400)
     params = {
         "distance": Param(4.0, "eye to the right sphere's centre, in radii", minimum=1.5, maximum=64.0),
-        "period": Param(8.0, "seconds per turn of the pair (0: no turning)", minimum=0.0),
-        "angle": Param(0.0, "a fixed turn of the pair about the vertical axis, degrees"),
-        "tolerance": Param(0.5, "sphere outline tolerance in pixels (sets the tessellation)", minimum=0.05),
+        "period": Param(8.0, "seconds per turn of the pair (0: no turning)", minimum=0.0, maximum=1e6),
+        "angle": Param(
+            0.0, "a fixed turn of the pair about the vertical axis, degrees", minimum=-1e6, maximum=1e6
+        ),
+        "tolerance": Param(
+            0.5, "sphere outline tolerance in pixels (sets the tessellation)", minimum=0.05, maximum=100.0
+        ),
     }
     keys = {
         "+/-": "observer distance x2 / /2",
@@ -74,7 +78,8 @@ class GlAnim(Scene):
 
     def turn(self) -> float:
         period = self["period"]
-        return self["angle"] + (360.0 * self.t / period if period > 0 else 0.0)
+        # The part of a turn since the last whole one: t / period overflows for a tiny period.
+        return self["angle"] + (360.0 * (math.fmod(self.t, period) / period) if period > 0 else 0.0)
 
     def view_matrix(self) -> np.ndarray:
         return glu.look_at(self.eye(), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0))

@@ -47,6 +47,7 @@ QUADS = (
     ("CW", -1.0, 1.4, -1.55),
 )
 VIEWS = {"front": 0.0, "back": 180.0}
+MAX_VIEW = 1e6
 
 
 class ViewParam(Param):
@@ -59,12 +60,14 @@ class ViewParam(Param):
 
     def check(self, name: str, value) -> None:
         try:
-            view_angle(value)
+            angle = view_angle(value)
         except ValueError:
-            raise ValueError(f"parameter {name!r} takes {self.describe()}, not {value!r}") from None
+            angle = math.nan
+        if not abs(angle) <= MAX_VIEW:  # NaN too; GL's float sin(1e300 degrees) would be NaN
+            raise ValueError(f"parameter {name!r} takes {self.describe()}, not {value!r}")
 
     def describe(self) -> str:
-        return "front, back or an angle in degrees about y"
+        return f"front, back or an angle in degrees about y, within ±{MAX_VIEW:g}"
 
 
 def view_angle(view) -> float:
@@ -91,7 +94,12 @@ class GlBelys(Scene):
     params = {
         "two_side": Param(False, "GL_LIGHT_MODEL_TWO_SIDE: light back faces with the back material"),
         "view": ViewParam("front", "front, back, or degrees turned about y"),
-        "light": Param((0.0, 0.0, 1.0, 0.0), "GL_POSITION of light 0 in eye coordinates (w=0: direction)"),
+        "light": Param(
+            (0.0, 0.0, 1.0, 0.0),
+            "GL_POSITION of light 0 in eye coordinates (w=0: direction)",
+            minimum=-1e3,
+            maximum=1e3,
+        ),
     }
     keys = {
         "t": "toggle two-sided lighting",

@@ -46,10 +46,12 @@ class GlLjus(GlAnim):
     page = "101"
     params = {
         **GlAnim.params,
-        "period": Param(0.0, "seconds per turn of the pair (0: no turning)", minimum=0.0),
+        "period": Param(0.0, "seconds per turn of the pair (0: no turning)", minimum=0.0, maximum=1e6),
         "left_material": Param("copper", "material of the left sphere", choices=MATERIAL_NAMES),
         "right_material": Param("silver", "material of the right sphere", choices=MATERIAL_NAMES),
-        "light": Param((-1.0, 2.0, 3.0, 0.0), "GL_POSITION of light 0 in world coordinates"),
+        "light": Param(
+            (-1.0, 2.0, 3.0, 0.0), "GL_POSITION of light 0 in world coordinates", minimum=-1e3, maximum=1e3
+        ),
     }
     examples = (
         {},

@@ -50,6 +50,22 @@ PLANE_HALF = 1.2
 FOVY = 35.0
 
 
+MIN_ATTENUATION = 1e-6
+
+
+class AttenuationParam(Param):
+    """GL refuses a negative factor (GL_INVALID_VALUE) and takes 0, 0, 0, whose 1/0 the two pipelines
+    resolve differently: both are refused here, before either pipeline sees them."""
+
+    def check(self, name: str, value) -> None:
+        super().check(name, value)
+        if max(value) < MIN_ATTENUATION:  # in GL's single precision 1e-300 is 0 too
+            raise ValueError(
+                f"parameter {name!r} takes a, b, c with one at least {MIN_ATTENUATION:g} "
+                f"(1 / 0 is no attenuation), not {','.join(f'{v:g}' for v in value)}"
+            )
+
+
 class LightingTerms(Scene):
     """The lighting model term by term: emission, ambient, diffuse, specular, sum; attenuation, N lights, a probe (pp. 93-95)."""
 
@@ -59,9 +75,11 @@ class LightingTerms(Scene):
     params = {
         "object": Param("sphere", "the lit object", choices=("sphere", "plane")),
         "lights": Param(2, "how many of the three positional lights shine", minimum=1, maximum=3),
-        "attenuation": Param((1.0, 0.0, 0.0), "a, b, c of 1 / (a + b d + c d^2)"),
+        "attenuation": AttenuationParam(
+            (1.0, 0.0, 0.0), "a, b, c of 1 / (a + b d + c d^2)", minimum=0.0, maximum=1e3
+        ),
         "material": Param("gold", "material", choices=tuple(sorted(materials.MATERIALS))),
-        "emission": Param((0.0, 0.05, 0.1), "GL_EMISSION RGB of the material"),
+        "emission": Param((0.0, 0.05, 0.1), "GL_EMISSION RGB of the material", minimum=-10.0, maximum=10.0),
         "shininess": Param(40.0, "GL_SHININESS n", minimum=0.0, maximum=128.0),
         "specular": Param(
             "half", "half: OpenGL's (N.H)^n; reflect: the lecture's (R.V)^n", choices=("half", "reflect")
@@ -69,7 +87,12 @@ class LightingTerms(Scene):
         "shading": Param(
             "phong", "phong: per fragment; gouraud: per vertex, as GL 1.x", choices=("phong", "gouraud")
         ),
-        "probe": Param((-1.0, -1.0), "mark pixel x,y (top-left origin) in every picture"),
+        "probe": Param(
+            (-1.0, -1.0),
+            "mark pixel x,y (top-left origin) in every picture; -1 none",
+            minimum=-1.0,
+            maximum=8192.0,
+        ),
     }
     keys = {"l": "one, two, three lights", "a": "attenuation off / on", "s": "specular: half vector / R.V"}
     examples = (

@@ -46,9 +46,15 @@ class MaterialsScene(Scene):
     size = (720, 480)
     params = {
         "material": Param("all", "all, lecture (its four) or one material's name", choices=CHOICES),
-        "light_color": Param((1.0, 1.0, 1.0), "RGB of light 0 and of the ambient light (x 0.2)"),
-        "light": Param((-1.0, 1.0, 1.0, 0.0), "GL_POSITION of light 0 in eye coordinates"),
-        "tolerance": Param(0.5, "sphere outline tolerance in pixels (sets the tessellation)", minimum=0.05),
+        "light_color": Param(
+            (1.0, 1.0, 1.0), "RGB of light 0 and of the ambient light (x 0.2)", minimum=-10.0, maximum=10.0
+        ),
+        "light": Param(
+            (-1.0, 1.0, 1.0, 0.0), "GL_POSITION of light 0 in eye coordinates", minimum=-1e3, maximum=1e3
+        ),
+        "tolerance": Param(
+            0.5, "sphere outline tolerance in pixels (sets the tessellation)", minimum=0.05, maximum=100.0
+        ),
     }
     keys = {"m": "next view: all, lecture, then each material", "l": "white / blue / red light"}
     examples = (

@@ -4,6 +4,7 @@ line naming what was wrong and what is accepted."""
 from __future__ import annotations
 
 import argparse
+import math
 import os
 
 from app.scene.base import Scene
@@ -29,6 +30,20 @@ def parse_size(text: str | None) -> tuple[int, int] | None:
     if not (1 <= width <= 8192 and 1 <= height <= 8192):
         raise CliError(f"--size {text!r} is out of range; each side 1..8192")
     return width, height
+
+
+def parse_time(text: str) -> float:
+    """`--time T`: seconds on the animation clock, a finite number (argparse turns the error into one line)."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not math.isfinite(value) or abs(value) > MAX_TIME:
+        raise argparse.ArgumentTypeError(f"takes seconds, a finite number within ±{MAX_TIME:g}, not {text!r}")
+    return value
+
+
+MAX_TIME = 1e9  # about 32 years of animation; beyond it float seconds lose the frame's 1/60 s
 
 
 def parse_settings(scene_class: type[Scene], settings: list[str]) -> dict:

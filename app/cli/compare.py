@@ -6,7 +6,7 @@ import json
 
 import numpy as np
 
-from app.cli.args import check_output_path, parse_drag
+from app.cli.args import check_output_path, parse_drag, parse_time
 from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
 from app.oracle.compare import compare_images, side_by_side
 from app.pictures.files import save_png
@@ -21,7 +21,7 @@ def add_arguments(parser) -> None:
         "-o", "--output", default=None, help="side-by-side .png (default: out/compare-SCENE.png)"
     )
     parser.add_argument("--json", action="store_true", help='print {"match", "rmse", "psnr", "max"} as JSON')
-    parser.add_argument("--time", type=float, default=None, help="animation time in seconds")
+    parser.add_argument("--time", type=parse_time, default=None, help="animation time in seconds")
     parser.add_argument("--drag", action="append", default=[], help="x0,y0:x1,y1[:…] one press-move-release")
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from app.cli.args import check_output_path, parse_drag
+from app.cli.args import check_output_path, parse_drag, parse_time
 from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
 from app.pictures.files import save_png
 
@@ -12,7 +12,7 @@ HELP = "render one frame of a scene headless to a PNG"
 def add_arguments(parser) -> None:
     add_scene_arguments(parser)
     parser.add_argument("-o", "--output", required=True, help="output .png")
-    parser.add_argument("--time", type=float, default=None, help="animation time in seconds")
+    parser.add_argument("--time", type=parse_time, default=None, help="animation time in seconds")
     parser.add_argument("--drag", action="append", default=[], help="x0,y0:x1,y1[:…] one press-move-release")
 
 

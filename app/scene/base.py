@@ -7,19 +7,27 @@ The same object runs in a window, headless, on the emulation and on Mesa's nativ
 
 from __future__ import annotations
 
+import math
+import numbers
 from dataclasses import dataclass
 from typing import Any
 
 
 @dataclass(frozen=True)
 class Param:
-    """A named, typed scene parameter; `choices` limits the accepted values."""
+    """A named, typed scene parameter; `choices` limits the accepted values.
+
+    Numbers (and each number of a tuple) must be finite unless `finite=False` says the parameter
+    gives NaN or infinity a meaning, and must lie within `minimum` .. `maximum` where given: the
+    values GL itself would refuse (a negative attenuation, a shininess outside 0..128) are refused
+    here, before either pipeline sees them, so both behave the same."""
 
     default: Any
     help: str = ""
     choices: tuple = ()
     minimum: float | None = None
     maximum: float | None = None
+    finite: bool = True
 
     @property
     def kind(self) -> type:
@@ -50,18 +58,49 @@ class Param:
             raise ValueError(
                 f"parameter {name!r} takes one of {', '.join(map(str, self.choices))}, not {value!r}"
             )
-        if self.minimum is not None and value < self.minimum:
-            raise ValueError(f"parameter {name!r} must be at least {self.minimum}, not {value!r}")
-        if self.maximum is not None and value > self.maximum:
-            raise ValueError(f"parameter {name!r} must be at most {self.maximum}, not {value!r}")
+        if self.kind in (bool, str):
+            return
+        parts = tuple(value) if isinstance(value, tuple | list) else (value,)
+        if (self.kind is tuple) != isinstance(value, tuple | list) or len(parts) != len(
+            self.default if self.kind is tuple else (value,)
+        ):
+            raise ValueError(f"parameter {name!r} takes {self.describe()}, not {shown(value)}")
+        for number in parts:
+            wanted = numbers.Integral if self.kind is int else numbers.Real
+            if not isinstance(number, wanted) or isinstance(number, bool):
+                raise ValueError(f"parameter {name!r} takes {self.describe()}, not {shown(value)}")
+            if self.finite and not math.isfinite(number):
+                raise ValueError(f"parameter {name!r} takes {self.describe()}, not {shown(value)}")
+            if (self.minimum is not None and number < self.minimum) or (
+                self.maximum is not None and number > self.maximum
+            ):
+                raise ValueError(f"parameter {name!r} takes {self.describe()}, not {shown(value)}")
 
     def describe(self) -> str:
         if self.choices:
             return "one of " + ", ".join(map(str, self.choices))
         if self.kind is tuple:
-            return f"{len(self.default)} comma-separated numbers"
-        names = {bool: "on/off", int: "an integer", float: "a number", str: "text"}
-        return names.get(self.kind, self.kind.__name__)
+            what = f"{len(self.default)} comma-separated {'finite ' if self.finite else ''}numbers"
+            return what + self.range_text(" each")
+        names = {bool: "on/off", int: "an integer", float: "a finite number" if self.finite else "a number"}
+        return names.get(self.kind, "text" if self.kind is str else self.kind.__name__) + self.range_text("")
+
+    def range_text(self, each: str) -> str:
+        low, high = self.minimum, self.maximum
+        if low is not None and high is not None:
+            return f"{each} from {low:g} to {high:g}"
+        if low is not None:
+            return f"{each} at least {low:g}"
+        if high is not None:
+            return f"{each} at most {high:g}"
+        return ""
+
+
+def shown(value: Any) -> str:
+    """A value as it is typed on the command line: 1,0,0 for a tuple, nan for a float."""
+    if isinstance(value, tuple | list):
+        return ",".join(f"{v:g}" if isinstance(v, float) else str(v) for v in value)
+    return f"{value:g}" if isinstance(value, float) else repr(value)
 
 
 class Scene:
