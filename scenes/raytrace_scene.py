@@ -10,10 +10,23 @@ lecture's raster-copy program draws memory: `glRasterPos2d(0, 0)` + `glDrawPixel
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from app.scene.base import Param, Scene
 from app.scene.window_coordinates import window_coordinates
+
+SHIPPED = Path(__file__).resolve().parent.parent  # the folder that holds scenes/raytrace/*.toml
+
+
+def scene_path(file: str) -> Path:
+    """A relative path that names no file from here is looked up beside the shipped scenes, so the
+    default `scenes/raytrace/whitted.toml` is found from any folder the command runs in."""
+    path = Path(file)
+    if path.is_absolute() or path.exists() or not (SHIPPED / path).exists():
+        return path
+    return SHIPPED / path
 
 
 class RaytraceScene(Scene):
@@ -39,10 +52,10 @@ class RaytraceScene(Scene):
             from app.raytrace.cpu import render_cpu, to_uint8
             from app.raytrace.scene_file import load_scene
 
-            scene = load_scene(self["file"]).with_overrides(
+            scene = load_scene(scene_path(self["file"])).with_overrides(
                 size=(width, height), max_depth=None if self["depth"] < 0 else self["depth"]
             )
-            image, _ = render_cpu(scene, progress=False)
+            image, _ = render_cpu(scene, progress=width * height >= 1_000_000)  # a bar on a terminal
             self.cached = (key, np.ascontiguousarray(to_uint8(image)[::-1]))
         return self.cached[1]
 

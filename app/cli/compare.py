@@ -8,6 +8,7 @@ import numpy as np
 
 from app.cli.args import check_output_path, parse_drag, parse_time
 from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
+from app.context import BACKENDS
 from app.oracle.compare import compare_images, side_by_side
 from app.pictures.files import save_png
 
@@ -16,7 +17,7 @@ HELP = "render emulated and native, print the metrics, write native | emulated |
 
 def add_arguments(parser) -> None:
     add_scene_arguments(parser, backend=False)
-    parser.add_argument("--backend", default="auto")
+    parser.add_argument("--backend", default="auto", choices=BACKENDS)
     parser.add_argument(
         "-o", "--output", default=None, help="side-by-side .png (default: out/compare-SCENE.png)"
     )

@@ -3,12 +3,15 @@ raytrace, render-all. Bad input exits 2 with one line on stderr."""
 
 from __future__ import annotations
 
+import signal
 import sys
+import threading
 
 from app.cli.args import CliError, OneLineParser
 from app.cli.commands import COMMANDS
 from app.context import BackendUnavailable
 from app.pictures.files import WriteError
+from app.raytrace.scene_file import SceneFileError
 
 
 def build_parser() -> OneLineParser:
@@ -19,11 +22,31 @@ def build_parser() -> OneLineParser:
     return parser
 
 
+class Terminated(Exception):
+    """SIGTERM, raised where the program is so that every `finally` runs: temporary files and
+    folders are removed (app/pictures/files.py) instead of being left half-written."""
+
+
+def _terminate(signum, _frame):
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
+    previous = None
+    if threading.current_thread() is threading.main_thread():
+        previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        return _run(argv)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+
+
+def _run(argv: list[str] | None) -> int:
     try:
         args = build_parser().parse_args(argv)
         return COMMANDS[args.command][2](args) or 0
-    except (CliError, WriteError) as exc:
+    except (CliError, WriteError, SceneFileError) as exc:  # a scene file a scene reads is input too
         print(f"datorgrafik: error: {exc}", file=sys.stderr)
         return 2
     except BackendUnavailable as exc:
@@ -35,3 +58,6 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("datorgrafik: interrupted", file=sys.stderr)
         return 130
+    except Terminated:
+        print("datorgrafik: terminated", file=sys.stderr)
+        return 128 + signal.SIGTERM

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from app.cli.args import check_output_path, parse_drag, parse_time
+from app.cli.native_display import native_display
 from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
 from app.pictures.files import save_png
 
@@ -24,7 +25,8 @@ def run(args) -> int:
     if args.fixed_function == "native":
         require_native_can_draw(scene)
     check_output_path(args.output)
-    image = render_scene(scene, size, args.backend, args.fixed_function, time=args.time, drags=drags)
+    with native_display(args.fixed_function):  # the native GLUT solids are freeglut's: X is needed
+        image = render_scene(scene, size, args.backend, args.fixed_function, time=args.time, drags=drags)
     save_png(image, args.output)
     print(f"wrote {args.output} ({size[0]}x{size[1]}, {args.fixed_function}, {scene.name})")
     return 0

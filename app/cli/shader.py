@@ -6,13 +6,14 @@ expanded, as the GLSL preprocessor leaves it: the code of unused lights and feat
 from __future__ import annotations
 
 from app.cli.scene_args import add_scene_arguments, scene_from_args
+from app.context import BACKENDS
 
 HELP = "print the GLSL generated for a scene's fixed-function state"
 
 
 def add_arguments(parser) -> None:
     add_scene_arguments(parser, backend=False)
-    parser.add_argument("--backend", default="auto")
+    parser.add_argument("--backend", default="auto", choices=BACKENDS)
     parser.add_argument("--stage", choices=("vertex", "fragment", "both"), default="both")
     parser.add_argument("--keys", action="store_true", help="print only the state keys")
     parser.add_argument(

@@ -1,25 +1,50 @@
-"""Writing pictures to disk so that a failure never leaves a half-written file."""
+"""Writing pictures to disk so that a failure never leaves a half-written file.
+
+A file is written into a temporary file beside it and renamed over it; a folder of pictures is
+written into a temporary folder beside it and its files renamed into place. A failure, Ctrl+C or
+SIGTERM (which `app.cli.main` turns into an exception so that these `finally` blocks run) removes
+the temporary file or folder: what was there before stays as it was.
+"""
 
 from __future__ import annotations
 
 import os
+import shutil
+import signal
+import tempfile
+from contextlib import contextmanager
 
 
 class WriteError(Exception):
     """A file could not be written; the message is one line naming the file and why."""
 
 
+@contextmanager
+def signals_held():
+    """Ctrl+C and SIGTERM wait (they are delivered at the end) while a temporary name is made and
+    remembered: between the two a signal would leave a file nobody knows to remove."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    try:
+        previous = signal.pthread_sigmask(signal.SIG_BLOCK, held)
+    except (AttributeError, OSError, ValueError):  # not the main thread, or no sigmask here
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def write_atomically(path: str, write) -> None:
     """`write(stream)` into a temporary file beside `path`, then rename it over `path`: a failure
     leaves no half-written file. The file gets the permissions an ordinary open would give it."""
-    import tempfile
-
     folder = os.path.dirname(os.path.abspath(path))
     temporary = None
     try:
-        handle, temporary = tempfile.mkstemp(
-            prefix=f".{os.path.basename(path)}.", suffix=".partial", dir=folder
-        )
+        with signals_held():
+            handle, temporary = tempfile.mkstemp(
+                prefix=f".{os.path.basename(path)}.", suffix=".partial", dir=folder
+            )
         with os.fdopen(handle, "wb") as stream:
             write(stream)
         umask = os.umask(0)
@@ -31,6 +56,43 @@ def write_atomically(path: str, write) -> None:
     finally:
         if temporary is not None and os.path.exists(temporary):
             os.remove(temporary)
+
+
+@contextmanager
+def folder_written_atomically(path: str):
+    """Yields a temporary folder beside `path` to write into; when the block ends without an error
+    its files are renamed into `path` (made if missing; other files in it are left alone), and on any
+    error, Ctrl+C or SIGTERM the temporary folder is removed and `path` is as it was.
+
+    Renaming within one file system cannot run out of space, so a full disk stops the work while
+    the pictures are still in the temporary folder, never half-way through the old ones."""
+    target = os.path.abspath(path)
+    if os.path.exists(target) and not os.path.isdir(target):
+        raise WriteError(f"cannot write into {path!r}: it is a file, not a folder")
+    parent = os.path.dirname(target)
+    if not os.path.isdir(parent):
+        raise WriteError(f"cannot write into {path!r}: folder {parent!r} does not exist")
+    temporary = None
+    try:
+        with signals_held():
+            temporary = tempfile.mkdtemp(
+                prefix=f".{os.path.basename(target)}.", suffix=".partial", dir=parent
+            )
+        yield temporary
+        umask = os.umask(0)
+        os.umask(umask)
+        if not os.path.isdir(target):
+            os.chmod(temporary, 0o777 & ~umask)  # mkdtemp makes it private
+            os.rename(temporary, target)  # the whole folder at once
+            temporary = None
+            return
+        for name in sorted(os.listdir(temporary)):
+            os.replace(os.path.join(temporary, name), os.path.join(target, name))
+    except OSError as exc:
+        raise WriteError(f"cannot write into {path!r}: {exc.strerror or exc}") from None
+    finally:
+        if temporary is not None and os.path.isdir(temporary):
+            shutil.rmtree(temporary, ignore_errors=True)
 
 
 def save_png(image, path) -> None:
