@@ -12,11 +12,27 @@ import moderngl
 import numpy as np
 
 from app.gl.programs import ProgramCache, Variant
-from app.raytrace.scene_file import SceneDescription
+from app.raytrace.scene_file import SceneDescription, SceneFileError
 from app.raytrace.stats import DEPTH_LIMIT, TraceStats
-from app.raytrace.uniforms import array_sizes, scene_uniforms, shape_counts
+from app.raytrace.uniforms import SCALAR_UNIFORMS, array_sizes, scene_uniforms, shape_counts, uniform_vectors
 
 STATS_TARGETS = 5  # rays, ends, and three of packed 16-bit depth counters
+
+
+class SceneTooLarge(SceneFileError):
+    """More objects, lights or materials than the GPU tracer's uniform arrays hold: one line that
+    names the counts and the way out (the CPU tracer has no such limit)."""
+
+
+def check_fits(ctx, scene: SceneDescription) -> None:
+    limit = int(ctx.info.get("GL_MAX_FRAGMENT_UNIFORM_VECTORS", 0) or 0)
+    needed = uniform_vectors(scene)
+    if limit and needed > limit:
+        raise SceneTooLarge(
+            f"{scene.path}: {len(scene.objects)} objects, {len(scene.lights)} lights and "
+            f"{len(scene.materials)} materials need {needed} uniform vectors; this GPU's fragment shader "
+            f"holds {limit} (about {(limit - SCALAR_UNIFORMS - 3 - 40) // 5} objects): --device cpu traces it"
+        )
 
 
 class GpuTracer:
@@ -48,8 +64,16 @@ class GpuTracer:
         return Variant("raytrace.glsl", tuple((k, str(v)) for k, v in defines))
 
     def prepare(self, scene: SceneDescription, stats: bool) -> tuple[moderngl.Program, moderngl.VertexArray]:
+        check_fits(self.ctx, scene)
         variant = self.variant(scene, stats)
-        program = self.programs.get(variant)
+        try:
+            program = self.programs.get(variant)
+        except moderngl.Error as exc:  # a limit of this driver the count above does not know
+            reason = next((line.strip() for line in str(exc).splitlines() if line.strip()), "unknown")
+            raise SceneTooLarge(
+                f"{scene.path}: the GPU tracer's shader does not build for this scene ({reason}); "
+                "--device cpu traces it"
+            ) from None
         if variant not in self.vertex_arrays:
             self.vertex_arrays[variant] = self.ctx.vertex_array(program, [])
         for name, value in scene_uniforms(scene).items():

@@ -26,6 +26,15 @@ OBJECT_TYPES = ("sphere", "plane", "triangle", "box")
 # being far below any feature a scene would model.
 EPSILON_FRACTION = 1e-4
 
+# Limits that keep a bad file from costing more than a message: the largest file read (a scene of
+# ten thousand objects is about 1 MB), the deepest nesting of arrays and tables (a scene needs 3),
+# the largest image (the CLI's --size limit) and the largest coordinate (float32, which the GPU
+# tracer computes in, keeps 7 digits: beyond 1e6 an ε of 1e-4 of the scene no longer resolves).
+MAX_FILE_BYTES = 4 * 1024 * 1024
+MAX_NESTING = 8
+MAX_IMAGE_SIDE = 8192
+MAX_COORDINATE = 1e6
+
 
 class SceneFileError(ValueError):
     """A scene file that cannot be read; the message is one line for the user."""
@@ -168,20 +177,20 @@ _KINDS = {
 }
 
 _EXPECTED = {
-    "vec3": "3 numbers [x, y, z]",
-    "direction": "3 numbers, not all zero",
+    "vec3": f"3 numbers [x, y, z] within ±{MAX_COORDINATE:g}",
+    "direction": f"3 numbers within ±{MAX_COORDINATE:g}, not all zero",
     "angle": "a number of degrees between 0 and 180 (exclusive)",
-    "size": "2 positive integers [width, height]",
+    "size": f"2 positive integers [width, height], each at most {MAX_IMAGE_SIDE}",
     "depth": "an integer from 0 to 16",
     "fraction": "a number from 0 to 1",
-    "rgb": "3 non-negative numbers [r, g, b]",
-    "number": "a number",
-    "attenuation": "3 non-negative numbers [a, b, c], a + b + c > 0",
+    "rgb": f"3 non-negative numbers [r, g, b], at most {MAX_COORDINATE:g}",
+    "number": f"a number within ±{MAX_COORDINATE:g}",
+    "attenuation": f"3 non-negative numbers [a, b, c] at most {MAX_COORDINATE:g}, a + b + c > 0",
     "name": "a non-empty string",
     "shininess": "a number from 0 to 128",
-    "ior": "a positive number",
+    "ior": f"a positive number up to {MAX_COORDINATE:g}",
     "bool": "true or false",
-    "positive": "a positive number",
+    "positive": f"a positive number up to {MAX_COORDINATE:g}",
     "specular_mode": "one of " + ", ".join(f'"{m}"' for m in SPECULAR_MODES),
 }
 
@@ -200,6 +209,8 @@ def _convert(kind: str, value: Any) -> Any:
         if not _numbers(value, 3):
             return None
         triple = tuple(float(v) for v in value)
+        if max(abs(v) for v in triple) > MAX_COORDINATE:
+            return None
         if kind == "direction" and not any(triple):
             return None
         if kind in ("rgb", "attenuation") and min(triple) < 0:
@@ -209,7 +220,9 @@ def _convert(kind: str, value: Any) -> Any:
         return triple
     if kind == "size":
         ok = isinstance(value, list) and len(value) == 2
-        ok = ok and all(isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in value)
+        ok = ok and all(
+            isinstance(v, int) and not isinstance(v, bool) and 0 < v <= MAX_IMAGE_SIDE for v in value
+        )
         return (value[0], value[1]) if ok else None
     if kind == "depth":
         ok = isinstance(value, int) and not isinstance(value, bool) and 0 <= value <= 16
@@ -227,9 +240,9 @@ def _convert(kind: str, value: Any) -> Any:
         "angle": 0 < number < 180,
         "fraction": 0 <= number <= 1,
         "shininess": 0 <= number <= 128,
-        "ior": number > 0,
-        "positive": number > 0,
-        "number": True,
+        "ior": 0 < number <= MAX_COORDINATE,
+        "positive": 0 < number <= MAX_COORDINATE,
+        "number": abs(number) <= MAX_COORDINATE,
     }
     return number if limits[kind] else None
 
@@ -322,10 +335,17 @@ def scene_size(camera: Camera, objects) -> float:
 def parse_scene(text: str, path: str = "<string>") -> SceneDescription:
     """Parse and validate scene text; `path` is only used in messages."""
     reader = _Reader(path)
+    deepest = _bracket_depth(text)
+    if deepest > MAX_NESTING:
+        raise SceneFileError(
+            f"{path}: arrays or tables nested {deepest} deep; a scene file needs at most {MAX_NESTING}"
+        )
     try:
         document = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SceneFileError(f"{path}: not valid TOML: {exc}") from None
+    except RecursionError:  # nesting the count above missed (it does not parse strings exactly)
+        raise SceneFileError(f"{path}: arrays or tables nested too deep for a scene file") from None
     tables = {"camera", "render", "light", "material", "object"}
     for key in document:
         if key not in tables:
@@ -333,6 +353,7 @@ def parse_scene(text: str, path: str = "<string>") -> SceneDescription:
     if "camera" not in document:
         raise reader.fail("camera", "", "missing; expected eye, look_at and optionally up, fov_y, size")
     camera = reader.build(Camera, "camera", document["camera"])
+    _check_camera_basis(reader, camera)
     render = reader.build(Render, "render", document.get("render", {}))
 
     lights = tuple(
@@ -386,6 +407,52 @@ def parse_scene(text: str, path: str = "<string>") -> SceneDescription:
     )
 
 
+def _bracket_depth(text: str) -> int:
+    """The deepest nesting of [ and { in `text`, outside strings and comments: counted before
+    tomllib recurses into it (5,000 nested arrays would end in a RecursionError)."""
+    depth = deepest = 0
+    quote, escaped, comment = "", False, False
+    for char in text:
+        if comment:
+            comment = char != "\n"
+        elif quote:
+            if escaped:
+                escaped = False
+            elif char == "\\" and quote == '"':
+                escaped = True
+            elif char == quote:
+                quote = ""
+        elif char in "\"'":
+            quote = char
+        elif char == "#":
+            comment = True
+        elif char in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif char in "]}":
+            depth = max(0, depth - 1)
+    return deepest
+
+
+def _check_camera_basis(reader: _Reader, camera: Camera) -> None:
+    """The camera needs a direction of view and an up that is not along it: otherwise its frame has
+    no right-hand axis and every ray is NaN (an all-black picture), as gluLookAt's matrix is singular."""
+    view = [b - a for a, b in zip(camera.eye, camera.look_at, strict=True)]
+    length = math.hypot(*view)
+    if length <= 1e-9 * max(1.0, *map(abs, camera.eye)):
+        raise reader.fail(
+            "camera", "look_at", "expected a point other than eye (there is no direction of view)"
+        )
+    up = camera.up
+    cross = (
+        view[1] * up[2] - view[2] * up[1],
+        view[2] * up[0] - view[0] * up[2],
+        view[0] * up[1] - view[1] * up[0],
+    )
+    if math.hypot(*cross) <= 1e-6 * length * math.hypot(*up):
+        raise reader.fail("camera", "up", "expected a direction not parallel to look_at - eye")
+
+
 def _degenerate(tri: Triangle) -> bool:
     u = [tri.b[i] - tri.a[i] for i in range(3)]
     v = [tri.c[i] - tri.a[i] for i in range(3)]
@@ -404,9 +471,16 @@ def load_scene(path: str | Path) -> SceneDescription:
     """Read and validate a scene file; every failure is a one-line `SceneFileError`."""
     name = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        with open(path, "rb") as stream:
+            data = stream.read(MAX_FILE_BYTES + 1)  # /dev/zero or a picture stops here
     except OSError as exc:
         raise SceneFileError(f"{name}: cannot read the scene file: {exc.strerror or exc}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise SceneFileError(
+            f"{name}: larger than {MAX_FILE_BYTES // (1024 * 1024)} MB; a scene file is text"
+        )
+    try:
+        text = data.decode("utf-8")
     except UnicodeDecodeError:
         raise SceneFileError(f"{name}: not a UTF-8 text file") from None
     return parse_scene(text, name)

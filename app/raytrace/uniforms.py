@@ -51,6 +51,16 @@ def array_sizes(scene: SceneDescription) -> dict[str, int]:
     }
 
 
+SCALAR_UNIFORMS = 10  # u_size … u_ambient, each taking at most one vec4 slot
+
+
+def uniform_vectors(scene: SceneDescription) -> int:
+    """The vec4 slots the shader's uniforms take for this scene: five per object, three per light,
+    five per material, and the scalars. A fragment shader holds GL_MAX_FRAGMENT_UNIFORM_VECTORS."""
+    sizes = array_sizes(scene)
+    return 5 * sizes["MAX_OBJECTS"] + 3 * sizes["MAX_LIGHTS"] + 5 * sizes["MAX_MATERIALS"] + SCALAR_UNIFORMS
+
+
 def _vec4(rows, size: int) -> np.ndarray:
     out = np.zeros((size, 4), np.float32)
     for i, row in enumerate(rows):

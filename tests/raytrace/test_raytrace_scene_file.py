@@ -126,3 +126,67 @@ def test_cli_check_and_cpu_render(tmp_path, capsys):
     assert Image.open(out).size == (8, 6) and Image.open(stats).size == (16, 6)
     assert "#version 3.7" in pov.read_text()
     assert sorted(p.name for p in tmp_path.iterdir()) == ["good.toml", "out.png", "out.pov", "stats.png"]
+
+
+# --- limits: each a one-line SceneFileError, before any work -------------------------------------
+CAMERA = "[camera]\neye = [0.0, 0.0, 5.0]\nlook_at = [0.0, 0.0, 0.0]\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "says"),
+    [
+        (
+            "[camera]\neye = [0, 0, 5]\nlook_at = [0, 0, 5]\n",
+            "key 'look_at': expected a point other than eye",
+        ),
+        (CAMERA + "up = [0.0, 0.0, -2.0]\n", "key 'up': expected a direction not parallel"),
+        (CAMERA + "size = [100000, 100000]\n", "each at most 8192, got [100000, 100000]"),
+        (CAMERA + "size = [0, 10]\n", "2 positive integers"),
+        (CAMERA.replace("5.0]", "1e300]"), "within ±1e+06"),
+        (CAMERA + "fov_y = nan\n", "key 'fov_y'"),
+        (CAMERA + "fov_y = inf\n", "key 'fov_y'"),
+        (CAMERA + "[render]\nmax_depth = 17\n", "an integer from 0 to 16"),
+        (CAMERA + "[render]\nepsilon = -inf\n", "key 'epsilon'"),
+        (CAMERA + "[render]\nbackground = " + "[" * 9 + "1" + "]" * 9 + "\n", "nested 9 deep"),
+        (CAMERA + "x = " + "[" * 5000 + "]" * 5000 + "\n", "nested 5000 deep"),
+    ],
+)
+def test_ranges_and_limits_are_one_line(text, says):
+    with pytest.raises(SceneFileError) as refused:
+        parse_scene(text, "t.toml")
+    message = str(refused.value)
+    assert says in message and "\n" not in message and message.startswith("t.toml: ")
+
+
+def test_brackets_in_strings_and_comments_are_not_nesting():
+    text = CAMERA + '# [[[[[[[[[[[[\n[[material]]\nname = "a[[[[[[[[[[\\"[[[[["\n'
+    assert "a[[[" in next(iter(parse_scene(text, "t.toml").materials))
+
+
+def test_reading_stops_at_the_size_limit(tmp_path):
+    """/dev/zero would be read until memory ran out: the read itself is bounded."""
+    from app.raytrace import scene_file
+
+    with pytest.raises(SceneFileError, match="larger than 4 MB"):
+        load_scene("/dev/zero")
+    big = tmp_path / "big.toml"
+    big.write_bytes(CAMERA.encode() + b"#" * scene_file.MAX_FILE_BYTES)
+    with pytest.raises(SceneFileError, match="larger than 4 MB; a scene file is text"):
+        load_scene(big)
+
+
+def test_a_scene_larger_than_the_gpu_holds_says_so_and_offers_the_cpu(core_context):
+    from app.raytrace.gpu import GpuTracer, SceneTooLarge
+    from app.raytrace.uniforms import uniform_vectors
+
+    limit = core_context.ctx.info["GL_MAX_FRAGMENT_UNIFORM_VECTORS"]
+    spheres = "".join(
+        f'[[object]]\ntype = "sphere"\ncenter = [{i % 50 * 0.1}, {i // 50 * 0.1}, 0.0]\nradius = 0.04\nmaterial = "m"\n'
+        for i in range(limit // 5 + 1)
+    )
+    scene = parse_scene(CAMERA + 'size = [8, 6]\n[[material]]\nname = "m"\n' + spheres, "many.toml")
+    assert uniform_vectors(scene) > limit
+    with pytest.raises(SceneTooLarge) as refused:
+        GpuTracer(core_context).render(scene, stats=False)
+    message = str(refused.value)
+    assert f"holds {limit}" in message and "--device cpu" in message and "\n" not in message
