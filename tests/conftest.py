@@ -56,3 +56,13 @@ def gl_errors_are_checked():
     os.environ["DATORGRAFIK_CHECK_GL_ERRORS"] = "1"
     yield
     os.environ.pop("DATORGRAFIK_CHECK_GL_ERRORS", None)
+
+
+def pytest_terminal_summary(terminalreporter):
+    """The number of cases the property tests tried in this run, by kind (tests/fuzz_cases.py)."""
+    import sys
+
+    fuzz = sys.modules.get("fuzz_cases")
+    if fuzz is not None and fuzz.TRIED:
+        counts = ", ".join(f"{kind} {n}" for kind, n in sorted(fuzz.TRIED.items()))
+        terminalreporter.write_line(f"property tests tried {sum(fuzz.TRIED.values())} cases: {counts}")

@@ -62,13 +62,19 @@ def parse_settings(scene_class: type[Scene], settings: list[str]) -> dict:
 
 
 MODIFIERS = ("shift", "ctrl", "alt")
+MAX_DRAG = 1e6  # pixels: far beyond any window, still exact in float32
 
 
 def parse_drag(text: str):
     """`[shift+|ctrl+|alt+…]x0,y0:x1,y1[:x2,y2…]` → a Drag (window pixels, origin top-left)."""
     from app.scene.headless import Drag
 
-    *held, path = text.split("+")
+    # Modifiers are the words before the path; a "+" after the first digit is an exponent's (1e+3).
+    parts = text.split("+")
+    words = 0
+    while words < len(parts) - 1 and not any(c.isdigit() for c in parts[words]):
+        words += 1
+    held, path = [m.lower() for m in parts[:words]], "+".join(parts[words:])
     unknown = [m for m in held if m not in MODIFIERS]
     if unknown:
         raise CliError(f"--drag modifier {unknown[0]!r} is not one of {', '.join(MODIFIERS)}")
@@ -76,6 +82,8 @@ def parse_drag(text: str):
         points = tuple(tuple(float(v) for v in point.split(",")) for point in path.split(":"))
     except ValueError:
         points = ()
+    if any(not abs(v) <= MAX_DRAG for point in points for v in point):  # NaN and infinity too
+        raise CliError(f"--drag {text!r}: each coordinate is a finite number of pixels within ±{MAX_DRAG:g}")
     if len(points) < 2 or any(len(p) != 2 for p in points):
         raise CliError(
             f"--drag {text!r} is not [shift+]x0,y0:x1,y1[:x2,y2...] (window pixels, origin top-left)"

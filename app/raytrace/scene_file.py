@@ -377,7 +377,7 @@ def parse_scene(text: str, path: str = "<string>") -> SceneDescription:
         if not isinstance(data, dict):
             raise reader.fail(table, "", "expected a table of keys")
         kind = data.get("type")
-        if kind not in OBJECT_CLASSES:
+        if not isinstance(kind, str) or kind not in OBJECT_CLASSES:
             expected = "one of " + ", ".join(f'"{t}"' for t in OBJECT_TYPES)
             got = "missing" if kind is None else f"got {_show(kind)}"
             raise reader.fail(table, "type", f"expected {expected}, {got}")
@@ -443,13 +443,15 @@ def _check_camera_basis(reader: _Reader, camera: Camera) -> None:
         raise reader.fail(
             "camera", "look_at", "expected a point other than eye (there is no direction of view)"
         )
+    # As app/raytrace/camera.py builds the frame (unit view × up), with a margin over its 1e-12.
+    unit = [v / length for v in view]
     up = camera.up
     cross = (
-        view[1] * up[2] - view[2] * up[1],
-        view[2] * up[0] - view[0] * up[2],
-        view[0] * up[1] - view[1] * up[0],
+        unit[1] * up[2] - unit[2] * up[1],
+        unit[2] * up[0] - unit[0] * up[2],
+        unit[0] * up[1] - unit[1] * up[0],
     )
-    if math.hypot(*cross) <= 1e-6 * length * math.hypot(*up):
+    if math.hypot(*cross) <= max(1e-10, 1e-6 * math.hypot(*up)):
         raise reader.fail("camera", "up", "expected a direction not parallel to look_at - eye")
 
 

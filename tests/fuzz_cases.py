@@ -1,0 +1,25 @@
+"""What the property tests (Hypothesis) share: one settings profile that keeps them cheap, and a
+count of the cases each run tries, printed in pytest's terminal summary (tests/conftest.py)."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from hypothesis import HealthCheck, settings
+
+TRIED: Counter[str] = Counter()
+
+
+def tried(kind: str) -> None:
+    """Called once per generated case: the summary line says how many of each kind a run tried."""
+    TRIED[kind] += 1
+
+
+def cheap(examples: int):
+    """Bounded examples, no deadline (2 shared cores make timings noisy; a hang is caught by the
+    subprocess timeouts and the suite's own), no shrinking budget beyond the default."""
+    return settings(
+        max_examples=examples,
+        deadline=None,
+        suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
+    )
