@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 
-from app.pictures.files import save_png
+from app.pictures.files import save_png, write_atomically
 
 HELP = "regenerate the README's pictures (docs/) and its generated tables"
 
@@ -35,6 +35,13 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from app.context.shared import shared_contexts
+
+    with shared_contexts():  # some 20 renders on one context instead of 20 leaking ones
+        return _run(args)
+
+
+def _run(args) -> int:
     from app.cli.readme_blocks import bench_block, replace_block, scenes_table
     from app.oracle.compare import compare_images, side_by_side
     from app.pictures.sheets import contact_sheet
@@ -67,9 +74,6 @@ def run(args) -> int:
     if os.path.exists(os.path.join("out", "stability.md")) and "<!-- begin:stability -->" in text:
         with open(os.path.join("out", "stability.md")) as handle:
             text = replace_block(text, "stability", handle.read())
-    temporary = args.readme + ".partial"
-    with open(temporary, "w") as handle:
-        handle.write(text)
-    os.replace(temporary, args.readme)
+    write_atomically(args.readme, lambda stream: stream.write(text.encode()))
     print(f"updated {args.readme}")
     return 0

@@ -36,6 +36,7 @@ def check_folder(path: str) -> None:
 
 
 def run(args) -> int:
+    from app.context.shared import shared_contexts
     from app.pictures.sheets import contact_sheet
     from app.scene.headless import render_scene
     from scenes import all_scenes
@@ -43,7 +44,7 @@ def run(args) -> int:
     check_folder(args.output)
     scenes = all_scenes()
     entries = []
-    with folder_written_atomically(args.output) as temporary:
+    with shared_contexts(), folder_written_atomically(args.output) as temporary:  # one context
         for i, (name, cls) in enumerate(scenes.items(), start=1):
             started = time.perf_counter()
             image = render_scene(cls(), backend=args.backend)

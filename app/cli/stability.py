@@ -4,25 +4,46 @@ from __future__ import annotations
 
 import json
 import os
+import sys
+
+from app.cli.args import CliError
+from app.pictures.files import write_atomically
 
 HELP = "measure every method's known failure cases; print the table, write out/stability.md and .json"
 
 
 def add_arguments(parser) -> None:
     parser.add_argument("-o", "--output", default="out", help="folder for stability.md / .json (default out)")
+    parser.add_argument(
+        "--stress",
+        action="store_true",
+        help="add row 15: 10,000 frames on one context and 1,000 context open/close cycles (about a minute)",
+    )
+    parser.add_argument(
+        "--stress-frames", type=int, default=None, metavar="N", help="frames of the stress row"
+    )
+    parser.add_argument(
+        "--stress-cycles", type=int, default=None, metavar="N", help="cycles of the stress row"
+    )
 
 
 def _write(path: str, text: str) -> None:
-    temporary = path + ".partial"
-    with open(temporary, "w") as handle:
-        handle.write(text)
-    os.replace(temporary, path)
+    write_atomically(path, lambda stream: stream.write(text.encode()))
 
 
 def run(args) -> int:
     from app.stability import markdown, stability_report
 
     rows = stability_report()
+    if args.stress or args.stress_frames is not None or args.stress_cycles is not None:
+        from app.stability import stress
+
+        frames = stress.STRESS_FRAMES if args.stress_frames is None else args.stress_frames
+        cycles = stress.STRESS_CYCLES if args.stress_cycles is None else args.stress_cycles
+        if not (1 <= frames <= 1_000_000 and 1 <= cycles <= 100_000):
+            raise CliError("--stress-frames takes 1..1000000 and --stress-cycles 1..100000")
+        print(f"stress: {frames} frames, {cycles} context cycles ...", file=sys.stderr)
+        rows += stress.rows(frames, cycles)
     table = markdown(rows)
     print(table)
     os.makedirs(args.output, exist_ok=True)

@@ -36,6 +36,14 @@ class BackendUnavailable(RuntimeError):
 def open_core(backend: str = "auto") -> CoreContext:
     if backend not in BACKENDS:
         raise ValueError(f"unknown backend {backend!r}; accepted: {', '.join(BACKENDS)}")
+    from app.context import shared
+
+    if shared.sharing():  # inside shared_contexts(): one context per backend (app/context/shared.py)
+        return shared.lend(backend, lambda: _open_core(backend))
+    return _open_core(backend)
+
+
+def _open_core(backend: str) -> CoreContext:
     if backend == "auto":
         failures = []
         for candidate in ("egl", "osmesa", "glfw"):
