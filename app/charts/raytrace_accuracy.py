@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import statistics
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -16,6 +17,7 @@ from app.charts import save
 from app.oracle.metrics import compare
 
 SCENE = "scenes/raytrace/whitted.toml"
+ROOT = Path(__file__).resolve().parents[2]  # SCENE is found from any folder the command runs in
 SIZE = (240, 180)
 DEPTHS = (0, 1, 2, 3, 4, 5, 6, 8)
 EPSILON_FACTORS = (0.0, 1e-4, 1e-2, 1.0, 1e2, 1e3)  # × the documented ε
@@ -38,7 +40,7 @@ def measure(context) -> dict:
     from app.raytrace.gpu import GpuTracer
     from app.raytrace.scene_file import load_scene
 
-    base = load_scene(SCENE).with_overrides(size=SIZE)
+    base = load_scene(ROOT / SCENE).with_overrides(size=SIZE)
     reference, _ = render_cpu(base.with_overrides(max_depth=12), progress=False)
     reference = to_uint8(reference)
     tracer = GpuTracer(context)

@@ -3,9 +3,11 @@ raytrace, render-all. Bad input exits 2 with one line on stderr."""
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
 import threading
+import traceback
 
 from app.cli.args import CliError, OneLineParser
 from app.cli.commands import COMMANDS
@@ -55,9 +57,29 @@ def _run(argv: list[str] | None) -> int:
     except NotImplementedError as exc:  # the emulation or the oracle names what it lacks
         print(f"datorgrafik: not supported: {exc}", file=sys.stderr)
         return 1
+    except OSError as exc:  # a folder or file the user named that the system refuses
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"datorgrafik: error: cannot write or read {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("datorgrafik: interrupted", file=sys.stderr)
         return 130
     except Terminated:
         print("datorgrafik: terminated", file=sys.stderr)
         return 128 + signal.SIGTERM
+    except MemoryError:
+        print(
+            "datorgrafik: out of memory: try a smaller --size (or --device gpu for raytrace)", file=sys.stderr
+        )
+        return 1
+    except Exception as exc:  # a bug of ours: one line that says where, the traceback on request
+        if os.environ.get("DATORGRAFIK_TRACEBACK") == "1":
+            raise
+        frame = traceback.extract_tb(exc.__traceback__)[-1]
+        where = f"{os.path.relpath(frame.filename)}:{frame.lineno}"
+        print(
+            f"datorgrafik: internal error: {type(exc).__name__}: {exc} (at {where}; "
+            "DATORGRAFIK_TRACEBACK=1 shows the traceback, please report it)".replace("\n", " "),
+            file=sys.stderr,
+        )
+        return 1

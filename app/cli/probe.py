@@ -10,6 +10,7 @@ import importlib
 import json
 
 from app.cli.args import CliError
+from app.cli.native_display import native_display
 from app.cli.scene_args import add_scene_arguments, scene_from_args
 
 HELP = "print each lighting term's rendered RGB at pixel x,y next to the CPU formula's"
@@ -43,7 +44,8 @@ def run(args) -> int:
         raise CliError(f"scene {scene.name!r} has no pixel probe; lighting-terms has one")
     x, y = parse_pixel(args.at)
     try:
-        result = module.probe(scene.values, x, y, size, args.fixed_function)
+        with native_display(args.fixed_function):  # the native sphere is freeglut's: X is needed
+            result = module.probe(scene.values, x, y, size, args.fixed_function)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     if args.json:

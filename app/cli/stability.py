@@ -34,7 +34,7 @@ def _write(path: str, text: str) -> None:
 def run(args) -> int:
     from app.stability import markdown, stability_report
 
-    rows = stability_report()
+    stress_sizes = None
     if args.stress or args.stress_frames is not None or args.stress_cycles is not None:
         from app.stability import stress
 
@@ -42,11 +42,17 @@ def run(args) -> int:
         cycles = stress.STRESS_CYCLES if args.stress_cycles is None else args.stress_cycles
         if not (1 <= frames <= 1_000_000 and 1 <= cycles <= 100_000):
             raise CliError("--stress-frames takes 1..1000000 and --stress-cycles 1..100000")
-        print(f"stress: {frames} frames, {cycles} context cycles ...", file=sys.stderr)
-        rows += stress.rows(frames, cycles)
+        stress_sizes = (frames, cycles)
+    try:  # before the work, so that a folder that cannot be made fails in a second, not a minute
+        os.makedirs(args.output, exist_ok=True)
+    except OSError as exc:
+        raise CliError(f"cannot write into {args.output!r}: {exc.strerror or exc}") from None
+    rows = stability_report()
+    if stress_sizes is not None:
+        print(f"stress: {stress_sizes[0]} frames, {stress_sizes[1]} context cycles ...", file=sys.stderr)
+        rows += stress.rows(*stress_sizes)
     table = markdown(rows)
     print(table)
-    os.makedirs(args.output, exist_ok=True)
     _write(os.path.join(args.output, "stability.md"), table + "\n")
     _write(os.path.join(args.output, "stability.json"), json.dumps(rows, indent=2, ensure_ascii=False) + "\n")
     failed = [r for r in rows if not r["ok"]]

@@ -96,3 +96,43 @@ def test_native_render_without_display_or_xvfb_is_one_line(capsys, tmp_path, mon
     line = refused(capsys, "render", "gl-anim", "--fixed-function", "native", "-o", str(tmp_path / "n.png"))
     assert "needs an X display" in line and "no Xvfb" in line
     assert list(tmp_path.iterdir()) == []
+
+
+def test_probe_on_mesa_without_a_display_starts_its_own(capsys, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    argv = ["probe", "lighting-terms", "--size", "120x84", "--at", "20,14", "--set", "shading=gouraud"]
+    assert main([*argv, "--fixed-function", "native", "--json"]) == 0, capsys.readouterr().err
+    assert '"diffuse"' in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["stability", "-o", "/proc/datorgrafik-test"],
+        ["docs", "--folder", "/proc/datorgrafik-test", "--readme", "README-test.md"],
+        ["stability", "--stress-frames", "0"],
+    ],
+    ids=["stability folder", "docs folder", "stress size"],
+)
+def test_folders_the_system_refuses_are_one_line_before_the_work(capsys, tmp_path, monkeypatch, argv):
+    monkeypatch.chdir(tmp_path)  # docs writes beside the README it is given: nothing here either way
+    refused(capsys, *argv)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_bug_of_ours_is_one_line_that_says_where(capsys, tmp_path, monkeypatch):
+    import app.scene.headless as headless
+
+    def broken(*_args, **_kwargs):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(headless, "render_scene", broken)
+    monkeypatch.delenv("DATORGRAFIK_TRACEBACK", raising=False)
+    argv = ["render", "gl-anim", "-o", str(tmp_path / "x.png")]
+    assert main(argv) == 1
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "internal error: ZeroDivisionError: float division by zero (at " in lines[0]
+    assert list(tmp_path.iterdir()) == []
+    monkeypatch.setenv("DATORGRAFIK_TRACEBACK", "1")
+    with pytest.raises(ZeroDivisionError):
+        main(argv)
