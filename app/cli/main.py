@@ -24,9 +24,10 @@ def build_parser() -> OneLineParser:
     return parser
 
 
-class Terminated(Exception):
+class Terminated(BaseException):
     """SIGTERM, raised where the program is so that every `finally` runs: temporary files and
-    folders are removed (app/pictures/files.py) instead of being left half-written."""
+    folders are removed (app/pictures/files.py) instead of being left half-written. A BaseException,
+    as KeyboardInterrupt is, so that no `except Exception` on the way swallows it."""
 
 
 def _terminate(signum, _frame):

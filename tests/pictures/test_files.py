@@ -64,7 +64,7 @@ SLOW_WRITER = textwrap.dedent(
 
     try:
         write_atomically(sys.argv[1], slow)
-    except (KeyboardInterrupt, Exception) as exc:
+    except BaseException as exc:  # Terminated and KeyboardInterrupt are BaseExceptions
         print(type(exc).__name__)
         sys.exit(3)
     """
