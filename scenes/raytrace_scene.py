@@ -49,14 +49,19 @@ class RaytraceScene(Scene):
         """The traced image at this size, rows bottom-up as glDrawPixels wants (cached per size)."""
         key = (self["file"], self["depth"], width, height)
         if self.cached is None or self.cached[0] != key:
-            from app.raytrace.cpu import render_cpu, to_uint8
+            from app.raytrace.cpu import to_uint8, trace_bands
             from app.raytrace.scene_file import load_scene
 
             scene = load_scene(scene_path(self["file"])).with_overrides(
                 size=(width, height), max_depth=None if self["depth"] < 0 else self["depth"]
             )
-            image, _ = render_cpu(scene, progress=width * height >= 1_000_000)  # a bar on a terminal
-            self.cached = (key, np.ascontiguousarray(to_uint8(image)[::-1]))
+            # Band by band into 8-bit pixels, no statistics: 3 bytes a pixel, so even 8192 x 8192
+            # fits in memory (the float64 picture and statistics would take some 15 GB); a progress
+            # bar on a terminal for the large ones.
+            pixels = np.empty((width * height, 3), np.uint8)
+            for band, colours in trace_bands(scene, progress=width * height >= 1_000_000):
+                pixels[band] = to_uint8(colours)
+            self.cached = (key, np.ascontiguousarray(pixels.reshape(height, width, 3)[::-1]))
         return self.cached[1]
 
     def reshape(self, gl, width: int, height: int) -> None:

@@ -46,10 +46,18 @@ def screen_coordinates(width: int, height: int) -> tuple[np.ndarray, np.ndarray]
     return gx.ravel(), gy.ravel()
 
 
-def primary_rays(camera: Camera) -> tuple[np.ndarray, np.ndarray]:
-    """Origins and unit directions, (w·h, 3) each, in row-major pixel order."""
+def primary_rays(camera: Camera, rows: range | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Origins and unit directions, (w·h, 3) each, in row-major pixel order; with `rows`, only those
+    image rows' (the same numbers, elementwise: an 8192² image is traced a band at a time)."""
     frame = camera_frame(camera)
-    sx, sy = screen_coordinates(*camera.size)
+    width, height = camera.size
+    if rows is None:
+        sx, sy = screen_coordinates(width, height)
+    else:
+        x = 2.0 * (np.arange(width) + 0.5) / width - 1.0
+        y = 1.0 - 2.0 * (np.arange(rows.start, rows.stop) + 0.5) / height
+        gx, gy = np.meshgrid(x, y)
+        sx, sy = gx.ravel(), gy.ravel()
     d = frame.forward + sx[:, None] * frame.right + sy[:, None] * frame.up
     d /= np.linalg.norm(d, axis=1, keepdims=True)
     return np.broadcast_to(frame.eye, d.shape).copy(), d

@@ -227,24 +227,48 @@ class CpuTracer:
         return out
 
 
-def render_cpu(scene: SceneDescription, progress: bool = True) -> tuple[np.ndarray, TraceStats]:
-    """Trace every pixel; returns linear colours (h, w, 3) float64 clamped to [0, 1] and statistics."""
+def render_cpu(
+    scene: SceneDescription, progress: bool = True, stats: bool = True
+) -> tuple[np.ndarray, TraceStats | None]:
+    """Trace every pixel; returns linear colours (h, w, 3) float64 clamped to [0, 1] and statistics
+    (None with `stats=False`, which a large picture wants: they take 208 bytes a pixel)."""
     width, height = scene.camera.size
-    stats = TraceStats(width, height)
-    tracer = CpuTracer(scene, stats)
-    origin, direction = primary_rays(scene.camera)
-    image = np.zeros((width * height, 3))
+    image = np.zeros((height * width, 3))
+    counted = TraceStats(width, height) if stats else None
+    for pixels, colours in trace_bands(scene, progress, counted):
+        image[pixels] = colours
+    return np.clip(image.reshape(height, width, 3), 0.0, 1.0), counted
+
+
+def trace_bands(scene: SceneDescription, progress: bool = True, stats: TraceStats | None = None):
+    """Yields (flat pixel indices, linear colours) a band of rows at a time, counting into `stats`
+    when given; the primary rays are made per band, so memory grows with the width, not with the
+    picture."""
+    width, height = scene.camera.size
+    counted = stats if stats is not None else NoStats()
+    tracer = CpuTracer(scene, counted)
     bar = Progress(height, "cpu ray tracing") if progress else None
     for row in range(0, height, ROWS_PER_CHUNK):
-        pixels = np.arange(row * width, min(row + ROWS_PER_CHUNK, height) * width)
-        stats.add("primary", pixels)
-        rays = Rays(origin[pixels], direction[pixels], np.ones(len(pixels)), pixels)
-        image[pixels] = tracer.color(rays, 0)
+        rows = range(row, min(row + ROWS_PER_CHUNK, height))
+        pixels = np.arange(rows.start * width, rows.stop * width)
+        origin, direction = primary_rays(scene.camera, rows)
+        counted.add("primary", pixels)
+        colours = tracer.color(Rays(origin, direction, np.ones(len(pixels)), pixels), 0)
         if bar:
-            bar.update(min(row + ROWS_PER_CHUNK, height))
+            bar.update(rows.stop)
+        yield pixels, colours
     if bar:
         bar.close()
-    return np.clip(image.reshape(height, width, 3), 0.0, 1.0), stats
+
+
+class NoStats:
+    """The statistics interface, counting nothing."""
+
+    def add(self, name: str, pixels, amount=1) -> None:
+        pass
+
+    def add_depth(self, pixels, depth: int) -> None:
+        pass
 
 
 def to_uint8(image: np.ndarray) -> np.ndarray:
