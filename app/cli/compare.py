@@ -7,6 +7,7 @@ import json
 import numpy as np
 
 from app.cli.args import check_output_path, parse_drag, parse_time
+from app.cli.native_display import native_display
 from app.cli.scene_args import add_scene_arguments, require_native_can_draw, scene_from_args
 from app.context import BACKENDS
 from app.oracle.compare import compare_images, side_by_side
@@ -38,9 +39,7 @@ def run(args) -> int:
     if args.output is None:
         os.makedirs("out", exist_ok=True)
     check_output_path(output)
-    from app.oracle.virtual_display import virtual_display
-
-    with virtual_display():  # the oracle's GLUT solids are freeglut's, which needs an X display
+    with native_display("native"):  # the oracle's GLUT solids are freeglut's, which needs an X display
         native = render_scene(
             type(scene)(**scene.values), size, fixed_function="native", time=args.time, drags=drags
         )

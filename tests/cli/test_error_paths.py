@@ -87,13 +87,18 @@ def test_native_render_without_a_display_starts_its_own(capsys, tmp_path, monkey
     assert out.exists() and "DISPLAY" not in os.environ
 
 
-def test_native_render_without_display_or_xvfb_is_one_line(capsys, tmp_path, monkeypatch):
+@pytest.mark.parametrize(
+    "argv",
+    [["render", "gl-anim", "--fixed-function", "native"], ["compare", "gl-anim"]],
+    ids=["render", "compare"],
+)
+def test_native_without_display_or_xvfb_is_one_line(capsys, tmp_path, monkeypatch, argv):
     import shutil
 
     monkeypatch.delenv("DISPLAY", raising=False)
     real_which = shutil.which
     monkeypatch.setattr(shutil, "which", lambda name: None if name == "Xvfb" else real_which(name))
-    line = refused(capsys, "render", "gl-anim", "--fixed-function", "native", "-o", str(tmp_path / "n.png"))
+    line = refused(capsys, *argv, "-o", str(tmp_path / "n.png"))
     assert "needs an X display" in line and "no Xvfb" in line
     assert list(tmp_path.iterdir()) == []
 
