@@ -4,7 +4,7 @@ freeglut's, and freeglut's glutInit needs one. Without DISPLAY a private Xvfb se
 
 from __future__ import annotations
 
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 
 from app.cli.args import CliError
 
@@ -16,15 +16,9 @@ def native_display(fixed_function: str):
         return
     from app.oracle.virtual_display import virtual_display
 
-    try:
-        display = virtual_display()
-        display.__enter__()
-    except RuntimeError as exc:
-        raise CliError(f"--fixed-function native needs an X display for freeglut: {exc}") from None
-    try:
+    with ExitStack() as stack:
+        try:
+            stack.enter_context(virtual_display())
+        except RuntimeError as exc:  # no DISPLAY and no Xvfb to make one
+            raise CliError(f"--fixed-function native needs an X display for freeglut: {exc}") from None
         yield
-    except BaseException as exc:
-        if not display.__exit__(type(exc), exc, exc.__traceback__):
-            raise
-    else:
-        display.__exit__(None, None, None)

@@ -22,17 +22,20 @@ def add_arguments(parser) -> None:
 
 
 def check_folder(path: str) -> None:
-    """Refuse, before any work, a target that is a file or whose folder cannot take a new entry."""
+    """Refuse, before any work, a target that is a file, or that cannot take the pictures (an
+    existing folder) or be made (a new one)."""
     target = os.path.abspath(path)
     if os.path.exists(target) and not os.path.isdir(target):
         raise CliError(f"cannot write into {path!r}: it is a file, not a folder")
+    if os.path.isdir(target):
+        if not os.access(target, os.W_OK | os.X_OK):
+            raise CliError(f"cannot write into {path!r}: it is not writable")
+        return
     parent = os.path.dirname(target)
     if not os.path.isdir(parent):
         raise CliError(f"cannot write into {path!r}: folder {parent!r} does not exist")
     if not os.access(parent, os.W_OK | os.X_OK):
         raise CliError(f"cannot write into {path!r}: folder {parent!r} is not writable")
-    if os.path.isdir(target) and not os.access(target, os.W_OK | os.X_OK):
-        raise CliError(f"cannot write into {path!r}: it is not writable")
 
 
 def run(args) -> int:

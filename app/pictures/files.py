@@ -1,7 +1,7 @@
 """Writing pictures to disk so that a failure never leaves a half-written file.
 
 A file is written into a temporary file beside it and renamed over it; a folder of pictures is
-written into a temporary folder beside it and its files renamed into place. A failure, Ctrl+C or
+written into a temporary folder and its files renamed into place. A failure, Ctrl+C or
 SIGTERM (which `app.cli.main` turns into an exception so that these `finally` blocks run) removes
 the temporary file or folder: what was there before stays as it was.
 """
@@ -60,28 +60,28 @@ def write_atomically(path: str, write) -> None:
 
 @contextmanager
 def folder_written_atomically(path: str):
-    """Yields a temporary folder beside `path` to write into; when the block ends without an error
-    its files are renamed into `path` (made if missing; other files in it are left alone), and on any
-    error, Ctrl+C or SIGTERM the temporary folder is removed and `path` is as it was.
+    """Yields a temporary folder to write into; when the block ends without an error its files are
+    renamed into `path` (other files there are left alone), and on any error, Ctrl+C or SIGTERM the
+    temporary folder is removed and `path` is as it was. The temporary folder is made inside `path`
+    when it exists (so only `path` itself need be writable), else beside it, and renamed to it whole.
 
     Renaming within one file system cannot run out of space, so a full disk stops the work while
     the pictures are still in the temporary folder, never half-way through the old ones."""
     target = os.path.abspath(path)
     if os.path.exists(target) and not os.path.isdir(target):
         raise WriteError(f"cannot write into {path!r}: it is a file, not a folder")
-    parent = os.path.dirname(target)
-    if not os.path.isdir(parent):
-        raise WriteError(f"cannot write into {path!r}: folder {parent!r} does not exist")
+    existed = os.path.isdir(target)
+    home = target if existed else os.path.dirname(target)
+    if not os.path.isdir(home):
+        raise WriteError(f"cannot write into {path!r}: folder {home!r} does not exist")
     temporary = None
     try:
         with signals_held():
-            temporary = tempfile.mkdtemp(
-                prefix=f".{os.path.basename(target)}.", suffix=".partial", dir=parent
-            )
+            temporary = tempfile.mkdtemp(prefix=f".{os.path.basename(target)}.", suffix=".partial", dir=home)
         yield temporary
-        umask = os.umask(0)
-        os.umask(umask)
-        if not os.path.isdir(target):
+        if not existed:
+            umask = os.umask(0)
+            os.umask(umask)
             os.chmod(temporary, 0o777 & ~umask)  # mkdtemp makes it private
             os.rename(temporary, target)  # the whole folder at once
             temporary = None

@@ -117,6 +117,7 @@ def test_a_folder_is_filled_only_when_every_picture_is_written(tmp_path):
             save_png(np.zeros((2, 2, 4), np.uint8), os.path.join(temporary, "a.png"))
             raise RuntimeError("the second scene failed")
     assert sorted(os.listdir(tmp_path)) == ["all"]
+    assert sorted(os.listdir(target)) == ["a.png", "notes.txt"]  # the temporary inside is gone
     assert (target / "a.png").read_bytes() == b"old a"
     with folder_written_atomically(str(target)) as temporary:
         save_png(np.zeros((2, 2, 4), np.uint8), os.path.join(temporary, "a.png"))
