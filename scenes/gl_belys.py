@@ -33,7 +33,7 @@ import math
 import numpy as np
 
 from app.gl import glu
-from app.scene.base import Param, Scene
+from app.scene.base import LightPositionParam, Param, Scene
 from app.scene.labels import draw_label
 
 GREEN = (0.0, 1.0, 0.0, 1.0)
@@ -94,7 +94,7 @@ class GlBelys(Scene):
     params = {
         "two_side": Param(False, "GL_LIGHT_MODEL_TWO_SIDE: light back faces with the back material"),
         "view": ViewParam("front", "front, back, or degrees turned about y"),
-        "light": Param(
+        "light": LightPositionParam(
             (0.0, 0.0, 1.0, 0.0),
             "GL_POSITION of light 0 in eye coordinates (w=0: direction)",
             minimum=-1e3,

@@ -32,7 +32,7 @@ from pathlib import Path
 
 from app.cli.readme_blocks import replace_block
 from app.models import materials, sphere_outline
-from app.scene.base import Param
+from app.scene.base import LightPositionParam, Param
 from scenes.gl_anim import RADIUS, GlAnim
 
 DISTANCES = (2.0, 4.0, 8.0, 16.0, 32.0)
@@ -49,7 +49,7 @@ class GlLjus(GlAnim):
         "period": Param(0.0, "seconds per turn of the pair (0: no turning)", minimum=0.0, maximum=1e6),
         "left_material": Param("copper", "material of the left sphere", choices=MATERIAL_NAMES),
         "right_material": Param("silver", "material of the right sphere", choices=MATERIAL_NAMES),
-        "light": Param(
+        "light": LightPositionParam(
             (-1.0, 2.0, 3.0, 0.0), "GL_POSITION of light 0 in world coordinates", minimum=-1e3, maximum=1e3
         ),
     }

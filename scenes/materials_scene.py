@@ -19,7 +19,7 @@ import math
 
 from app.models import materials
 from app.models.lod import sphere_tessellation
-from app.scene.base import Param, Scene
+from app.scene.base import LightPositionParam, Param, Scene
 from app.scene.labels import draw_label
 from app.scene.viewport_grid import drawable, grid
 
@@ -49,7 +49,7 @@ class MaterialsScene(Scene):
         "light_color": Param(
             (1.0, 1.0, 1.0), "RGB of light 0 and of the ambient light (x 0.2)", minimum=-10.0, maximum=10.0
         ),
-        "light": Param(
+        "light": LightPositionParam(
             (-1.0, 1.0, 1.0, 0.0), "GL_POSITION of light 0 in eye coordinates", minimum=-1e3, maximum=1e3
         ),
         "tolerance": Param(

@@ -96,6 +96,28 @@ class Param:
         return ""
 
 
+class LightPositionParam(Param):
+    """A GL_POSITION x, y, z, w: w = 0 is a direction, which needs x, y, z not all 0 (GL leaves the
+    light's direction undefined, and Mesa and the emulation resolve it differently); any other w is
+    a point at x/w, y/w, z/w, and a w so small that GL's single precision makes it 0 (or the point
+    overflows) is refused the same way. Components within ±1000 (`minimum`/`maximum`)."""
+
+    SMALLEST_W = 1e-6
+
+    def check(self, name: str, value: Any) -> None:
+        super().check(name, value)
+        *xyz, w = value
+        if w == 0 and not any(xyz):
+            raise ValueError(
+                f"parameter {name!r} takes a direction (w = 0) that is not 0,0,0, not {shown(value)}"
+            )
+        if w != 0 and abs(w) < self.SMALLEST_W:
+            raise ValueError(
+                f"parameter {name!r} takes w = 0 (a direction) or |w| at least {self.SMALLEST_W:g}, "
+                f"not {shown(value)}"
+            )
+
+
 def shown(value: Any) -> str:
     """A value as it is typed on the command line: 1,0,0 for a tuple, nan for a float."""
     if isinstance(value, tuple | list):

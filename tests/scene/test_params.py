@@ -95,3 +95,14 @@ def test_a_turning_pair_with_a_tiny_period_stays_finite():
     scene = all_scenes()["gl-anim"](period=1e-300)
     scene.idle(5.0)
     assert math.isfinite(scene.turn())
+
+
+@pytest.mark.parametrize("scene", ["gl-ljus", "gl-belys", "materials"])
+@pytest.mark.parametrize("text", ["0,0,0,0", "1,0,0,1e-7", "0,0,0,3.5e-205"])
+def test_a_light_with_no_direction_or_a_vanishing_w_is_refused(scene, text):
+    """Found by the differential property test: (0, 0, 0, ~0) gave Mesa and the emulation different
+    pictures, as GL leaves such a light's direction undefined."""
+    light = all_scenes()[scene].params["light"]
+    with pytest.raises(ValueError, match="parameter 'light' takes"):
+        light.parse("light", text)
+    assert light.parse("light", "0,0,1,1e-6")[3] == 1e-6
