@@ -3,6 +3,7 @@ count of the cases each run tries, printed in pytest's terminal summary (tests/c
 
 from __future__ import annotations
 
+import os
 from collections import Counter
 
 from hypothesis import HealthCheck, settings
@@ -17,9 +18,11 @@ def tried(kind: str) -> None:
 
 def cheap(examples: int):
     """Bounded examples, no deadline (2 shared cores make timings noisy; a hang is caught by the
-    subprocess timeouts and the suite's own), no shrinking budget beyond the default."""
+    subprocess timeouts and the suite's own), no shrinking budget beyond the default.
+    DATORGRAFIK_FUZZ_SCALE=N tries N times as many cases (a deeper search, outside the suite's time)."""
+    scale = max(1, int(os.environ.get("DATORGRAFIK_FUZZ_SCALE", "1")))
     return settings(
-        max_examples=examples,
+        max_examples=examples * scale,
         deadline=None,
         suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
     )
