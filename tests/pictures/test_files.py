@@ -157,3 +157,23 @@ def test_render_all_that_fails_half_way_leaves_the_old_folder(capsys, tmp_path, 
     assert "No space left on device" in capsys.readouterr().err
     assert sorted(os.listdir(tmp_path)) == ["out"] and os.listdir(target) == ["index.png"]
     assert (target / "index.png").read_bytes() == b"old sheet"
+
+
+def test_sigterm_during_render_all_leaves_no_folder_and_no_temporary(tmp_path):
+    render_all = subprocess.Popen(
+        [sys.executable, "-m", "app", "render-all", "-o", str(tmp_path / "out")],
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    deadline = time.monotonic() + 60
+    while not any(name.endswith(".partial") for name in os.listdir(tmp_path)):
+        assert render_all.poll() is None and time.monotonic() < deadline, "render-all never started"
+        time.sleep(0.01)
+    time.sleep(0.5)  # a picture or two into the temporary folder
+    render_all.send_signal(signal.SIGTERM)
+    _, err = render_all.communicate(timeout=120)
+    if render_all.returncode == 0:  # it finished first: then the whole folder is there
+        assert sorted(os.listdir(tmp_path)) == ["out"] and "index.png" in os.listdir(tmp_path / "out")
+    else:
+        assert render_all.returncode == 128 + signal.SIGTERM, err
+        assert os.listdir(tmp_path) == [] and err.strip().splitlines()[-1] == "datorgrafik: terminated"
