@@ -141,3 +141,11 @@ def test_a_bug_of_ours_is_one_line_that_says_where(capsys, tmp_path, monkeypatch
     monkeypatch.setenv("DATORGRAFIK_TRACEBACK", "1")
     with pytest.raises(ZeroDivisionError):
         main(argv)
+
+
+def test_list_scene_names_each_parameter_with_what_it_takes(capsys):
+    assert main(["list", "lighting-terms"]) == 0
+    out = capsys.readouterr().out
+    assert "--set shininess=40  GL_SHININESS n; takes a finite number from 0 to 128" in out
+    assert "--set object=sphere " in out
+    assert "unknown scene 'nope'" in refused(capsys, "list", "nope")
