@@ -4,7 +4,8 @@
 context, read back every frame: memory (resident set) and frame time must stay flat — the median
 of the last tenth of the frames within 1.5 × that of the first tenth (after a warm-up), and memory
 growing less than 2 KB a frame. And `cycles` open/close cycles three ways: moderngl's own standalone
-EGL context (which keeps about 39 KB of the process each time — Mesa's, not ours), `app.headless`
+EGL context (which keeps about 39 KB of the process each time — Mesa's, not ours; an OSMesa context
+about 46 KB), `app.headless`
 on a fresh context each time (the same leak and a little more), and `app.headless` inside
 `shared_contexts()` (app/context/shared.py: one context lent to every render, the workaround the
 commands that render many pictures use), which must keep less than 4 KB a cycle.
@@ -107,6 +108,12 @@ def cycles_figures(cycles: int) -> dict:
             0.0,
             str(exc),
         )
+    try:  # Mesa's other headless path keeps about as much
+        from app.context import open_core
+
+        figures["kb_osmesa"], figures["ms_osmesa"] = _cycles(lambda: open_core("osmesa").release(), cycles)
+    except Exception as exc:
+        figures["kb_osmesa"], figures["ms_osmesa"], figures["osmesa_error"] = float("nan"), 0.0, str(exc)
     figures["kb_fresh"], figures["ms_fresh"] = _cycles(headless, cycles)
     with shared_contexts():
         figures["kb_shared"], figures["ms_shared"] = _cycles(headless, cycles)
@@ -122,7 +129,8 @@ def stress_row(frames: int = STRESS_FRAMES, cycles: int = STRESS_CYCLES) -> dict
     measured = (
         f"{f['frames']} frames: {fmt(f['ms_first'])} → {fmt(f['ms_last'])} ms/frame, "
         f"{fmt(f['kb_per_frame'])} KB/frame; {c['cycles']} open/close: moderngl EGL "
-        f"{fmt(c['kb_moderngl'])} KB/cycle, app.headless {fmt(c['kb_fresh'])} KB/cycle "
+        f"{fmt(c['kb_moderngl'])} KB/cycle, OSMesa {fmt(c['kb_osmesa'])} KB/cycle, "
+        f"app.headless {fmt(c['kb_fresh'])} KB/cycle "
         f"({fmt(c['ms_fresh'])} ms), shared {fmt(c['kb_shared'])} KB/cycle ({fmt(c['ms_shared'])} ms)"
     )
     return entry(
