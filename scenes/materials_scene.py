@@ -19,9 +19,9 @@ import math
 
 from app.models import materials
 from app.models.lod import sphere_tessellation
-from app.scene.base import Param, Scene
+from app.scene.base import LightPositionParam, Param, Scene
 from app.scene.labels import draw_label
-from app.scene.viewport_grid import grid
+from app.scene.viewport_grid import drawable, grid
 
 LECTURE_NAMES = {"silver": "Silver", "copper": "Koppar", "gold": "Guld", "brass": "Mässing"}
 CHOICES = ("all", "lecture", *sorted(materials.MATERIALS))
@@ -46,9 +46,15 @@ class MaterialsScene(Scene):
     size = (720, 480)
     params = {
         "material": Param("all", "all, lecture (its four) or one material's name", choices=CHOICES),
-        "light_color": Param((1.0, 1.0, 1.0), "RGB of light 0 and of the ambient light (x 0.2)"),
-        "light": Param((-1.0, 1.0, 1.0, 0.0), "GL_POSITION of light 0 in eye coordinates"),
-        "tolerance": Param(0.5, "sphere outline tolerance in pixels (sets the tessellation)", minimum=0.05),
+        "light_color": Param(
+            (1.0, 1.0, 1.0), "RGB of light 0 and of the ambient light (x 0.2)", minimum=-10.0, maximum=10.0
+        ),
+        "light": LightPositionParam(
+            (-1.0, 1.0, 1.0, 0.0), "GL_POSITION of light 0 in eye coordinates", minimum=-1e3, maximum=1e3
+        ),
+        "tolerance": Param(
+            0.5, "sphere outline tolerance in pixels (sets the tessellation)", minimum=0.05, maximum=100.0
+        ),
     }
     keys = {"m": "next view: all, lecture, then each material", "l": "white / blue / red light"}
     examples = (
@@ -117,10 +123,12 @@ class MaterialsScene(Scene):
             entries, self.cells(width, height), strict=True
         ):
             band = LABEL_BAND * (5 if show_values and len(entries) > 1 else 1)
-            viewports.append((x, y + band, w, h - band))
+            viewports.append((x, y + band, w, max(0, h - band)))
         return viewports
 
     def sphere(self, gl, material, viewport) -> None:
+        if not drawable(viewport):  # a window too small for this cell: the labels are all it keeps
+            return
         x, y, w, h = viewport
         gl.glViewport(x, y, w, h)
         gl.glMatrixMode(gl.GL_PROJECTION)

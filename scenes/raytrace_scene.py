@@ -17,6 +17,17 @@ import numpy as np
 from app.scene.base import Param, Scene
 from app.scene.window_coordinates import window_coordinates
 
+SHIPPED = Path(__file__).resolve().parent.parent  # the folder that holds scenes/raytrace/*.toml
+
+
+def scene_path(file: str) -> Path:
+    """A relative path that names no file from here is looked up beside the shipped scenes, so the
+    default `scenes/raytrace/whitted.toml` is found from any folder the command runs in."""
+    path = Path(file)
+    if path.is_absolute() or path.exists() or not (SHIPPED / path).exists():
+        return path
+    return SHIPPED / path
+
 
 class RaytraceScene(Scene):
     """Ray tracing: a scene file traced recursively (shadows, mirrors, glass) and drawn as pixels."""
@@ -38,14 +49,19 @@ class RaytraceScene(Scene):
         """The traced image at this size, rows bottom-up as glDrawPixels wants (cached per size)."""
         key = (self["file"], self["depth"], width, height)
         if self.cached is None or self.cached[0] != key:
-            from app.raytrace.cpu import render_cpu, to_uint8
+            from app.raytrace.cpu import to_uint8, trace_bands
             from app.raytrace.scene_file import load_scene
 
-            scene = load_scene(scene_file(self["file"])).with_overrides(
+            scene = load_scene(scene_path(self["file"])).with_overrides(
                 size=(width, height), max_depth=None if self["depth"] < 0 else self["depth"]
             )
-            image, _ = render_cpu(scene, progress=False)
-            self.cached = (key, np.ascontiguousarray(to_uint8(image)[::-1]))
+            # Band by band into 8-bit pixels, no statistics: 3 bytes a pixel, so even 8192 x 8192
+            # fits in memory (the float64 picture and statistics would take some 15 GB); a progress
+            # bar on a terminal for the large ones.
+            pixels = np.empty((width * height, 3), np.uint8)
+            for band, colours in trace_bands(scene, progress=width * height >= 1_000_000):
+                pixels[band] = to_uint8(colours)
+            self.cached = (key, np.ascontiguousarray(pixels.reshape(height, width, 3)[::-1]))
         return self.cached[1]
 
     def reshape(self, gl, width: int, height: int) -> None:
@@ -60,16 +76,3 @@ class RaytraceScene(Scene):
         gl.glRasterPos2d(0, 0)
         gl.glDrawPixels(self.width, self.height, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, pixels)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
-
-
-def scene_file(name: str) -> str:
-    """A relative file name is the user's, from the working directory, when it is there; else it is
-    one shipped with the scene (the default `scenes/raytrace/whitted.toml`), found from this module
-    so that `run raytrace` works from any folder."""
-    path = Path(name)
-    if path.is_absolute() or path.exists():
-        return name
-    for base in (Path(__file__).resolve().parent.parent, Path(__file__).resolve().parent):
-        if (base / path).exists():
-            return str(base / path)
-    return name

@@ -6,7 +6,8 @@ import json
 
 import numpy as np
 
-from app.cli.args import check_output_path, parse_drag
+from app.cli.args import check_output_path, parse_drag, parse_time
+from app.cli.native_display import native_display
 from app.cli.scene_args import (
     add_frame_arguments,
     add_scene_arguments,
@@ -14,6 +15,7 @@ from app.cli.scene_args import (
     require_native_can_draw,
     scene_from_args,
 )
+from app.context import BACKENDS
 from app.pictures.files import save_png
 
 HELP = "render emulated and native, print the metrics, write native | emulated | difference"
@@ -21,12 +23,12 @@ HELP = "render emulated and native, print the metrics, write native | emulated |
 
 def add_arguments(parser) -> None:
     add_scene_arguments(parser, backend=False)
-    parser.add_argument("--backend", default="auto")
+    parser.add_argument("--backend", default="auto", choices=BACKENDS)
     parser.add_argument(
         "-o", "--output", default=None, help="side-by-side .png (default: out/compare-SCENE.png)"
     )
     parser.add_argument("--json", action="store_true", help='print {"match", "rmse", "psnr", "max"} as JSON')
-    parser.add_argument("--time", type=float, default=None, help="animation time in seconds")
+    parser.add_argument("--time", type=parse_time, default=None, help="animation time in seconds")
     parser.add_argument("--drag", action="append", default=[], help="x0,y0:x1,y1[:…] one press-move-release")
     add_frame_arguments(parser, frames_dir=False)
 
@@ -48,9 +50,7 @@ def run(args) -> int:
     if args.output is None:
         os.makedirs("out", exist_ok=True)
     check_output_path(output)
-    from app.oracle.virtual_display import virtual_display
-
-    with virtual_display(), user_code(scene):  # the oracle's GLUT solids are freeglut's: an X display
+    with native_display("native"), user_code(scene):  # the oracle's GLUT solids are freeglut's: X
         native = render_frames(
             type(scene)(**scene.values), size, fixed_function="native", time=args.time, drags=drags, **options
         )

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from app.cli.args import check_output_path, parse_drag
+from app.cli.args import check_output_path, parse_drag, parse_time
+from app.cli.native_display import native_display
 from app.cli.scene_args import (
     add_frame_arguments,
     add_scene_arguments,
@@ -19,14 +20,14 @@ HELP = "render one frame of a scene or program headless to a PNG"
 def add_arguments(parser) -> None:
     add_scene_arguments(parser)
     parser.add_argument("-o", "--output", required=True, help="output .png")
-    parser.add_argument("--time", type=float, default=None, help="animation time in seconds")
+    parser.add_argument("--time", type=parse_time, default=None, help="animation time in seconds")
     parser.add_argument("--drag", action="append", default=[], help="x0,y0:x1,y1[:…] one press-move-release")
     add_frame_arguments(parser)
 
 
 def run(args) -> int:
     from app.programs.frames import render_frames
-    from app.programs.running import native_display, user_code
+    from app.programs.running import user_code
 
     scene, size = scene_from_args(args)
     drags = [parse_drag(d) for d in args.drag]
@@ -35,7 +36,7 @@ def run(args) -> int:
         require_native_can_draw(scene)
     check_output_path(args.output)
     on_frame = frames_dir_writer(args.frames_dir, args.frames)
-    with native_display(args.fixed_function), user_code(scene):
+    with native_display(args.fixed_function), user_code(scene):  # native: freeglut needs X
         image = render_frames(
             scene,
             size,

@@ -1,0 +1,24 @@
+"""An X display for the native pipeline when the command line asks for it: Mesa's GLUT solids are
+freeglut's, and freeglut's glutInit needs one. Without DISPLAY a private Xvfb serves the command
+(as `compare` does); without Xvfb either, one line says what is missing."""
+
+from __future__ import annotations
+
+from contextlib import ExitStack, contextmanager
+
+from app.cli.args import CliError
+
+
+@contextmanager
+def native_display(fixed_function: str):
+    if fixed_function != "native":
+        yield
+        return
+    from app.oracle.virtual_display import virtual_display
+
+    with ExitStack() as stack:
+        try:
+            stack.enter_context(virtual_display())
+        except RuntimeError as exc:  # no DISPLAY and no Xvfb to make one
+            raise CliError(f"--fixed-function native needs an X display for freeglut: {exc}") from None
+        yield
