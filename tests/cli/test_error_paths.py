@@ -126,12 +126,12 @@ def test_folders_the_system_refuses_are_one_line_before_the_work(capsys, tmp_pat
 
 
 def test_a_bug_of_ours_is_one_line_that_says_where(capsys, tmp_path, monkeypatch):
-    import app.scene.headless as headless
+    import app.programs.frames as frames
 
     def broken(*_args, **_kwargs):
         raise ZeroDivisionError("float division by zero")
 
-    monkeypatch.setattr(headless, "render_scene", broken)
+    monkeypatch.setattr(frames, "render_frames", broken)
     monkeypatch.delenv("DATORGRAFIK_TRACEBACK", raising=False)
     argv = ["render", "gl-anim", "-o", str(tmp_path / "x.png")]
     assert main(argv) == 1
