@@ -12,6 +12,17 @@ def add_arguments(parser) -> None:
     parser.add_argument("scene", help=SCENE_HELP)
 
 
+def kind_text(param) -> str:
+    """The type column: what kind of value, without the range (which has its own column)."""
+    if param.choices:
+        return "a choice"
+    if param.kind is tuple:
+        return f"{len(param.default)} numbers"
+    return {bool: "on/off", int: "an integer", float: "a number", str: "text"}.get(
+        param.kind, param.kind.__name__
+    )
+
+
 def describe_range(param) -> str:
     if param.choices:
         return "one of " + ", ".join(map(str, param.choices))
@@ -33,7 +44,7 @@ def run(args) -> int:
         default = (
             ",".join(map(str, param.default)) if isinstance(param.default, tuple) else str(param.default)
         )
-        rows.append((name, param.describe(), default, describe_range(param), param.help))
+        rows.append((name, kind_text(param), default, describe_range(param), param.help))
     widths = [max(len(row[i]) for row in rows) for i in range(4)]
     for row in rows:
         print(

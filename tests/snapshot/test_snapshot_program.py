@@ -104,7 +104,7 @@ def test_bad_keys_say_what_is_accepted(keys, frames, message):
         ({"size": (0, 10)}, "out of range"),
         ({"size": "big"}, "is not \\(width, height\\)"),
         ({"values": {"colour": (1, 0, 0)}}, "has no parameter 'colour'; accepted: color"),
-        ({"values": {"color": "red"}}, "parameter 'color' takes 3 comma-separated numbers"),
+        ({"values": {"color": "red"}}, "parameter 'color' takes 3 comma-separated finite numbers"),
     ],
 )
 def test_bad_arguments_are_one_line(planet_file, arguments, message):
