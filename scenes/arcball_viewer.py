@@ -156,6 +156,13 @@ class ArcballViewer(Scene):
         )
         self.ball.constrain(None if constraint == "none" else constraint)
 
+    def param_changed(self, name: str) -> None:
+        """The window's parameter panel changed `name`: the ball is built from three of them."""
+        if name in ("model", "constraint", "gain"):
+            orientation = self.ball.orientation
+            self.ball = self.make_ball()
+            self.ball.orientation = orientation
+
     def make_ball(self) -> Arcball:
         ball = Arcball((0.0, 0.0, 0.0), BALL_RADIUS, self["model"], self["gain"])
         constraint = self["constraint"]
@@ -273,7 +280,8 @@ class ArcballViewer(Scene):
             "2  two-sided   n  normalize   w  fill/line/point",
             "b  ball   c  constraint   a  model   r  reset",
             "shift / ctrl + drag: about a view / object axis",
-            "+ -  nearer, farther   s  screenshot   Esc  quit",
+            "+ -  nearer, farther   F1  all keys   F2  parameters",
+            "F12  screenshot   Tab  next scene   Esc  quit",
             f"{v['object']}, {v['material']}, {v['shading']}, {v['lights']} light(s)",
             f"{v['polygon']}, {v['model']}, constraint {v['constraint']}",
         ]

@@ -65,6 +65,9 @@ class GlAnim(Scene):
     def __init__(self, **values) -> None:
         super().__init__(**values)
         self.t = 0.0
+        self.clock = 0.0  # the last idle time: space restarts the turning from there
+        self.turning_from = 0.0
+        self.stopped_period = 8.0  # what space turns at again after stopping
         self.window = tuple(self.size)  # until reshape says otherwise
 
     # --- the observer ----------------------------------------------------------------------
@@ -102,15 +105,21 @@ class GlAnim(Scene):
         self.window = (width, height)  # display sets a viewport for the view and one for the inset
 
     def idle(self, t: float) -> None:
-        self.t = t
+        self.clock = t
+        self.t = t - self.turning_from
 
     def key(self, k: str) -> None:
         if k in ("+", "-"):
             scaled = self["distance"] * (2.0 if k == "+" else 0.5)
             self.values["distance"] = min(max(scaled, 1.5), 64.0)
-        elif k == "space":
-            self.values["angle"], self.values["period"] = self.turn(), (0.0 if self["period"] else 8.0)
-            self.t = 0.0
+        elif k == " ":  # GLUT's keyboard callback gives space as " "
+            # Stop where the pair is (the angle keeps the turn) or turn on from there.
+            self.values["angle"] = math.fmod(self.turn(), 360.0)
+            if self["period"]:
+                self.stopped_period, self.values["period"] = self["period"], 0.0
+            else:
+                self.values["period"] = self.stopped_period
+            self.turning_from, self.t = self.clock, 0.0
 
     def display(self, gl) -> None:
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)

@@ -37,6 +37,7 @@ class RasterCopy(Scene):
     name = "raster-copy"
     page = "89, 91"
     size = (400, 300)
+    pixel_exact = True  # the window shows it at a whole zoom, centred, rather than stretched
 
     def my_figure(self, gl, x: int, y: int) -> None:
         gl.glBegin(gl.GL_POLYGON)

@@ -6,14 +6,25 @@ from the shadow test toward each point light, reflections followed recursively i
 reflection direction, refraction through the glass. The traced pixels go to the window the way the
 lecture's raster-copy program draws memory: `glRasterPos2d(0, 0)` + `glDrawPixels`.
 `python -m app raytrace FILE.toml` traces the same file on the GPU or CPU and prints statistics.
+
+In a window (`in_window`, set by the window) the picture is traced a band of rows per frame, top
+down, with the part done shown and a progress label over it: a 1920x1080 trace takes many seconds
+on the CPU, and the window keeps answering keys and Esc meanwhile. A relative `file` that is not
+found from the current folder is looked up beside the shipped scenes, so the default works from
+any folder.
 """
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from app.scene.base import Param, Scene
+from app.scene.labels import draw_label
 from app.scene.window_coordinates import window_coordinates
+
+RAYS_PER_BAND = 16384  # a band of rows per window frame: about 0.1 s of the CPU tracer
 
 
 class RaytraceScene(Scene):
@@ -30,31 +41,76 @@ class RaytraceScene(Scene):
     def __init__(self, **values) -> None:
         super().__init__(**values)
         self.cached: tuple[tuple, np.ndarray] | None = None
+        self.partial = None  # (key, tracer, rays, image, next row) while a window traces by bands
         self.width, self.height = self.size
+
+    def scene_file(self) -> Path:
+        path = Path(self["file"])
+        if not path.is_absolute() and not path.exists():
+            shipped = Path(__file__).resolve().parents[1] / path
+            if shipped.exists():
+                return shipped
+        return path
+
+    def description(self, width: int, height: int):
+        from app.raytrace.scene_file import load_scene
+
+        return load_scene(self.scene_file()).with_overrides(
+            size=(width, height), max_depth=None if self["depth"] < 0 else self["depth"]
+        )
 
     def traced(self, width: int, height: int) -> np.ndarray:
         """The traced image at this size, rows bottom-up as glDrawPixels wants (cached per size)."""
         key = (self["file"], self["depth"], width, height)
         if self.cached is None or self.cached[0] != key:
             from app.raytrace.cpu import render_cpu, to_uint8
-            from app.raytrace.scene_file import load_scene
 
-            scene = load_scene(self["file"]).with_overrides(
-                size=(width, height), max_depth=None if self["depth"] < 0 else self["depth"]
-            )
-            image, _ = render_cpu(scene, progress=False)
+            image, _ = render_cpu(self.description(width, height), progress=False)
             self.cached = (key, np.ascontiguousarray(to_uint8(image)[::-1]))
         return self.cached[1]
+
+    def traced_by_bands(self, width: int, height: int) -> tuple[np.ndarray, float]:
+        """The picture so far (bottom-up rows) and the fraction done; one band more per call."""
+        from app.raytrace.camera import primary_rays
+        from app.raytrace.cpu import CpuTracer, Rays, to_uint8
+        from app.raytrace.stats import TraceStats
+
+        key = (self["file"], self["depth"], width, height)
+        if self.cached is not None and self.cached[0] == key:
+            return self.cached[1], 1.0
+        if self.partial is None or self.partial[0] != key:
+            scene = self.description(width, height)
+            rays = primary_rays(scene.camera)
+            image = np.zeros((height, width, 3), np.uint8)  # top row first, as the tracer counts
+            self.partial = [key, CpuTracer(scene, TraceStats(width, height)), rays, image, 0]
+        _key, tracer, (origin, direction), image, row = self.partial
+        rows = max(1, RAYS_PER_BAND // max(width, 1))
+        end = min(row + rows, height)
+        pixels = np.arange(row * width, end * width)
+        colour = tracer.color(Rays(origin[pixels], direction[pixels], np.ones(len(pixels)), pixels), 0)
+        image[row:end] = to_uint8(colour.reshape(end - row, width, 3))
+        self.partial[4] = end
+        bottom_up = np.ascontiguousarray(image[::-1])
+        if end >= height:
+            self.cached, self.partial = (key, bottom_up), None
+            return bottom_up, 1.0
+        return bottom_up, end / height
 
     def reshape(self, gl, width: int, height: int) -> None:
         self.width, self.height = width, height
         window_coordinates(gl, width, height)
 
     def display(self, gl) -> None:
-        pixels = self.traced(self.width, self.height)
+        done = 1.0
+        if getattr(self, "in_window", False):
+            pixels, done = self.traced_by_bands(self.width, self.height)
+        else:
+            pixels = self.traced(self.width, self.height)
         gl.glClearColor(0.0, 0.0, 0.0, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)  # RGB rows of any width, unpadded
         gl.glRasterPos2d(0, 0)
         gl.glDrawPixels(self.width, self.height, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, pixels)
         gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+        if done < 1.0:
+            draw_label(gl, f"tracing on the CPU: {done:.0%}", 4, self.height - 4, anchor="ul")

@@ -4,6 +4,11 @@ The lecture's raster operations (pages 89–91) at work in the lit scenes: a lab
 whose rows run bottom to top, as glDrawPixels reads them, drawn at a window position with
 glWindowPos2i. The text is opaque on its own background (no blending), so the same bytes land in the
 framebuffer on the emulation and on Mesa's own pipeline.
+
+A label's size is what the scene asks for at the window heights the scenes were designed at (up to
+`DESIGN_HEIGHT`); a taller window (a projector at 1080 lines) scales every label with its height,
+and the window's text-size keys multiply that by `text_scale` — so labels stay as readable as the
+window's own text instead of shrinking to 1 % of the screen.
 """
 
 from __future__ import annotations
@@ -13,6 +18,10 @@ from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
+
+# 11 px labels are 2 % of this height; below it labels keep the size the scene asks for.
+DESIGN_HEIGHT = 550
+text_scale = 1.0  # the window's Ctrl+plus / Ctrl+minus factor; headless renders keep 1
 
 WHITE = (255, 255, 255)
 BLACK = (0, 0, 0)
@@ -61,10 +70,22 @@ def draw_pixels_at(gl, pixels: np.ndarray, x: int, y: int) -> None:
     gl.glDrawPixels(width, height, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, pixels)
 
 
+def scaled_size(size: int, window_height: int | None) -> int:
+    """`size` as drawn in a window `window_height` pixels high (see the module's docstring)."""
+    factor = max(1.0, (window_height or 0) / DESIGN_HEIGHT) * text_scale
+    return max(int(round(size * factor)), 6)
+
+
+def window_height(gl) -> int | None:
+    """The framebuffer's height (the emulation's `size`, the oracle's `height`)."""
+    size = getattr(gl, "size", None)
+    return size[1] if size is not None else getattr(gl, "height", None)
+
+
 def draw_label(gl, text: str, x: int, y: int, color=WHITE, background=BLACK, size: int = 11, anchor="ll"):
     """Draw `text` with its lower-left (anchor "ll"), lower-centre ("lc") or upper-left ("ul") at
     window pixel (x, y), origin bottom-left as GL counts. Returns the label's (width, height)."""
-    pixels = text_pixels(text, color, background, size)
+    pixels = text_pixels(text, color, background, scaled_size(size, window_height(gl)))
     height, width = pixels.shape[:2]
     if anchor == "lc":
         x -= width // 2

@@ -1,74 +1,92 @@
-"""The window: a scene (or all of them, the scene browser) in a resizable glfw core-profile window.
+"""The window: one scene or several (the scene browser) in a resizable glfw core-profile window.
 
-Frames are drawn by the emulation into its offscreen framebuffer and blitted to the window, so
-the window shows exactly the pixels a headless render produces. Esc closes, `s` saves a
-screenshot (read back from the window's own framebuffer after the blit), `h` prints the keys and
-toggles the help overlay (the scene's own if it lists `h` among its keys, else one drawn here),
-F11 toggles fullscreen on the monitor the window is on; every other key, the mouse buttons, the
-motion while a button is held and the wheel (`scroll`) go to the scene; keys without a
-character go by name ("left", "right", "up", "down", "page_up", …). Resizing calls the
-scene's `reshape`.
+Frames are drawn by the emulation into its offscreen framebuffer and copied to the window, so the
+window shows exactly the pixels a headless render produces; the window's own layers (help, the
+parameter panel, the status line, errors) go over that copy, never into the scene's framebuffer
+(app/scene/compositor.py). The keys are split once, in app/scene/window_keys.py: function keys,
+Tab, Esc and Ctrl combinations are the window's, every other key is the scene's.
 
-The browser (`run` without a scene): Tab / Shift+Tab and the number keys switch scenes — a digit
-the scene itself lists among its keys (arcball's `2`) goes to the scene instead. Each scene starts
-on a fresh GL context, as its own program would: no state (lighting, depth test, matrices) leaks
-from the scene before it. The window takes each scene's own size unless `--size` was given."""
+Each scene starts on a fresh GL context, as its own program would: no state (lighting, depth test,
+matrices) leaks from the scene before it. Switching scenes keeps the window's size (each scene
+reshapes to it); F11 goes back to the size the window had. A pixel-exact scene (`pixel_exact =
+True`, raster-copy) is drawn at its own size and shown at the largest whole zoom that fits,
+centred (F4 switches to filling the window instead). A scene that can do long work a piece at a
+time (ray tracing) is told it runs in a window (`in_window = True`) so it draws progress instead of
+freezing the window. An exception in a scene's callback keeps the last good frame on screen with
+the error written over it; the window keeps running, and F5 (or saving the scene's file) reloads it.
+"""
 
 from __future__ import annotations
 
+import inspect
 import os
 import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 
 import glfw
-import numpy as np
 
+from app.scene import labels
 from app.scene.base import Scene
-from app.scene.overlay import draw_help
+from app.scene.panel import ParameterPanel
+from app.scene.text_size import TextSize
+from app.scene.window_input import WindowInput
+from app.scene.window_layers import WindowLayers
+from app.scene.window_recording import WindowRecording
 
-WINDOW_KEYS = {
-    "Esc": "close",
-    "s": "save a screenshot",
-    "h": "help",
-    "F11": "fullscreen",
-}
-BROWSER_KEYS = {"Tab": "next scene (Shift+Tab back)", "1-9": "scene by number"}
-# Keys without a character reach the scene by name (glutSpecialFunc's keys, lower case).
-SPECIAL_KEYS = {
-    glfw.KEY_LEFT: "left",
-    glfw.KEY_RIGHT: "right",
-    glfw.KEY_UP: "up",
-    glfw.KEY_DOWN: "down",
-    glfw.KEY_PAGE_UP: "page_up",
-    glfw.KEY_PAGE_DOWN: "page_down",
-    glfw.KEY_HOME: "home",
-    glfw.KEY_END: "end",
-}
 TITLE_EVERY_S = 0.25  # the title's frame time is for reading, not for every frame
+WATCH_EVERY_S = 0.5  # how often the scene's file is looked at for a change on disk
 
 
-class WindowApp:
-    def __init__(self, scenes: list[Scene], screenshot: str, size=None):
+@dataclass
+class SceneEntry:
+    """A scene the window can show: its class, its `--set` values, and how to load it again (F5)."""
+
+    cls: type[Scene]
+    values: dict = field(default_factory=dict)
+    reload: Callable[[], type[Scene]] | None = None
+
+
+@dataclass
+class WindowOptions:
+    size: tuple[int, int] | None = None  # --size: the window's first size (else the first scene's)
+    screenshot: str | None = None  # --screenshot FILE: F12 writes this file
+    out: str = "."  # --out DIR: numbered screenshots and recordings
+    record_format: str = ".gif"
+    status: bool = False
+    panel: bool = False
+
+
+class WindowApp(WindowInput, WindowLayers, WindowRecording):
+    def __init__(self, entries: list[SceneEntry], options: WindowOptions | None = None):
         from app.context.window import core_context_for, create_window
         from app.gl.emulator import EmulatedGL
+        from app.scene.compositor import Compositor
 
-        self.scenes = scenes
+        self.options = options or WindowOptions()
+        self.entries = entries
+        self.scenes = [self.instantiate(entry) for entry in entries]
         self.index = 0
-        self.screenshot = screenshot
-        self.fixed_size = size is not None  # --size given: every scene gets that size
-        width, height = size or self.scene.size
+        width, height = self.options.size or self.scene.size
         self.window = create_window(width, height, self.scene.name)
         self.core = core_context_for(self.window, "glfw")
+        self.compositor = Compositor(self.core.ctx)
         self.new_gl = EmulatedGL
         self.gl = None
         self.started = time.perf_counter()
         self.frame_ms = 0.0
         self.title_at = 0.0
-        self.buttons: set[int] = set()  # held mouse buttons: motion is a drag while any is held
-        self.windowed_geometry = None
-        self.screenshot_pending = False
-        self.window_help = False  # the overlay drawn here, for scenes without their own
-        self.help_picture = None
+        self.watch_at = 0.0
+        self.text = TextSize()
+        self.panel = ParameterPanel()
+        self.show_panel = self.options.panel
+        self.show_status = self.options.status
+        self.show_help = False
+        self.fill_window = False  # F4: a pixel-exact scene fills the window instead of a whole zoom
+        self.init_layers()
+        self.init_input()
+        self.init_recording()
         glfw.set_key_callback(self.window, self.on_key)
         glfw.set_char_callback(self.window, self.on_char)
         glfw.set_mouse_button_callback(self.window, self.on_mouse_button)
@@ -77,6 +95,7 @@ class WindowApp:
         glfw.set_framebuffer_size_callback(self.window, lambda _w, w, h: self.reshape(w, h))
         self.start_scene()
 
+    # --- scenes -------------------------------------------------------------------------------
     @property
     def scene(self) -> Scene:
         return self.scenes[self.index]
@@ -85,84 +104,113 @@ class WindowApp:
     def browsing(self) -> bool:
         return len(self.scenes) > 1
 
+    @staticmethod
+    def instantiate(entry: SceneEntry, values: dict | None = None) -> Scene:
+        scene = entry.cls(**(entry.values if values is None else values))
+        scene.in_window = True
+        return scene
+
+    @property
+    def zoomed(self) -> bool:
+        return bool(getattr(self.scene, "pixel_exact", False)) and not self.fill_window
+
+    def scene_size(self, window: tuple[int, int]) -> tuple[int, int]:
+        """The scene's framebuffer: its own size when shown at a whole zoom, else the window's."""
+        if self.zoomed:
+            return tuple(self.scene.size)
+        return max(window[0], 1), max(window[1], 1)
+
     def start_scene(self) -> None:
         """A fresh emulated context for the scene, then its init and reshape, as glutMainLoop does."""
         if self.gl is not None:
             self.gl.release()
-        fb_width, fb_height = glfw.get_framebuffer_size(self.window)
-        self.gl = self.new_gl(self.core, (max(fb_width, 1), max(fb_height, 1)))
-        self.buttons.clear()
-        self.window_help = False
-        self.help_picture = None
-        self.scene.init(self.gl)
-        self.reshape(fb_width, fb_height)
+        self.release_last_good()
+        window = glfw.get_framebuffer_size(self.window)
+        self.gl = self.new_gl(self.core, self.scene_size(window))
+        self.reset_input()
+        self.error = None
+        self.watched = self.source_mtime()
+        self.guard("init", self.scene.init, self.gl)
+        self.reshape(*window)
 
     def switch_to(self, index: int) -> None:
+        """Another scene in the same window, at the window's size (no resize)."""
         self.index = index % len(self.scenes)
-        if not self.fixed_size and self.windowed_geometry is None:
-            glfw.set_window_size(self.window, *self.scene.size)  # reshape follows from the callback
+        self.panel = ParameterPanel()
         self.start_scene()
+        glfw.set_window_title(self.window, self.title())
 
     def reshape(self, width: int, height: int) -> None:
         if width <= 0 or height <= 0:  # minimised: keep the last frame, draw nothing
             return
-        if (width, height) != self.gl.size:
-            self.gl.resize((width, height))
-        self.help_picture = None
-        self.scene.reshape(self.gl, width, height)
+        size = self.scene_size((width, height))
+        if size != self.gl.size:
+            self.gl.resize(size)
+        self.invalidate_layers()
+        self.guard("reshape", self.scene.reshape, self.gl, *size)
 
-    # --- input ------------------------------------------------------------------------
-    def on_key(self, window, key, scancode, action, mods) -> None:
-        if key in SPECIAL_KEYS and action in (glfw.PRESS, glfw.REPEAT):
-            self.scene.key(SPECIAL_KEYS[key])  # held arrows repeat, as GLUT's special callback does
+    def reload(self, why: str = "F5") -> None:
+        """Load the scene's file again and start the new class with the values shown now; a file
+        that does not load leaves the running scene as it is, with the reason on screen."""
+        entry = self.entries[self.index]
+        if entry.reload is None:
+            self.say(f"{self.scene.name} has no file to reload")
             return
-        if action != glfw.PRESS:
+        try:
+            cls = entry.reload()
+            values = {k: v for k, v in self.scene.values.items() if k in cls.params}
+            scene = self.instantiate(SceneEntry(cls), values)
+        except Exception as exc:  # noqa: BLE001 - the student's file: any error is shown, none ends the window
+            self.error = one_line(exc)
+            self.watched = self.source_mtime()
+            print(f"reload failed: {self.error}", file=sys.stderr, flush=True)
             return
-        if key == glfw.KEY_ESCAPE:
-            glfw.set_window_should_close(window, True)
-        elif key == glfw.KEY_TAB and self.browsing:
-            self.switch_to(self.index + (-1 if mods & glfw.MOD_SHIFT else 1))
-        elif key == glfw.KEY_F11:
-            self.toggle_fullscreen()
+        self.entries[self.index] = SceneEntry(cls, entry.values, entry.reload)
+        self.scenes[self.index] = scene
+        self.start_scene()
+        self.say(f"reloaded {scene.name} ({why})")
 
-    def on_char(self, window, codepoint) -> None:
-        k = chr(codepoint)
-        if k == "s":
-            self.screenshot_pending = True  # taken after the next frame is drawn, before the swap
-        elif k == "h":
-            self.print_help()
-            if "h" in self.scene.keys:
-                self.scene.key(k)  # the scene draws its own overlay
-            else:
-                self.window_help = not self.window_help
-        elif self.browsing and k in "123456789" and k not in self.scene.keys:
-            if int(k) <= len(self.scenes):
-                self.switch_to(int(k) - 1)
-        else:
-            self.scene.key(k)
+    def source_file(self) -> str | None:
+        try:
+            return inspect.getsourcefile(type(self.scene))
+        except TypeError:
+            return None
 
-    def on_mouse_button(self, window, button, action, mods) -> None:
-        x, y = glfw.get_cursor_pos(window)
-        if action == glfw.PRESS:
-            self.buttons.add(button)
-        else:
-            self.buttons.discard(button)
-        self.scene.modifiers = modifier_names(mods)
-        self.scene.mouse(button, 1 if action == glfw.PRESS else 0, *self.to_framebuffer(x, y))
+    def source_mtime(self) -> float | None:
+        path = self.source_file()
+        try:
+            return os.stat(path).st_mtime if path else None
+        except OSError:
+            return None
 
-    def on_cursor(self, window, x, y) -> None:
-        if self.buttons:
-            self.scene.drag(*self.to_framebuffer(x, y))
+    def watch_source(self, now: float) -> None:
+        if now - self.watch_at < WATCH_EVERY_S or self.entries[self.index].reload is None:
+            return
+        self.watch_at = now
+        mtime = self.source_mtime()
+        if mtime is not None and mtime != self.watched:
+            self.watched = mtime
+            self.reload("changed on disk")
 
-    def on_scroll(self, window, dx, dy) -> None:
-        self.scene.scroll(dy)
+    def guard(self, what: str, call, *args) -> bool:
+        """Run a scene callback; an exception becomes the error shown over the last good frame."""
+        try:
+            call(*args)
+        except Exception as exc:  # noqa: BLE001 - the scene's code: the window outlives its errors
+            message = f"{what}: {one_line(exc)}"
+            if message != self.error:
+                print(f"{self.scene.name}: {message}", file=sys.stderr, flush=True)
+            self.error = message
+            return False
+        return True
 
-    def to_framebuffer(self, x: float, y: float) -> tuple[float, float]:
-        """Window (screen) coordinates to framebuffer pixels: they differ on HiDPI screens."""
-        win_w, win_h = glfw.get_window_size(self.window)
-        fb_w, fb_h = self.gl.size
-        return x * fb_w / max(win_w, 1), y * fb_h / max(win_h, 1)
+    def set_text_scale(self, grow: bool) -> None:
+        self.text.grow() if grow else self.text.shrink()
+        labels.text_scale = self.text.scale
+        self.invalidate_layers()
+        self.say(f"text {self.text.pixels(glfw.get_framebuffer_size(self.window)[1])} px")
 
+    # --- fullscreen ---------------------------------------------------------------------------
     def current_monitor(self):
         """The monitor holding most of the window (glfw only knows a fullscreen window's monitor)."""
         x, y = glfw.get_window_pos(self.window)
@@ -191,72 +239,58 @@ class WindowApp:
             self.windowed_geometry = None
             glfw.set_window_monitor(self.window, None, x, y, w, h, 0)
 
-    def help_keys(self) -> dict[str, str]:
-        return {**WINDOW_KEYS, **(BROWSER_KEYS if self.browsing else {}), **self.scene.keys}
-
-    def print_help(self) -> None:
-        print(f"{self.scene.name}: {self.scene.summary()}", flush=True)
-        for key, what in self.help_keys().items():
-            print(f"  {key:>6}  {what}", flush=True)
-
-    def draw_window_help(self) -> None:
-        lines = [f"{self.scene.name}: {self.scene.summary()}"]
-        lines += [f"{key:>6}  {what}" for key, what in self.help_keys().items()]
-        width, height = self.gl.size
-        self.help_picture = draw_help(self.gl, lines, width, height, self.help_picture)
-
     def title(self) -> str:
         where = f" [{self.index + 1}/{len(self.scenes)}, Tab: next]" if self.browsing else ""
-        keys = " ".join(self.scene.keys)
-        keys = f" — keys: {keys}" if keys else ""
-        return f"{self.scene.name}{where} — {self.frame_ms:.1f} ms/frame — h: help{keys}"
+        return f"{self.scene.name}{where} — {self.frame_ms:.1f} ms/frame — F1: help, F2: parameters"
 
-    # --- frames ------------------------------------------------------------------------
+    # --- frames -------------------------------------------------------------------------------
     def draw_frame(self) -> None:
         started = time.perf_counter()
-        self.scene.idle(started - self.started)
-        self.scene.display(self.gl)
-        if self.window_help:
-            self.draw_window_help()
+        self.watch_source(started)
+        drawn = self.guard("idle", self.scene.idle, started - self.started) and self.guard(
+            "display", self.scene.display, self.gl
+        )
         self.gl.finish()
-        ctx = self.core.ctx
-        ctx.copy_framebuffer(ctx.screen, self.gl.fbo)
+        if drawn:
+            self.keep_last_good()
+        self.compose(drawn)
         now = time.perf_counter()
         self.frame_ms = 0.9 * self.frame_ms + 0.1 * (now - started) * 1000
         if now - self.title_at >= TITLE_EVERY_S:
             self.title_at = now
             glfw.set_window_title(self.window, self.title())
 
-    def save_screenshot(self) -> None:
-        """The window's back buffer right after the blit: exactly what the next swap shows."""
-        from app.pictures.files import save_png
-
-        ctx = self.core.ctx
-        width, height = self.gl.size
-        data = ctx.screen.read(viewport=(0, 0, width, height), components=4, alignment=1)
-        image = np.frombuffer(data, np.uint8).reshape(height, width, 4)[::-1]
-        save_png(np.ascontiguousarray(image), self.screenshot)
-        print(f"saved {self.screenshot}", file=sys.stderr)
-
     def run(self) -> None:
         try:
             while not glfw.window_should_close(self.window):
+                width, height = glfw.get_framebuffer_size(self.window)
+                if width <= 0 or height <= 0:
+                    glfw.wait_events_timeout(0.1)  # minimised: nothing to draw, nothing to spin for
+                    continue
                 self.draw_frame()
-                if self.screenshot_pending:
-                    self.screenshot_pending = False
-                    self.save_screenshot()
+                self.after_frame()
                 glfw.swap_buffers(self.window)
                 glfw.poll_events()
         finally:
+            self.finish_recording()
+            self.release_layers()
             self.gl.release()
+            self.compositor.release()
             self.core.release()
             glfw.terminate()
 
 
-def modifier_names(mods: int) -> frozenset[str]:
-    """glfw's modifier bits as GLUT's names."""
-    names = {glfw.MOD_SHIFT: "shift", glfw.MOD_CONTROL: "ctrl", glfw.MOD_ALT: "alt"}
-    return frozenset(name for bit, name in names.items() if mods & bit)
+def one_line(exc: BaseException) -> str:
+    """`Type: message (file:line)` of the innermost frame of the scene's own code."""
+    tb = exc.__traceback__
+    where = ""
+    while tb is not None:
+        code = tb.tb_frame.f_code
+        if "site-packages" not in code.co_filename and f"{os.sep}app{os.sep}" not in code.co_filename:
+            where = f" ({os.path.basename(code.co_filename)}:{tb.tb_lineno})"
+        tb = tb.tb_next
+    text = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+    return f"{type(exc).__name__}: {text}{where}" if text else f"{type(exc).__name__}{where}"
 
 
 def has_display() -> bool:
