@@ -27,11 +27,13 @@ class Compositor:
         )
         self.vao = ctx.vertex_array(self.program, [])
         self.textures: dict[str, tuple[int, moderngl.Texture]] = {}  # layer name -> (id of image, texture)
+        self.size = (1, 1)
 
-    def frame(self, target: moderngl.Framebuffer, source: moderngl.Framebuffer, texture, zoom: int) -> tuple:
-        """The scene's frame on `target`: copied as is when it fills the target at zoom 1, else
-        centred at `zoom` on a dark background. Returns where it went: (x, y, width, height)."""
-        tw, th = target.size
+    def frame(self, target, source, texture, zoom: int, size=None) -> tuple:
+        """The scene's frame on `target` (`size` pixels: a window's default framebuffer does not
+        know it was resized): copied as is when it fills the target at zoom 1, else centred at
+        `zoom` on a dark background. Returns where it went: (x, y, width, height)."""
+        self.size = tw, th = tuple(size or target.size)
         sw, sh = source.size
         if zoom == 1 and (sw, sh) == (tw, th):
             self.ctx.copy_framebuffer(target, source)
@@ -41,13 +43,14 @@ class Compositor:
         self.ctx.scissor = None
         target.clear(*BACKGROUND, 1.0)
         x, y = (tw - sw * zoom) // 2, (th - sh * zoom) // 2
-        self._draw(target, texture, x, y, sw * zoom, sh * zoom, zoom, blend=False)
+        self._draw(texture, x, y, sw * zoom, sh * zoom, zoom, blend=False)
         return x, y, sw * zoom, sh * zoom
 
     def image(self, target: moderngl.Framebuffer, name: str, rgba: np.ndarray, x: int, top: int) -> None:
         """An RGBA picture (row 0 at the top, alpha blended) with its top-left corner at window pixel
-        (x, top) counted from the top-left, as the mouse counts. The texture is remade only when
-        `rgba` is a different array from the last one drawn under `name`."""
+        (x, top) counted from the top-left, as the mouse counts, on the target of the last `frame`.
+        The texture is remade only when `rgba` is a different array from the last one drawn under
+        `name`."""
         height, width = rgba.shape[:2]
         if width == 0 or height == 0:
             return
@@ -61,12 +64,12 @@ class Compositor:
             self._keep[name] = rgba  # the id stays this array's while the picture is in use
         texture = self.textures[name][1]
         target.use()
-        tw, th = target.size
+        tw, th = self.size
         self.ctx.viewport = (0, 0, tw, th)
-        self._draw(target, texture, x, th - top - height, width, height, 1, blend=True)
+        self._draw(texture, x, th - top - height, width, height, 1, blend=True)
 
-    def _draw(self, target, texture, x: int, y: int, width: int, height: int, zoom: int, blend: bool) -> None:
-        tw, th = target.size
+    def _draw(self, texture, x: int, y: int, width: int, height: int, zoom: int, blend: bool) -> None:
+        tw, th = self.size
         self.program["u_rect"].value = (
             2.0 * x / tw - 1.0,
             2.0 * y / th - 1.0,

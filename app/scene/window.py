@@ -269,6 +269,7 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
                     continue
                 self.draw_frame()
                 self.after_frame()
+                self.compose_message()
                 glfw.swap_buffers(self.window)
                 glfw.poll_events()
         finally:

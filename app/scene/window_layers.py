@@ -15,7 +15,7 @@ import time
 import glfw
 
 from app.scene.compositor import integer_zoom
-from app.scene.overlay import text_panel
+from app.scene.help_picture import help_picture
 from app.scene.panel_picture import draw_panel
 from app.scene.status_line import driver_name, status_picture, status_text
 from app.scene.window_keys import APP_KEYS
@@ -23,6 +23,7 @@ from app.scene.window_keys import APP_KEYS
 MESSAGE_S = 3.0  # how long a message stays up
 STATUS_EVERY_S = 0.5
 ERROR_BACKGROUND = (120, 20, 20, 235)
+MESSAGE_BACKGROUND = (20, 22, 30, 230)
 
 
 class WindowLayers:
@@ -37,6 +38,7 @@ class WindowLayers:
         self.last_good = None  # (texture, framebuffer) of the last frame drawn without an exception
         self.frame_place = (0, 0, 1, 1)
         self.frame_zoom = 1
+        self.message_bottom = 0
         self.driver = driver_name(self.core.ctx)
 
     def invalidate_layers(self) -> None:
@@ -87,18 +89,21 @@ class WindowLayers:
     def compose(self, drawn: bool) -> None:
         ctx = self.core.ctx
         screen = ctx.screen
-        width, height = screen.size
+        width, height = glfw.get_framebuffer_size(self.window)
         if drawn or self.last_good is None:
             source, texture = self.gl.fbo, self.gl.color_texture
         else:
             texture, source = self.last_good
         zoom = integer_zoom(self.gl.size, (width, height)) if self.zoomed else 1
         self.frame_zoom = zoom
-        self.frame_place = self.compositor.frame(screen, source, texture, zoom)
+        self.frame_place = self.compositor.frame(screen, source, texture, zoom, (width, height))
         text_px = self.text.pixels(height)
         if self.show_help:
             if self.help_picture is None:
-                self.help_picture = text_panel(self.help_lines(), width, height)
+                scene = self.scene
+                page = f" (page {scene.page})" if scene.page else ""
+                heading = f"{scene.name}{page}: {scene.summary()}"
+                self.help_picture = help_picture(heading, scene.keys, width, height, self.browsing)
             margin = max(height // 40, 2)
             self.compositor.image(screen, "help", self.help_picture, margin, margin)
         if self.show_panel:
@@ -113,11 +118,25 @@ class WindowLayers:
             picture = self.status_strip(width, text_px)
             bottom -= picture.shape[0]
             self.compositor.image(screen, "status", picture, 0, bottom)
-        for name, text, background in self.notes():
-            picture = text_strip(text, width, text_px, background)
+        if self.error is not None:
+            text = f"{self.scene.name}: {self.error}  (F5 reloads)"
+            picture = text_strip(text, width, text_px, ERROR_BACKGROUND)
             bottom -= picture.shape[0]
-            self.compositor.image(screen, name, picture, 0, bottom)
+            self.compositor.image(screen, "error", picture, 0, bottom)
+        self.message_bottom = bottom
         self.gl.fbo.use()  # the scene draws into its own framebuffer again next frame
+
+    def compose_message(self) -> None:
+        """The last message ("saved …"), after screenshots and recordings have read the frame:
+        it is for the person at the keyboard, not for the slides."""
+        text, at = self.message
+        if not text or time.perf_counter() - at >= MESSAGE_S:
+            return
+        screen = self.core.ctx.screen
+        width, height = glfw.get_framebuffer_size(self.window)
+        picture = text_strip(text, width, self.text.pixels(height), MESSAGE_BACKGROUND)
+        self.compositor.image(screen, "message", picture, 0, self.message_bottom - picture.shape[0])
+        self.gl.fbo.use()
 
     def status_strip(self, width: int, text_px: int):
         made, picture = self.status
@@ -128,14 +147,6 @@ class WindowLayers:
             picture = status_picture(text, width, text_px, self.recording is not None)
             self.status = (now, picture)
         return picture
-
-    def notes(self):
-        """The error (while there is one) and the current message, bottom up."""
-        if self.error is not None:
-            yield "error", f"{self.scene.name}: {self.error}  (F5 reloads)", ERROR_BACKGROUND
-        text, at = self.message
-        if text and time.perf_counter() - at < MESSAGE_S:
-            yield "message", text, (20, 22, 30, 230)
 
     def release_layers(self) -> None:
         self.release_last_good()

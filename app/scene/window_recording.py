@@ -13,6 +13,7 @@ import os
 import sys
 import time
 
+import glfw
 import numpy as np
 
 from app.pictures.files import WriteError
@@ -30,7 +31,7 @@ class WindowRecording:
 
     def read_screen(self) -> np.ndarray:
         ctx = self.core.ctx
-        width, height = ctx.screen.size
+        width, height = glfw.get_framebuffer_size(self.window)  # the screen's own size is its first
         data = ctx.screen.read(viewport=(0, 0, width, height), components=4, alignment=1)
         return np.frombuffer(data, np.uint8).reshape(height, width, 4)[::-1]
 

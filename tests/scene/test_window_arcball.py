@@ -1,21 +1,19 @@
 """The arcball viewer and the scene browser in a real window under Xvfb, driven with xdotool as a
-person would: what the `s` key saves equals the headless render of the same input (drag, wheel,
-help key, resize, F11), and Tab / Shift+Tab / number keys switch scenes in the browser."""
+person would: what F12 saves equals the headless render of the same input (drag, wheel, help key,
+resize, F11), and Tab / Shift+Tab / Ctrl+number switch scenes in the browser."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
 import time
 
 import numpy as np
-from PIL import Image
 from window_driver import RunningWindow, xdotool
 
 import app
 from app.oracle.compare import compare_images
+from app.scene.compositor import BACKGROUND as SURROUND
 from app.scene.headless import Drag, render_scene, replay_drag
-from app.scene.overlay import PANEL
+from app.scene.help_picture import BACKGROUND as HELP_BACKGROUND
 from scenes import all_scenes
 
 MIN_MATCH = 0.995  # pixels within 2/255 on every channel
@@ -35,13 +33,8 @@ def headless(name: str, size, actions, **values) -> np.ndarray:
 
 
 def shot(window: RunningWindow, shape=None, timeout: float = 10.0) -> np.ndarray:
-    """The `s` screenshot; with `shape`, retaken until a pending resize has reached the window."""
-    deadline = time.monotonic() + timeout
-    while True:
-        image = np.asarray(Image.open(window.take_screenshot()))
-        if shape is None or image.shape[:2] == shape or time.monotonic() > deadline:
-            return image
-        time.sleep(0.2)
+    """The F12 screenshot; with `shape`, retaken until a pending resize has reached the window."""
+    return window.shot(shape, timeout)
 
 
 def assert_same(window_image: np.ndarray, headless_image: np.ndarray, what: str) -> None:
@@ -88,8 +81,6 @@ def test_arcball_window_equals_headless_after_drag_wheel_help_and_resize(xvfb, p
     finally:
         status = window.close()
     assert status == 0
-    printed = window.process.stdout.read()
-    assert "arcball:" in printed and "two-sided" in printed  # h printed the keys to the terminal
 
 
 def test_shift_drag_in_the_window_is_the_constrained_headless_drag(xvfb, private_display, tmp_path):
@@ -107,30 +98,9 @@ def test_shift_drag_in_the_window_is_the_constrained_headless_drag(xvfb, private
     assert compare_images(image, free)["match"] < MIN_MATCH  # the constraint changed the turn
 
 
-class Browser(RunningWindow):
+def Browser(screenshot, first: str) -> RunningWindow:
     """`python -m app run` without a scene: every scene in one window."""
-
-    def __init__(self, screenshot, first: str):
-        self.screenshot = screenshot
-        self.process = subprocess.Popen(
-            [sys.executable, "-m", "app", "run", "--screenshot", str(screenshot)],
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
-            text=True,
-        )
-        self.window = self._wait_for_window(first)
-
-    def title(self) -> str:
-        return xdotool("getwindowname", self.window)
-
-    def wait_for_title(self, name: str, timeout: float = 10.0) -> str:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            title = self.title()
-            if title.startswith(f"{name} ["):
-                return title
-            time.sleep(0.1)
-        raise AssertionError(f"the title never showed {name!r}; it is {self.title()!r}")
+    return RunningWindow(None, screenshot, title=first)
 
 
 def test_browser_switches_scenes_with_tab_shift_tab_and_numbers(xvfb, private_display, tmp_path):
@@ -140,27 +110,36 @@ def test_browser_switches_scenes_with_tab_shift_tab_and_numbers(xvfb, private_di
     assert number in "13456789"  # a key arcball does not claim for itself (its 2 is two-sided)
     window = Browser(tmp_path / "shot.png", names[0])
     try:
-        title = window.wait_for_title(names[0])
-        assert f"[1/{len(names)}" in title and "ms/frame" in title and "h: help" in title
+        title = window.wait_for_title(f"{names[0]} [")
+        assert f"[1/{len(names)}" in title and "ms/frame" in title and "F1: help" in title
         window.key("Tab")
-        window.wait_for_title(names[1])
+        window.wait_for_title(f"{names[1]} [")
         window.key("shift+Tab")
-        window.wait_for_title(names[0])
-        window.key(number)
-        window.wait_for_title("raster-copy")
-        # A fresh context per scene: arcball's lighting and depth test would show in the triangle.
+        window.wait_for_title(f"{names[0]} [")
+        window.key(number)  # a plain digit is the scene's (arcball's 2 is two-sided) ...
+        time.sleep(0.5)
+        window.wait_for_title(f"{names[0]} [")
+        window.key(f"ctrl+{number}")  # ... Ctrl+digit is the window's
+        window.wait_for_title("raster-copy [")
+        # The window keeps its size (arcball's 640x480); the pixel-exact triangle is centred at a
+        # whole zoom (1 here). A fresh context per scene: arcball's lighting and depth test would show.
         expected = render_scene(all_scenes()["raster-copy"]())
-        assert np.array_equal(shot(window, expected.shape[:2]), expected)
-        window.key("h")  # raster-copy has no overlay of its own: the window draws one
+        image = shot(window, (480, 640))
+        assert image.shape[:2] == (480, 640)
+        assert np.array_equal(image[90:390, 120:520], expected)
+        surround = np.round(np.array(SURROUND) * 255)
+        assert (image[:90, :, :3] == surround).all()  # the dark surround, above it
+        window.key("h")  # raster-copy does not use h: the window's help opens
         time.sleep(0.3)
         with_help = shot(window)
-        assert not np.array_equal(with_help, expected)
-        assert tuple(with_help[20, 20, :3]) == PANEL[:3]  # the panel's colour, top left
+        assert not np.array_equal(with_help, image)
+        # The help's dark panel over the white picture (blended, so nearly its colour).
+        assert np.abs(with_help[120, 140, :3].astype(int) - HELP_BACKGROUND[:3]).max() <= 40
         window.key("h")
         time.sleep(0.3)
-        assert np.array_equal(shot(window), expected)
+        assert np.array_equal(shot(window), image)
         window.key("shift+Tab")
-        window.wait_for_title(names[names.index("raster-copy") - 1])
+        window.wait_for_title(f"{names[names.index('raster-copy') - 1]} [")
     finally:
         status = window.close()
     assert status == 0
