@@ -83,17 +83,18 @@ class Animation:
             folder = os.path.dirname(os.path.abspath(self.path))
             self._temporary = os.path.join(folder, f".{os.path.basename(self.path)}.partial.mp4")
             width, height = self._size
-            # yuv420p needs even sides: ffmpeg pads by a pixel rather than refusing.
             self._writer = imageio_ffmpeg.write_frames(
                 self._temporary,
-                (width, height),
+                (width + width % 2, height + height % 2),
                 fps=self.fps,
-                macro_block_size=2,
+                macro_block_size=1,
                 quality=8,
                 ffmpeg_log_level="error",
             )
             self._writer.send(None)
-        self._writer.send(rgb)
+        # yuv420p needs even sides: an odd one gets its last row or column once more.
+        pad = ((0, rgb.shape[0] % 2), (0, rgb.shape[1] % 2), (0, 0))
+        self._writer.send(np.ascontiguousarray(np.pad(rgb, pad, mode="edge")))
 
     def close(self) -> None:
         """Write the file (GIF) or finish the stream (MP4); an empty animation writes nothing."""
