@@ -27,14 +27,14 @@ def resample(points, count: int) -> list[tuple[float, float]]:
     if count <= len(points):
         return points
     lengths = [0.0]
-    for (x0, y0), (x1, y1) in zip(points, points[1:]):
+    for (x0, y0), (x1, y1) in zip(points, points[1:], strict=False):
         lengths.append(lengths[-1] + math.hypot(x1 - x0, y1 - y0))
     total = lengths[-1]
     if total == 0.0:
         return points + [points[-1]] * (count - len(points))
     xs = np.interp(np.linspace(0.0, total, count), lengths, [p[0] for p in points])
     ys = np.interp(np.linspace(0.0, total, count), lengths, [p[1] for p in points])
-    return list(zip(xs.tolist(), ys.tolist()))
+    return list(zip(xs.tolist(), ys.tolist(), strict=True))
 
 
 def drag_events(drag, count: int) -> list[Event]:
