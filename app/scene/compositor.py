@@ -80,6 +80,8 @@ class Compositor:
         self.program["u_zoom"].value = int(zoom)
         texture.use(0)
         self.program["u_picture"].value = 0
+        # The scene's glPolygonMode(GL_LINE) is the driver's state still: the layers are filled.
+        self.ctx.wireframe = False
         if blend:
             self.ctx.enable_only(moderngl.BLEND)
             self.ctx.blend_func = moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA
