@@ -19,17 +19,27 @@ def xdotool(*args: str) -> str:
 class RunningWindow:
     """`python -m app run ARGS… --screenshot SHOT`; `title` is what the window's title starts with."""
 
-    def __init__(self, scene: str | None, screenshot: Path, *extra: str, title: str | None = None, cwd=None):
-        self.screenshot = Path(screenshot)
+    def __init__(
+        self,
+        scene: str | None,
+        screenshot: Path | None,
+        *extra: str,
+        title: str | None = None,
+        cwd=None,
+        env=None,
+    ):
+        self.screenshot = Path(screenshot) if screenshot is not None else None
         scenes = [scene] if scene else []
+        shot = ["--screenshot", str(self.screenshot)] if screenshot is not None else []
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "app", "run", *scenes, "--screenshot", str(self.screenshot), *extra],
+            [sys.executable, "-m", "app", "run", *scenes, *shot, *extra],
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,
             text=True,
             cwd=cwd,
+            env=env,
         )
-        self.window = self._wait_for_window(title or scene)
+        self.window = self._wait_for_window(title or Path(scene).stem)
 
     def _wait_for_window(self, title: str, timeout: float = 40.0) -> str:
         deadline = time.monotonic() + timeout

@@ -84,7 +84,13 @@ class Compositor:
         self.ctx.wireframe = False
         if blend:
             self.ctx.enable_only(moderngl.BLEND)
-            self.ctx.blend_func = moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA
+            # Colour blended, alpha kept: a screenshot of the window stays opaque.
+            self.ctx.blend_func = (
+                moderngl.SRC_ALPHA,
+                moderngl.ONE_MINUS_SRC_ALPHA,
+                moderngl.ZERO,
+                moderngl.ONE,
+            )
         else:
             self.ctx.enable_only(moderngl.NOTHING)
         self.vao.render(moderngl.TRIANGLE_STRIP, vertices=4)

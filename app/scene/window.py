@@ -29,6 +29,7 @@ import glfw
 
 from app.scene import labels
 from app.scene.base import Scene
+from app.scene.display_loss import install_display_loss_handler
 from app.scene.panel import ParameterPanel
 from app.scene.text_size import TextSize
 from app.scene.window_input import WindowInput
@@ -70,6 +71,7 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
         self.index = 0
         width, height = self.options.size or self.scene.size
         self.window = create_window(width, height, self.scene.name)
+        install_display_loss_handler()
         self.core = core_context_for(self.window, "glfw")
         self.compositor = Compositor(self.core.ctx)
         self.new_gl = EmulatedGL
