@@ -29,7 +29,7 @@ class RunningWindow:
         env=None,
     ):
         self.screenshot = Path(screenshot) if screenshot is not None else None
-        scenes = [scene] if scene else []
+        scenes = [] if not scene else list(scene) if isinstance(scene, list) else [scene]
         shot = ["--screenshot", str(self.screenshot)] if screenshot is not None else []
         self.process = subprocess.Popen(
             [sys.executable, "-m", "app", "run", *scenes, *shot, *extra],
@@ -39,7 +39,7 @@ class RunningWindow:
             cwd=cwd,
             env=env,
         )
-        self.window = self._wait_for_window(title or Path(scene).stem)
+        self.window = self._wait_for_window(title or Path(scenes[0]).stem)
 
     def _wait_for_window(self, title: str, timeout: float = 40.0) -> str:
         deadline = time.monotonic() + timeout
