@@ -80,6 +80,7 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
         self.frame_ms = 0.0
         self.title_at = 0.0
         self.watch_at = 0.0
+        self.source_files: dict[int, tuple] = {}  # scene index -> (class, its file)
         self.text = TextSize()
         self.panel = ParameterPanel()
         self.show_panel = self.options.panel
@@ -163,7 +164,8 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
             values = {k: v for k, v in self.scene.values.items() if k in cls.params}
             scene = self.instantiate(SceneEntry(cls), values)
         except Exception as exc:  # noqa: BLE001 - the student's file: any error is shown, none ends the window
-            self.error = one_line(exc)
+            # The catalog's ProgramError already says where and what, in the user's words.
+            self.error = str(exc) if type(exc).__name__ == "ProgramError" else one_line(exc)
             self.watched = self.source_mtime()
             print(f"reload failed: {self.error}", file=sys.stderr, flush=True)
             return
@@ -173,10 +175,17 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
         self.say(f"reloaded {scene.name} ({why})")
 
     def source_file(self) -> str | None:
-        try:
-            return inspect.getsourcefile(type(self.scene))
-        except TypeError:
-            return None
+        """The scene's file, found while its module is loaded and remembered: a failed reload
+        unloads the module, and the file must still be watched for the fix."""
+        cls = type(self.scene)
+        if self.source_files.get(self.index, (None,))[0] is not cls:
+            try:
+                path = inspect.getsourcefile(cls)
+            except TypeError:
+                path = None
+            previous = self.source_files.get(self.index, (None, None))[1]
+            self.source_files[self.index] = (cls, path or previous)
+        return self.source_files[self.index][1]
 
     def source_mtime(self) -> float | None:
         path = self.source_file()
