@@ -47,6 +47,14 @@ def run(args) -> int:
         os.makedirs(os.path.dirname(path), exist_ok=True)
         save_png(render_scene(scenes[name](**values), size), path)
         print(f"wrote {path}")
+    from app.scene.window_picture import window_picture
+
+    # The window as the README shows it: arcball with the parameter panel (F2) and status line (F3).
+    panel_scene = scenes["arcball"](object="torus", material="ruby", lights=3, shading="phong")
+    save_png(
+        window_picture(panel_scene, (1280, 720), selected=1), os.path.join(args.folder, "window-panel.png")
+    )
+    print(f"wrote {os.path.join(args.folder, 'window-panel.png')}")
     entries = [(name, render_scene(cls())) for name, cls in scenes.items()]
     save_png(contact_sheet(entries), os.path.join(args.folder, "index.png"))
     native = render_scene(scenes["raster-copy"](), fixed_function="native")
