@@ -165,3 +165,22 @@ def test_ray_tracing_at_1920x1080_shows_progress_and_answers_keys(full_hd_displa
         if window.alive():
             window.process.kill()
     assert status == 0
+
+
+def test_the_display_going_away_ends_the_window_with_one_line(full_hd_display, tmp_path):
+    window = RunningWindow("gl-belys", tmp_path / "shot.png", cwd=tmp_path)
+    window.shot()
+    number = full_hd_display.lstrip(":")
+    lock = f"/tmp/.X{number}-lock"
+    with open(lock) as handle:
+        server = int(handle.read().strip())
+    os.kill(server, 15)  # the X server stops under the running window
+    try:
+        status = window.process.wait(timeout=20)
+    except subprocess.TimeoutExpired:
+        window.process.kill()
+        raise AssertionError("the window did not end when its display went away") from None
+    errors = window.process.stderr.read().strip().splitlines()
+    assert status == 1
+    assert errors[-1] == f"datorgrafik: the display ({full_hd_display}) went away; the window has closed"
+    assert not any("Traceback" in line or "XIO" in line for line in errors)
