@@ -169,5 +169,9 @@ def test_status_line_toggles_and_the_text_keys_resize_it(private_display, tmp_pa
         window.key("F3")
         time.sleep(0.3)
         assert np.array_equal(window.shot(), plain)
+        window.key("F1", pause=0.3)  # the window's help over the scene, and gone again
+        assert not np.array_equal(window.shot(), plain)
+        window.key("F1", pause=0.3)
+        assert np.array_equal(window.shot(), plain)
     finally:
         assert window.close() == 0
