@@ -1,8 +1,8 @@
-"""The window's help (F1) as a picture: the scene's keys beside the window's, in two columns.
+"""The window's help (F1) as a picture: the scene's keys and the window's, in two columns or one.
 
-Two columns of short lines let the font be about twice as large as one column of long ones; the
-size is the largest at which both columns fit 90 % of the window (at most a sixteenth of its
-height), so the help is readable from the back of a room at any window size.
+The layout that allows the largest font wins — two columns of short lines on a wide window, one
+column on a narrow or tall one — at the largest size where it fits 90 % of the window (at most a
+sixteenth of its height), so the help is readable from the back of a room at any window size.
 """
 
 from __future__ import annotations
@@ -36,42 +36,67 @@ WINDOW_KEYS = (
 )
 
 
+class Layout:
+    """Title lines and columns of (key, what) rows, measured at one font size."""
+
+    def __init__(self, title: list[str], columns: list[list[tuple[str, str]]], size: int) -> None:
+        self.title, self.columns, self.size = title, columns, size
+        self.face = face = font(size)
+        self.gap = size
+        self.key_w = [max((face.getlength(k) for k, _ in c), default=0) + size // 2 for c in columns]
+        self.what_w = [max((face.getlength(w) for _, w in c), default=0) for c in columns]
+        body = sum(self.key_w) + sum(self.what_w) + 2 * self.gap * (len(columns) - 1)
+        self.width = max([body] + [face.getlength(line) for line in title]) + 2 * self.gap
+        rows = len(title) + max(len(c) for c in columns) + 1
+        self.height = rows * size * LINE_SPACING + self.gap
+
+    def fits(self, width: int, height: int) -> bool:
+        return self.width <= width * FILL and self.height <= height * FILL
+
+
+def largest(title, columns, width: int, height: int) -> Layout:
+    rows = len(title) + max(len(c) for c in columns) + 1
+    size = max(int(min(height * FILL / (rows * LINE_SPACING), height / 16)), SMALLEST)
+    layout = Layout(title, columns, size)
+    while size > SMALLEST and not layout.fits(width, height):
+        size -= 1
+        layout = Layout(title, columns, size)
+    return layout
+
+
 def help_picture(heading: str, scene_keys: dict, width: int, height: int, browsing: bool) -> np.ndarray:
+    return draw(help_layout(heading, scene_keys, width, height, browsing), width, height)
+
+
+def help_layout(heading: str, scene_keys: dict, width: int, height: int, browsing: bool) -> Layout:
     window = [(k, w) for k, w in WINDOW_KEYS if browsing or k != "Tab"]
     scene = list(scene_keys.items()) or [("", "(no keys: see F2)")]
-    title = textwrap.wrap(heading, 60) or [""]
-    rows = len(title) + max(len(scene), len(window)) + 1
+    candidates = [
+        largest(textwrap.wrap(heading, 60) or [""], [scene, window], width, height),
+        largest(textwrap.wrap(heading, 36) or [""], [scene, window], width, height),
+        largest(textwrap.wrap(heading, 36) or [""], [scene + window], width, height),
+    ]
+    return max(candidates, key=lambda c: c.size)  # the first of the largest: two columns on a tie
 
-    def layout(size: int):
-        face = font(size)
-        gap = size
-        key_w = [
-            max((face.getlength(k) for k, _ in column), default=0) + gap // 2 for column in (scene, window)
-        ]
-        what_w = [max((face.getlength(w) for _, w in column), default=0) for column in (scene, window)]
-        columns = key_w[0] + what_w[0] + 2 * gap + key_w[1] + what_w[1]
-        text_w = max([columns] + [face.getlength(line) for line in title])
-        return face, key_w, what_w, gap, text_w + 2 * gap, rows * size * LINE_SPACING + gap
 
-    size = max(int(min(height * FILL / (rows * LINE_SPACING), height / 16)), SMALLEST)
-    while size > SMALLEST and layout(size)[4] > width * FILL:
-        size -= 1
-    face, key_w, what_w, gap, panel_w, panel_h = layout(size)
-    image = Image.new(
-        "RGBA", (max(min(int(panel_w), width), 1), max(min(int(panel_h), height), 1)), BACKGROUND
-    )
-    draw = ImageDraw.Draw(image)
-    step = size * LINE_SPACING
+def draw(layout: Layout, width: int, height: int) -> np.ndarray:
+    size = (max(min(int(layout.width), width), 1), max(min(int(layout.height), height), 1))
+    image = Image.new("RGBA", size, BACKGROUND)
+    paint = ImageDraw.Draw(image)
+    face, gap = layout.face, layout.gap
+    step = layout.size * LINE_SPACING
     y = gap / 2
-    for line in title:
-        draw.text((gap, y), line, font=face, fill=KEY)
+    for line in layout.title:
+        paint.text((gap, y), line, font=face, fill=KEY)
         y += step
     y += step / 2
     x = gap
-    for index, column in enumerate((scene, window)):
+    for index, column in enumerate(layout.columns):
         for row, (key, what) in enumerate(column):
             top = y + row * step
-            draw.text((x + key_w[index] - face.getlength(key) - gap // 2, top), key, font=face, fill=KEY)
-            draw.text((x + key_w[index], top), what, font=face, fill=TEXT)
-        x += key_w[index] + what_w[index] + 2 * gap
+            paint.text(
+                (x + layout.key_w[index] - face.getlength(key) - gap // 2, top), key, font=face, fill=KEY
+            )
+            paint.text((x + layout.key_w[index], top), what, font=face, fill=TEXT)
+        x += layout.key_w[index] + layout.what_w[index] + 2 * gap
     return np.asarray(image)
