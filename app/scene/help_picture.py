@@ -54,9 +54,10 @@ class Layout:
         return self.width <= width * FILL and self.height <= height * FILL
 
 
-def largest(title, columns, width: int, height: int) -> Layout:
+def largest(title, columns, width: int, height: int, scale: float = 1.0) -> Layout:
+    """The largest layout that fits; `scale` (the text-size keys) moves the cap of 1/16 height."""
     rows = len(title) + max(len(c) for c in columns) + 1
-    size = max(int(min(height * FILL / (rows * LINE_SPACING), height / 16)), SMALLEST)
+    size = max(int(min(height * FILL / (rows * LINE_SPACING), height / 16 * scale)), SMALLEST)
     layout = Layout(title, columns, size)
     while size > SMALLEST and not layout.fits(width, height):
         size -= 1
@@ -64,17 +65,19 @@ def largest(title, columns, width: int, height: int) -> Layout:
     return layout
 
 
-def help_picture(heading: str, scene_keys: dict, width: int, height: int, browsing: bool) -> np.ndarray:
-    return draw(help_layout(heading, scene_keys, width, height, browsing), width, height)
+def help_picture(
+    heading: str, scene_keys: dict, width: int, height: int, browsing: bool, scale=1.0
+) -> np.ndarray:
+    return draw(help_layout(heading, scene_keys, width, height, browsing, scale), width, height)
 
 
-def help_layout(heading: str, scene_keys: dict, width: int, height: int, browsing: bool) -> Layout:
+def help_layout(heading: str, scene_keys: dict, width: int, height: int, browsing: bool, scale=1.0) -> Layout:
     window = [(k, w) for k, w in WINDOW_KEYS if browsing or k != "Tab"]
     scene = list(scene_keys.items()) or [("", "(no keys: see F2)")]
     candidates = [
-        largest(textwrap.wrap(heading, 60) or [""], [scene, window], width, height),
-        largest(textwrap.wrap(heading, 36) or [""], [scene, window], width, height),
-        largest(textwrap.wrap(heading, 36) or [""], [scene + window], width, height),
+        largest(textwrap.wrap(heading, 60) or [""], [scene, window], width, height, scale),
+        largest(textwrap.wrap(heading, 36) or [""], [scene, window], width, height, scale),
+        largest(textwrap.wrap(heading, 36) or [""], [scene + window], width, height, scale),
     ]
     return max(candidates, key=lambda c: c.size)  # the first of the largest: two columns on a tie
 

@@ -103,7 +103,9 @@ class WindowLayers:
                 scene = self.scene
                 page = f" (page {scene.page})" if scene.page else ""
                 heading = f"{scene.name}{page}: {scene.summary()}"
-                self.help_picture = help_picture(heading, scene.keys, width, height, self.browsing)
+                self.help_picture = help_picture(
+                    heading, scene.keys, width, height, self.browsing, self.text.scale
+                )
             margin = max(height // 40, 2)
             self.compositor.image(screen, "help", self.help_picture, margin, margin)
         if self.show_panel:

@@ -28,3 +28,12 @@ def test_one_column_when_it_gives_the_larger_text():
     wide = help_layout("a scene", keys, 1600, 500, browsing=False)
     assert len(tall.columns) == 1 and len(wide.columns) == 2
     assert all(key != "Tab" for column in wide.columns for key, _ in column)  # one scene: no Tab
+
+
+def test_the_text_size_keys_shrink_the_help_and_grow_it_where_there_is_room():
+    keys = {"t": "toggle"}
+    sizes = [
+        help_layout("a scene", keys, 1920, 1080, browsing=False, scale=s).size for s in (0.5, 0.75, 1.0, 2.0)
+    ]
+    assert sizes[0] < sizes[1] < sizes[2]
+    assert sizes[3] == sizes[2]  # already as large as the window's height allows: no larger
