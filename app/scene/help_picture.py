@@ -31,7 +31,8 @@ WINDOW_KEYS = (
     ("F12", "screenshot"),
     ("Ctrl+R", "record / stop"),
     ("Ctrl+ +/-", "text size"),
-    ("Tab", "next scene"),
+    ("Tab", "next scene (Shift: back)"),
+    ("Ctrl+1-9", "scene by number"),
     ("Esc", "quit"),
 )
 
@@ -72,7 +73,7 @@ def help_picture(
 
 
 def help_layout(heading: str, scene_keys: dict, width: int, height: int, browsing: bool, scale=1.0) -> Layout:
-    window = [(k, w) for k, w in WINDOW_KEYS if browsing or k != "Tab"]
+    window = [(k, w) for k, w in WINDOW_KEYS if browsing or k not in ("Tab", "Ctrl+1-9")]
     scene = list(scene_keys.items()) or [("", "(no keys: see F2)")]
     candidates = [
         largest(textwrap.wrap(heading, 60) or [""], [scene, window], width, height, scale),

@@ -82,8 +82,12 @@ class WindowInput:
         elif what == "status":
             self.show_status = not self.show_status
         elif what == "zoom":
+            if not getattr(self.scene, "pixel_exact", False):
+                self.say(f"{self.scene.name} is drawn at the window's size: no pixel zoom")
+                return
             self.fill_window = not self.fill_window
             self.reshape(*glfw.get_framebuffer_size(self.window))
+            self.say("filling the window" if self.fill_window else "whole pixels, centred")
         elif what == "reload":
             self.reload()
         elif what == "fullscreen":
