@@ -40,7 +40,7 @@ def status_text(
         fixed_function,
         driver,
     ]
-    if zoom > 1:
+    if zoom is not None:
         parts.insert(3, f"zoom {zoom}x")
     if extra:
         parts.insert(0, extra)

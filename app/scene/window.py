@@ -252,7 +252,8 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
 
     def title(self) -> str:
         where = f" [{self.index + 1}/{len(self.scenes)}, Tab: next]" if self.browsing else ""
-        return f"{self.scene.name}{where} — {self.frame_ms:.1f} ms/frame — F1: help, F2: parameters"
+        zoom = f" — zoom {self.frame_zoom}x" if self.zoomed else ""
+        return f"{self.scene.name}{where}{zoom} — {self.frame_ms:.1f} ms/frame — F1: help, F2: parameters"
 
     # --- frames -------------------------------------------------------------------------------
     def draw_frame(self) -> None:

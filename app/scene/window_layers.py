@@ -145,7 +145,8 @@ class WindowLayers:
         now = time.perf_counter()
         if picture is None or now - made > STATUS_EVERY_S or picture.shape[1] != width:
             extra = f"REC {self.recording_name()}" if self.recording is not None else ""
-            text = status_text(self.scene, self.frame_ms, "emulated", self.driver, self.frame_zoom, extra)
+            zoom = self.frame_zoom if self.zoomed else None
+            text = status_text(self.scene, self.frame_ms, "emulated", self.driver, zoom, extra)
             picture = status_picture(text, width, text_px, self.recording is not None)
             self.status = (now, picture)
         return picture

@@ -116,6 +116,7 @@ def test_a_pixel_exact_scene_is_shown_at_a_whole_zoom_centred(private_display, t
     expected = render_scene(scene_class("raster-copy")())
     try:
         zoomed = window.shot((1024, 1280))
+        assert " — zoom 3x — " in window.title()  # the zoom is stated
         window.key("F4", pause=0.3)  # fill the window instead: the scene reshapes to it
         filled = window.shot()
     finally:
