@@ -53,6 +53,7 @@ def check_frame_arguments(args) -> None:
 def run_frames(args, scene, size, drags) -> int:
     from app.pictures.files import save_png
     from app.raytrace.progress import Progress
+    from app.raytrace.scene_file import SceneFileError
     from app.scene.frames import render_frames
     from app.scene.recorder import Animation
 
@@ -63,17 +64,13 @@ def run_frames(args, scene, size, drags) -> int:
     if args.frames_dir is not None:
         os.makedirs(args.frames_dir, exist_ok=True)
     bar = Progress(frames, f"rendering {scene.name}")
-    last = None
     frames_iter = render_frames(
         scene, size, frames, args.fps, args.backend, args.fixed_function, args.time or 0.0, drags
     )
-    for index, image in enumerate(frames_iter):
-        if args.frames_dir is not None:
-            save_png(image, os.path.join(args.frames_dir, f"frame-{index + 1:04d}.png"))
-        if animation is not None:
-            animation.add(image)
-        last = image
-        bar.update(index + 1)
+    try:
+        last = write_frames(args, frames_iter, animation, bar)
+    except SceneFileError as exc:  # the ray tracer's scene file, read at the first frame
+        raise CliError(str(exc)) from None
     bar.close()
     if animation is not None:
         animation.close()
@@ -86,3 +83,18 @@ def run_frames(args, scene, size, drags) -> int:
         f"{args.fixed_function}, {scene.name}){where}"
     )
     return 0
+
+
+def write_frames(args, frames_iter, animation, bar):
+    """Each frame to --frames-dir and the animation as it comes; returns the last one."""
+    from app.pictures.files import save_png
+
+    last = None
+    for index, image in enumerate(frames_iter):
+        if args.frames_dir is not None:
+            save_png(image, os.path.join(args.frames_dir, f"frame-{index + 1:04d}.png"))
+        if animation is not None:
+            animation.add(image)
+        last = image
+        bar.update(index + 1)
+    return last

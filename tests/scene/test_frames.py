@@ -121,3 +121,14 @@ def test_bad_frame_arguments_are_one_line_and_write_nothing(tmp_path, args, says
     assert result.returncode == 2
     assert says in result.stderr and len(result.stderr.strip().splitlines()) == 1
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_missing_ray_tracing_file_is_one_line_and_writes_nothing(tmp_path):
+    result = cli(
+        "render", "raytrace", "--set", "file=nope.toml", "--frames", "2", "-o", "a.gif", cwd=tmp_path
+    )
+    assert result.returncode == 2
+    assert result.stderr.strip() == (
+        "datorgrafik: error: nope.toml: cannot read the scene file: No such file or directory"
+    )
+    assert list(tmp_path.iterdir()) == []

@@ -1,4 +1,4 @@
-"""The real window under Xvfb: what the `s` key saves is what a headless render produces."""
+"""The real window under Xvfb: what F12 saves is what a headless render produces."""
 
 from __future__ import annotations
 
