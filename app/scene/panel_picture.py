@@ -50,6 +50,8 @@ def panel_lines(panel: ParameterPanel, scene) -> tuple[str, str]:
     heading = f"{scene.name}: parameters"
     if panel.message:
         return heading, panel.message
+    if not scene.params:
+        return heading, "this scene has no parameters  F2 close"
     if panel.typing is not None:
         return heading, "type a value, Enter sets it, Esc gives up"
     return heading, "Up/Down select  Left/Right change  Enter type  F2 close"
