@@ -34,7 +34,7 @@ def run(args) -> int:
     from app.context import BackendUnavailable
     from app.programs.catalog import ProgramError, find_scenes
     from app.scene.recorder import mp4_available
-    from app.scene.window import SceneEntry, WindowApp, WindowOptions, has_display
+    from app.scene.window import SceneEntry, SceneStartError, WindowApp, WindowOptions, has_display
 
     try:
         entries = entries_for(args.scene, find_scenes, SceneEntry)
@@ -65,7 +65,7 @@ def run(args) -> int:
     )
     try:
         WindowApp(entries, options).run()
-    except BackendUnavailable as exc:
+    except (BackendUnavailable, SceneStartError) as exc:
         raise CliError(str(exc)) from None
     return 0
 

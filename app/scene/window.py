@@ -40,6 +40,10 @@ TITLE_EVERY_S = 0.25  # the title's frame time is for reading, not for every fra
 WATCH_EVERY_S = 0.5  # how often the scene's file is looked at for a change on disk
 
 
+class SceneStartError(Exception):
+    """A scene that cannot even be made (its class's __init__ fails): no window opens."""
+
+
 @dataclass
 class SceneEntry:
     """A scene the window can show: its class, its `--set` values, and how to load it again (F5)."""
@@ -67,7 +71,12 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
 
         self.options = options or WindowOptions()
         self.entries = entries
-        self.scenes = [self.instantiate(entry) for entry in entries]
+        self.scenes = []
+        for entry in entries:
+            try:
+                self.scenes.append(self.instantiate(entry))
+            except Exception as exc:  # noqa: BLE001 - a scene file's own __init__: said in one line
+                raise SceneStartError(f"{entry.cls.name}: {one_line(exc)}") from None
         self.index = 0
         width, height = self.options.size or self.scene.size
         self.window = create_window(width, height, self.scene.name)

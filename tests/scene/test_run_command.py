@@ -49,3 +49,13 @@ def test_without_a_display_run_says_so_in_one_line(tmp_path):
         result.stderr.strip()
         == "datorgrafik: error: no display: set DISPLAY (or use `render` for headless pictures)"
     )
+
+
+def test_a_scene_whose_class_cannot_be_made_is_one_line(private_display, tmp_path):
+    (tmp_path / "broken.py").write_text(
+        "from app.scene.base import Scene\n\n\nclass Broken(Scene):\n    name = 'broken'\n\n"
+        "    def __init__(self, **values):\n        raise RuntimeError('no')\n"
+    )
+    result = run("broken.py", display=private_display, cwd=tmp_path)
+    assert result.returncode == 2
+    assert result.stderr.strip() == "datorgrafik: error: broken: RuntimeError: no (broken.py:8)"
