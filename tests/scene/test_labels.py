@@ -25,3 +25,26 @@ def test_the_same_label_is_made_once_and_cannot_be_changed():
     with pytest.raises(ValueError):
         first[0, 0, 0] = 1
     assert text_pixels("ljus", color=(255, 255, 0)) is not first
+
+
+def test_labels_keep_their_size_up_to_the_design_height_and_grow_with_taller_windows(monkeypatch):
+    from app.scene import labels
+
+    assert labels.scaled_size(11, 360) == 11 and labels.scaled_size(11, 550) == 11
+    assert labels.scaled_size(11, 1080) >= 0.02 * 1080  # 2 % of a projector's height
+    assert labels.scaled_size(11, None) == 11  # a gl without a size: as asked
+    monkeypatch.setattr(labels, "text_scale", 1.5)  # the window's Ctrl+plus
+    assert labels.scaled_size(10, 300) == 15
+
+
+def test_a_label_drawn_in_a_tall_framebuffer_is_taller(monkeypatch):
+    import app
+    from app.scene.labels import draw_label
+
+    heights = []
+    for height in (400, 1100):
+        with app.headless((64, height)) as gl:
+            gl.glClearColor(0.0, 0.0, 1.0, 1.0)
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+            heights.append(draw_label(gl, "Tg", 2, 2)[1])
+    assert heights[1] >= 1.8 * heights[0]
