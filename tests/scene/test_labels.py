@@ -47,4 +47,4 @@ def test_a_label_drawn_in_a_tall_framebuffer_is_taller(monkeypatch):
             gl.glClearColor(0.0, 0.0, 1.0, 1.0)
             gl.glClear(gl.GL_COLOR_BUFFER_BIT)
             heights.append(draw_label(gl, "Tg", 2, 2)[1])
-    assert heights[1] >= 1.8 * heights[0]
+    assert heights[1] >= 1.6 * heights[0]  # twice the font; the padding stays 2 px
