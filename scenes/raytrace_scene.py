@@ -7,9 +7,10 @@ reflection direction, refraction through the glass. The traced pixels go to the 
 lecture's raster-copy program draws memory: `glRasterPos2d(0, 0)` + `glDrawPixels`.
 `python -m app raytrace FILE.toml` traces the same file on the GPU or CPU and prints statistics.
 
-In a window (`in_window`, set by the window) the picture is traced a band of rows per frame, top
-down, with the part done shown and a progress label over it: a 1920x1080 trace takes many seconds
-on the CPU, and the window keeps answering keys and Esc meanwhile. A relative `file` that is not
+In a window (`in_window`, set by the window) a hardware GPU traces the picture at once with the
+GPU tracer (shaders/raytrace.glsl); a software rasterizer (llvmpipe) would take seconds in one
+call, so there the CPU tracer traces a band of rows per frame, top down, with the part done shown
+and a progress label over it, and the window keeps answering keys and Esc meanwhile. A relative `file` that is not
 found from the current folder is looked up beside the shipped scenes, so the default works from
 any folder.
 """
@@ -25,6 +26,16 @@ from app.scene.labels import draw_label
 from app.scene.window_coordinates import window_coordinates
 
 RAYS_PER_BAND = 16384  # a band of rows per window frame: about 0.1 s of the CPU tracer
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast", "software")
+
+
+def hardware_gpu(gl) -> bool:
+    """True for the emulation on a GPU of its own (not Mesa's software rasterizers)."""
+    ctx = getattr(gl, "ctx", None)
+    if ctx is None or not hasattr(gl, "fbo"):
+        return False
+    renderer = str(ctx.info.get("GL_RENDERER", "")).lower()
+    return not any(name in renderer for name in SOFTWARE_RENDERERS)
 
 
 class RaytraceScene(Scene):
@@ -42,6 +53,7 @@ class RaytraceScene(Scene):
         super().__init__(**values)
         self.cached: tuple[tuple, np.ndarray] | None = None
         self.partial = None  # (key, tracer, rays, image, next row) while a window traces by bands
+        self.gpu = None  # the GPU tracer, made on the window's context the first time it is needed
         self.width, self.height = self.size
 
     def scene_file(self) -> Path:
@@ -66,6 +78,20 @@ class RaytraceScene(Scene):
             from app.raytrace.cpu import render_cpu, to_uint8
 
             image, _ = render_cpu(self.description(width, height), progress=False)
+            self.cached = (key, np.ascontiguousarray(to_uint8(image)[::-1]))
+        return self.cached[1]
+
+    def traced_on_gpu(self, gl, width: int, height: int) -> np.ndarray:
+        """The whole picture from the GPU tracer on the window's own context (cached per size)."""
+        key = (self["file"], self["depth"], width, height)
+        if self.cached is None or self.cached[0] != key:
+            from app.raytrace.cpu import to_uint8
+            from app.raytrace.gpu import GpuTracer
+
+            if self.gpu is None:
+                self.gpu = GpuTracer(gl.ctx)
+            image, _ = self.gpu.render(self.description(width, height), stats=False)
+            gl.fbo.use()  # the tracer drew into a framebuffer of its own; the emulation draws here
             self.cached = (key, np.ascontiguousarray(to_uint8(image)[::-1]))
         return self.cached[1]
 
@@ -102,7 +128,9 @@ class RaytraceScene(Scene):
 
     def display(self, gl) -> None:
         done = 1.0
-        if getattr(self, "in_window", False):
+        if getattr(self, "in_window", False) and hardware_gpu(gl):
+            pixels = self.traced_on_gpu(gl, self.width, self.height)
+        elif getattr(self, "in_window", False):
             pixels, done = self.traced_by_bands(self.width, self.height)
         else:
             pixels = self.traced(self.width, self.height)
