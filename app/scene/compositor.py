@@ -27,6 +27,7 @@ class Compositor:
         )
         self.vao = ctx.vertex_array(self.program, [])
         self.textures: dict[str, tuple[int, moderngl.Texture]] = {}  # layer name -> (id of image, texture)
+        self.pictures: dict[str, np.ndarray] = {}
         self.size = (1, 1)
 
     def frame(self, target, source, texture, zoom: int, size=None) -> tuple:
@@ -60,8 +61,7 @@ class Compositor:
                 known[1].release()
             texture = self.ctx.texture((width, height), 4, np.ascontiguousarray(rgba[::-1]).tobytes())
             self.textures[name] = (id(rgba), texture)
-            self._keep = getattr(self, "_keep", {})
-            self._keep[name] = rgba  # the id stays this array's while the picture is in use
+            self.pictures[name] = rgba  # held, so no other array can take its id while it is shown
         texture = self.textures[name][1]
         target.use()
         tw, th = self.size
@@ -100,6 +100,7 @@ class Compositor:
         for _id, texture in self.textures.values():
             texture.release()
         self.textures.clear()
+        self.pictures.clear()
         self.vao.release()
         self.program.release()
 
