@@ -12,7 +12,9 @@ def create_window(width: int, height: int, title: str, visible: bool = True):
     # glfw's own errors would print as Python warnings; a failure here says what it needs instead.
     glfw.ERROR_REPORTING = "ignore"
     if not glfw.init():
-        raise BackendUnavailable("glfw could not initialise (no display?)")
+        _code, description = glfw.get_error()
+        why = f": {description.decode(errors='replace')}" if description else " (no display?)"
+        raise BackendUnavailable(f"glfw could not initialise{why}")
     glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
     glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
     glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
