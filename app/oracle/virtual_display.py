@@ -28,9 +28,7 @@ def virtual_display(force: bool = False):
     number = _free_display_number()
     display = f":{number}"
     server = subprocess.Popen(
-        # -noreset: an X server resets when its last client leaves, and a window opened during the
-        # reset fails to connect ("glfw could not initialise"); tests open and close many in turn.
-        ["Xvfb", display, "-screen", "0", "1280x1024x24", "-nolisten", "tcp", "-noreset"],
+        ["Xvfb", display, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
