@@ -12,6 +12,10 @@ import numpy as np
 from PIL import Image
 
 
+class ServerResetting(Exception):
+    """The window could not connect to the X server (it was resetting)."""
+
+
 def xdotool(*args: str) -> str:
     return subprocess.run(["xdotool", *args], capture_output=True, text=True, timeout=30).stdout.strip()
 
@@ -31,21 +35,28 @@ class RunningWindow:
         self.screenshot = Path(screenshot) if screenshot is not None else None
         scenes = [] if not scene else list(scene) if isinstance(scene, list) else [scene]
         shot = ["--screenshot", str(self.screenshot)] if screenshot is not None else []
-        self.process = subprocess.Popen(
-            [sys.executable, "-m", "app", "run", *scenes, *shot, *extra],
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
-            text=True,
-            cwd=cwd,
-            env=env,
-        )
-        self.window = self._wait_for_window(title or Path(scenes[0]).stem)
+        command = [sys.executable, "-m", "app", "run", *scenes, *shot, *extra]
+        for attempt in range(3):
+            self.process = subprocess.Popen(
+                command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=cwd, env=env
+            )
+            try:
+                self.window = self._wait_for_window(title or Path(scenes[0]).stem)
+                return
+            except ServerResetting:
+                # Xvfb resets when its last client leaves (the window before this one), and a
+                # client connecting during the reset is refused: only that refusal is tried again.
+                time.sleep(0.5 * (attempt + 1))
+        raise AssertionError("the X server refused the window three times")
 
     def _wait_for_window(self, title: str, timeout: float = 40.0) -> str:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.process.poll() is not None:
-                raise AssertionError(f"the window process ended: {self.process.stderr.read()}")
+                errors = self.process.stderr.read()
+                if "X11: Failed to open display" in errors:
+                    raise ServerResetting(errors)
+                raise AssertionError(f"the window process ended: {errors}")
             found = xdotool("search", "--onlyvisible", "--name", title).split()
             if found:
                 time.sleep(0.5)  # let the first frames reach the screen
