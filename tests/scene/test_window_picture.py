@@ -29,3 +29,12 @@ def test_the_window_picture_is_the_frame_with_the_panel_top_right_and_the_status
     inside[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1] = True
     assert above[inside].mean() > 0.95  # an opaque-ish rectangle: nearly all its pixels differ
     assert not above[~inside].any()  # and the scene's own pixels everywhere else
+
+
+def test_the_whole_zoom_is_the_largest_that_fits_and_never_below_one():
+    from app.scene.compositor import integer_zoom
+
+    assert integer_zoom((400, 300), (1280, 1024)) == 3
+    assert integer_zoom((400, 300), (1920, 1080)) == 3  # the height binds: 3 x 300 = 900
+    assert integer_zoom((400, 300), (799, 2000)) == 1
+    assert integer_zoom((400, 300), (100, 100)) == 1  # too small for the picture: shown at 1, cut
