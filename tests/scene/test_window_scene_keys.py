@@ -96,3 +96,18 @@ def test_every_listed_key_changes_what_the_window_shows(name, private_display, t
     assert status == 0, window.process.stderr.read()
     errors = window.process.stderr.read()
     assert "Traceback" not in errors and "Error" not in errors, errors
+
+
+def test_the_browser_shows_every_scene_in_turn_without_an_error(private_display, tmp_path):
+    names = sorted(all_scenes())
+    window = RunningWindow(None, tmp_path / "shot.png", "--status", title=names[0], cwd=tmp_path)
+    try:
+        for index, name in enumerate(names):
+            window.wait_for_title(f"{name} [{index + 1}/{len(names)}")
+            assert window.shot().shape[:2] == (480, 640)  # arcball's size, kept for every scene
+            window.key("Tab")
+        window.wait_for_title(f"{names[0]} [1/")  # round again
+    finally:
+        assert window.close() == 0
+    errors = window.process.stderr.read()
+    assert "Error" not in errors and "Traceback" not in errors, errors
