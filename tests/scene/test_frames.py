@@ -132,3 +132,42 @@ def test_a_missing_ray_tracing_file_is_one_line_and_writes_nothing(tmp_path):
         "datorgrafik: error: nope.toml: cannot read the scene file: No such file or directory"
     )
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_long_render_draws_a_progress_bar_on_a_terminal(tmp_path):
+    import os
+    import pty
+
+    leader, follower = pty.openpty()
+    process = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "app",
+            "render",
+            "gl-anim",
+            "--frames",
+            "12",
+            "--size",
+            "32x32",
+            "-o",
+            "a.gif",
+        ],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=follower,
+        cwd=tmp_path,
+    )
+    os.close(follower)
+    seen = b""
+    while True:
+        try:
+            chunk = os.read(leader, 4096)
+        except OSError:  # the terminal closed with the process
+            break
+        if not chunk:
+            break
+        seen += chunk
+    assert process.wait(timeout=120) == 0
+    text = seen.decode(errors="replace")
+    assert "rendering gl-anim [" in text and "100.0%" in text and "\r" in text
