@@ -77,7 +77,7 @@ class NativeInWindow(NativeGL):
         self._window_current()
 
 
-def native_window_app(scenes, screenshot, size):
+def native_window_app(entries, options):
     """The window app with each program on Mesa's pipeline instead of the emulation."""
     from app.scene.window import WindowApp
 
@@ -86,4 +86,4 @@ def native_window_app(scenes, screenshot, size):
             self.new_gl = NativeInWindow
             super().start_scene()
 
-    return NativeWindowApp(scenes, screenshot, size)
+    return NativeWindowApp(entries, options)
