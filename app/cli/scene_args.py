@@ -34,7 +34,7 @@ def frame_options(args) -> dict:
     from app.programs.events import EventError, parse_events
 
     if args.frames < 1:
-        raise CliError(f"--frames {args.frames}: at least 1")
+        raise CliError(f"--frames {args.frames} is out of range; accepted: 1..100000")
     try:
         events = parse_events(args.keys)
     except EventError as exc:

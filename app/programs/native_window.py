@@ -28,6 +28,11 @@ class NativeInWindow(NativeGL):
     def size(self) -> tuple[int, int]:
         return self.width, self.height
 
+    @property
+    def color_texture(self):
+        """The finished frame in the window's context, where the window composes its layers."""
+        return self._texture
+
     def _window_current(self) -> None:
         """The window's context current again. GLX skips a make-current of the context it believes
         current, which would leave OSMesa's dispatch in place: so it is released first."""

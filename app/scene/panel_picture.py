@@ -57,6 +57,15 @@ def panel_lines(panel: ParameterPanel, scene) -> tuple[str, str]:
     return heading, "Up/Down select  Left/Right change  Enter type  F2 close"
 
 
+def fitted(text: str, face, width: float) -> str:
+    """`text`, cut with an ellipsis where it would be wider than `width`."""
+    if face.getlength(text) <= width:
+        return text
+    while text and face.getlength(text + "…") > width:
+        text = text[:-1]
+    return text + "…"
+
+
 def draw_panel(panel: ParameterPanel, scene, width: int, height: int, text_px: int) -> PanelPicture:
     """The panel for a `width` x `height` window, text `text_px` high unless that does not fit."""
     rows = len(scene.params) + 3  # heading, footer, margin
@@ -71,9 +80,10 @@ def draw_panel(panel: ParameterPanel, scene, width: int, height: int, text_px: i
     slider_w = 6 * size
     range_w = max((small.getlength(range_text(scene.params[n])) for n in names), default=0)
     heading, footer = panel_lines(panel, scene)
-    inner = max(
-        name_w + value_w + slider_w + size + range_w, face.getlength(heading), small.getlength(footer)
-    )
+    # The rows and the heading set the width; the footer (keys, or a refusal's message) is fitted
+    # into it, so a long message does not move the panel's sliders under the mouse.
+    inner = max(name_w + value_w + slider_w + size + range_w, face.getlength(heading))
+    footer = fitted(footer, small, inner)
     panel_w = min(int(inner) + 2 * margin, max(width, 1))
     panel_h = min(step * (len(names) + 2) + 2 * margin, max(height, 1))
     image = Image.new("RGBA", (panel_w, panel_h), BACKGROUND)

@@ -74,7 +74,7 @@ def test_enter_types_a_value_checked_as_set_checks_it():
     panel.start_typing(scene)
     panel.type_text("9")  # "39": above the maximum
     assert not panel.commit(scene)
-    assert scene["count"] == 3 and "at most 5" in panel.message
+    assert scene["count"] == 3 and "from 1 to 5" in panel.message
     panel.start_typing(scene)
     panel.cancel()
     assert panel.typing is None and scene["count"] == 3
