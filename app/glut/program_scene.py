@@ -171,6 +171,25 @@ class ProgramScene(Scene):
                 self.runtime.clock.now = max(self.runtime.clock.now, self.wall_clock)
                 self.runtime.turn(advance=False)
 
+    # --- what the program asks of the window (app/scene/window.py reads these) ---------------
+    @property
+    def window_title(self) -> str | None:
+        """The title of its window: glutCreateWindow's, or glutSetWindowTitle's since."""
+        window = self.runtime.main_window() if self.runtime is not None else None
+        return window.title if window is not None and window.title else None
+
+    @property
+    def redrew(self) -> bool:
+        """Whether the last turn called the display callback (most turns of a still picture do not):
+        the window's error over the last good frame stays until the program draws again."""
+        return bool(self.runtime is not None and getattr(self.runtime, "displayed", False))
+
+    @property
+    def fullscreen(self) -> bool:
+        """glutFullScreen (True) or glutLeaveFullScreen (False), the latest of them."""
+        window = self.runtime.main_window() if self.runtime is not None else None
+        return bool(window is not None and window.fullscreen)
+
     def idle(self, t: float) -> None:
         """The window tells the time before each frame: there the program's clock is the wall
         clock, as under GLUT. Headless runs never call this: their clock is the virtual one."""

@@ -39,6 +39,7 @@ class GlutRuntime(MenuCalls):
         self.clock = VirtualClock()
         self.size = size  # the framebuffer's size: the window is as large as the picture
         self.display_mode = 0
+        self.displayed = False  # whether the last turn called the display callback
         self.windows: dict[int, Window] = {}
         self.window_id = 0
         self.idle = None
@@ -65,6 +66,7 @@ class GlutRuntime(MenuCalls):
     def turn(self, advance: bool = True) -> None:
         """One turn of glutMainLoop after the events: timers, display, idle; then the clock moves
         on 1/60 s (`advance`; the window sets the clock to the wall clock instead)."""
+        self.displayed = False
         now = self.clock.now + 1e-9
         due = sorted(t for t in self.timers if t[0] <= now)
         for timer in due:
@@ -78,6 +80,7 @@ class GlutRuntime(MenuCalls):
                 raise RuntimeError("glutMainLoop: the window has no display callback (glutDisplayFunc)")
             self.window_id = next(iter(self.windows))
             display()
+            self.displayed = True
         if self.idle is not None:
             self.idle()
         if advance:
@@ -139,7 +142,9 @@ class GlutRuntime(MenuCalls):
         if self.window:
             self.window.fullscreen = False
 
-    glutFullScreenToggle = glutFullScreen
+    def glutFullScreenToggle(self):
+        if self.window:
+            self.window.fullscreen = not self.window.fullscreen
 
     def glutReshapeWindow(self, width, height):
         pass  # the window's size is the viewer's (and --size's), as a tiling window manager's

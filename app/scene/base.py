@@ -187,6 +187,10 @@ class Scene:
     def drag(self, x: int, y: int) -> None:
         pass
 
+    def move(self, x: int, y: int) -> None:
+        """The pointer moved with no button held (GLUT's passive motion)."""
+        pass
+
     def scroll(self, dy: float) -> None:
         """The mouse wheel: dy notches, positive away from the user (glfw's sign)."""
         pass

@@ -14,6 +14,11 @@ centred (F4 switches to filling the window instead). A scene that can do long wo
 time (ray tracing) is told it runs in a window (`in_window = True`) so it draws progress instead of
 freezing the window. An exception in a scene's callback keeps the last good frame on screen with
 the error written over it; the window keeps running, and F5 (or saving the scene's file) reloads it.
+
+A scene may also act on the window itself, as a GLUT program does (app/glut/program_scene.py):
+`window_title` (glutSetWindowTitle) names the window, `fullscreen` (glutFullScreen) is followed
+when it changes, `exited` (sys.exit, glutLeaveMainLoop) closes the window, `redrew` (False: the program's main loop
+turned without displaying) keeps an error on screen, and `path` is the file F5 and the watch read.
 """
 
 from __future__ import annotations
@@ -141,6 +146,8 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
         self.gl = self.new_gl(self.core, self.scene_size(window))
         self.reset_input()
         self.error = None
+        self.scene_fullscreen = False  # the scene's last fullscreen request (F11 may differ since)
+        self.exit_told = False
         self.watched = self.source_mtime()
         self.guard("init", self.scene.init, self.gl)
         self.reshape(*window)
@@ -188,8 +195,10 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
         unloads the module, and the file must still be watched for the fix."""
         cls = type(self.scene)
         if self.source_files.get(self.index, (None,))[0] is not cls:
+            # A GLUT program's class is made in app/glut: its file is its `path`, not the module's.
+            path = str(cls.path) if getattr(cls, "is_program", False) else None
             try:
-                path = inspect.getsourcefile(cls)
+                path = path or inspect.getsourcefile(cls)
             except TypeError:
                 path = None
             previous = self.source_files.get(self.index, (None, None))[1]
@@ -259,10 +268,28 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
             self.windowed_geometry = None
             glfw.set_window_monitor(self.window, None, x, y, w, h, 0)
 
+    def redrew(self) -> bool:
+        return bool(getattr(self.scene, "redrew", True))
+
+    def follow_scene(self) -> None:
+        """What the scene asked of the window in its last frame: fullscreen, or the end."""
+        wanted = getattr(self.scene, "fullscreen", None)
+        if wanted is not None and bool(wanted) != self.scene_fullscreen:
+            self.scene_fullscreen = bool(wanted)
+            if self.scene_fullscreen != (self.windowed_geometry is not None):
+                self.toggle_fullscreen()
+        if getattr(self.scene, "exited", False) and not self.exit_told:
+            self.exit_told = True
+            if self.browsing:  # the other scenes stay: the last frame with the news
+                self.say(f"{self.scene.name} exited: Tab for the next scene, F5 to start it again")
+            else:
+                glfw.set_window_should_close(self.window, True)
+
     def title(self) -> str:
+        name = getattr(self.scene, "window_title", None) or self.scene.name
         where = f" [{self.index + 1}/{len(self.scenes)}, Tab: next]" if self.browsing else ""
         zoom = f" — zoom {self.frame_zoom}x" if self.zoomed else ""
-        return f"{self.scene.name}{where}{zoom} — {self.frame_ms:.1f} ms/frame — F1: help, F2: parameters"
+        return f"{name}{where}{zoom} — {self.frame_ms:.1f} ms/frame — F1: help, F2: parameters"
 
     # --- frames -------------------------------------------------------------------------------
     def draw_frame(self) -> None:
@@ -272,8 +299,11 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
             "display", self.scene.display, self.gl
         )
         self.gl.finish()
+        if drawn and (self.error or "").startswith(("display", "idle")) and not self.redrew():
+            drawn = False  # a GLUT turn that did not display: the error's frame stays on screen
         if drawn:
             self.keep_last_good()
+        self.follow_scene()
         self.compose(drawn)
         now = time.perf_counter()
         self.frame_ms = 0.9 * self.frame_ms + 0.1 * (now - started) * 1000
@@ -303,7 +333,10 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
 
 
 def one_line(exc: BaseException) -> str:
-    """`Type: message (file:line)` of the innermost frame of the scene's own code."""
+    """`Type: message (file:line)` of the innermost frame of the scene's own code; a program's
+    error (app/glut/errors.py) already says `file:line: Type: message`, and is told as it is."""
+    if type(exc).__name__ == "ProgramError" and str(exc).strip():
+        return str(exc).strip().splitlines()[0]
     tb = exc.__traceback__
     where = ""
     while tb is not None:

@@ -143,6 +143,8 @@ class WindowInput:
             self.panel_slide(self.panel_grab, fx)
         elif self.buttons:
             self.guard("drag", self.scene.drag, *self.to_scene(fx, fy))
+        else:
+            self.guard("move", self.scene.move, *self.to_scene(fx, fy))
 
     def on_scroll(self, window, dx, dy) -> None:
         self.guard("scroll", self.scene.scroll, dy)
