@@ -138,12 +138,12 @@ def test_a_new_folder_appears_whole_or_not_at_all(tmp_path):
 
 def test_render_all_that_fails_half_way_leaves_the_old_folder(capsys, tmp_path, monkeypatch):
     """A full disk at the third scene: the old pictures stay, no temporary folder, one line."""
-    import app.scene.headless as headless
+    import app.programs.frames as frames
 
     target = tmp_path / "out"
     target.mkdir()
     (target / "index.png").write_bytes(b"old sheet")
-    real = headless.render_scene
+    real = frames.render_frames
     calls = []
 
     def third_fails(*args, **kwargs):
@@ -152,7 +152,7 @@ def test_render_all_that_fails_half_way_leaves_the_old_folder(capsys, tmp_path, 
             raise WriteError("cannot write 'gl-belys.png': No space left on device")
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(headless, "render_scene", third_fails)
+    monkeypatch.setattr(frames, "render_frames", third_fails)
     assert main(["render-all", "-o", str(target)]) == 2
     assert "No space left on device" in capsys.readouterr().err
     assert sorted(os.listdir(tmp_path)) == ["out"] and os.listdir(target) == ["index.png"]
