@@ -8,8 +8,10 @@ failed run never leaves a partial PNG behind.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
+from pathlib import Path
 
 from app.cli.args import CliError, check_output_path, parse_size
 from app.pictures.files import WriteError, save_png, write_atomically
@@ -19,12 +21,20 @@ BAD_INPUT = 2
 FAILED = 1
 
 
+SHIPPED = Path(__file__).resolve().parents[2] / "scenes" / "raytrace"  # the repository's scene files
+
+
 class UsageError(ValueError):
     """A bad option value; the message is one line."""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("scene", metavar="SCENE.toml", help="scene file (see docs/raytrace.md)")
+    parser.add_argument(
+        "scene",
+        metavar="SCENE.toml",
+        help="scene file (see docs/raytrace.md), or a shipped one by name: "
+        + ", ".join(shipped_scene_files()),
+    )
     parser.add_argument("-o", "--output", metavar="FILE.png", help="write the traced image here")
     parser.add_argument("--device", choices=("gpu", "cpu"), default="gpu", help="tracer (default: gpu)")
     parser.add_argument("--depth", type=int, metavar="N", help=f"override max_depth (0..{DEPTH_LIMIT})")
@@ -75,9 +85,24 @@ def run(args: argparse.Namespace) -> int:
         return FAILED
 
 
+def shipped_scene_files() -> list[str]:
+    return sorted(p.stem for p in SHIPPED.glob("*.toml"))
+
+
+def scene_path(spec: str) -> str:
+    """The file as given; where there is none, the shipped scene that `whitted`, `whitted.toml` or
+    `scenes/raytrace/whitted.toml` names, so the README's commands work from any folder."""
+    if os.path.exists(spec):
+        return spec
+    shipped = SHIPPED / f"{Path(spec).stem}.toml"
+    named = spec in (shipped.stem, shipped.name, f"scenes/raytrace/{shipped.name}")
+    return str(shipped) if named and shipped.is_file() else spec
+
+
 def _run(args: argparse.Namespace) -> int:
     from app.raytrace.scene_file import load_scene
 
+    args.scene = scene_path(args.scene)
     scene = load_scene(args.scene)
     if args.depth is not None and not 0 <= args.depth <= DEPTH_LIMIT:
         raise UsageError(f"--depth takes an integer from 0 to {DEPTH_LIMIT}, not {args.depth}")
