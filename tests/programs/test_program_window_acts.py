@@ -108,3 +108,17 @@ def test_what_the_program_asks_of_its_window_is_read_from_the_scene_headless():
     assert not scene.fullscreen
     render_frames(scene := find_scene(str(PROGRAM))(), scene.size, events=parse_events("q"))
     assert scene.exited
+
+
+def test_in_the_browser_a_program_that_exits_leaves_the_other_scenes(private_display, tmp_path):
+    window = RunningWindow([str(PROGRAM), str(PROGRAM.parent / "keys.py")], tmp_path / "shot.png")
+    try:
+        window.key("q", pause=0.8)
+        assert window.alive()
+        window.key("Tab")
+        window.wait_for_title("keys [2/2")
+    finally:
+        status = window.close()
+    errors = window.process.stderr.read()
+    assert status == 0, errors
+    assert "window_acts exited: Tab for the next scene, F5 to start it again" in errors
