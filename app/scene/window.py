@@ -17,8 +17,9 @@ the error written over it; the window keeps running, and F5 (or saving the scene
 
 A scene may also act on the window itself, as a GLUT program does (app/glut/program_scene.py):
 `window_title` (glutSetWindowTitle) names the window, `fullscreen` (glutFullScreen) is followed
-when it changes, `exited` (sys.exit, glutLeaveMainLoop) closes the window, `redrew` (False: the program's main loop
-turned without displaying) keeps an error on screen, and `path` is the file F5 and the watch read.
+when it changes, `exited` (sys.exit, glutLeaveMainLoop) closes the window (in the browser it says
+so and the other scenes stay), `redrew` False (its main loop turned without displaying) keeps an
+error on screen, and `path` is the file F5 and the watch for saves read.
 """
 
 from __future__ import annotations
