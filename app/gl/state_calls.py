@@ -173,8 +173,12 @@ class StateCalls:
         self.ctx.finish()
 
     def glGetError(self) -> int:
+        # Between glBegin and glEnd Mesa answers 0 and records GL_INVALID_OPERATION for the call
+        # itself, keeping an error already pending (measured: tests/gl/test_error_model.py), so
+        # `while glGetError(): pass` ends there too.
         if self.assembly.mode is not None:
-            return GL["GL_INVALID_OPERATION"]
+            self.errors.record("GL_INVALID_OPERATION", "glGetError between glBegin and glEnd")
+            return 0
         return self.errors.take()
 
     # --- glGet* ----------------------------------------------------------------------
