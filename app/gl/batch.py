@@ -23,6 +23,7 @@ from itertools import chain
 import moderngl
 import numpy as np
 
+from app.gl.argument_types import vertex_type_error
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 
 BASIC, LIT, WITH_MATERIAL = "basic", "lit", "material"
@@ -39,6 +40,7 @@ LAYOUTS = {
     WITH_MATERIAL: [("in_position", 4), ("in_color", 4), ("in_normal", 3), *_MATERIAL],
 }
 FLOATS = {name: sum(n for _, n in attributes) for name, attributes in LAYOUTS.items()}
+_LAYOUT_OF_WIDTH = {FLOATS[name]: attributes for name, attributes in LAYOUTS.items()}
 
 
 def index_dtype(vertex_count: int) -> type:
@@ -73,7 +75,10 @@ def to_array(vertex_lists: list[list[float]], width: int) -> np.ndarray:
     a chain of 32 and 0.19 from per-vertex tuples), hence the batch's single list."""
     values = vertex_lists[0] if len(vertex_lists) == 1 else list(chain.from_iterable(vertex_lists))
     count = len(values) // width
-    packed = struct.pack(f"{count * width}f", *values)
+    try:
+        packed = struct.pack(f"{count * width}f", *values)
+    except struct.error:  # a glVertex3f("a"): named here, not checked per call (argument_types.py)
+        raise vertex_type_error(values, _LAYOUT_OF_WIDTH[width]) from None
     return np.frombuffer(packed, dtype=np.float32).reshape(count, width)
 
 
@@ -126,7 +131,11 @@ class Batch:
         if not self.index_parts:
             return None
         key = self.key
-        vertices = to_array([self.values], FLOATS[key[1]])
+        try:
+            vertices = to_array([self.values], FLOATS[key[1]])
+        except TypeError:
+            self._empty()  # the refused vertices are dropped, so later draws and the close work
+            raise
         parts = self.index_parts
         clipped = (
             is_clipped is not None and any(c is not None for c in self.clipped_parts) and is_clipped(vertices)
@@ -149,6 +158,9 @@ class Batch:
                     for p, e in zip(parts, self.edge_parts, strict=True)
                 ]
             )
+        self._empty()
+        return key, vertices, indices, edges
+
+    def _empty(self) -> None:
         self.key, self.values, self.index_parts, self.clipped_parts = None, [], [], []
         self.offsets, self.count, self.divisible, self.edge_parts = [], 0, True, []
-        return key, vertices, indices, edges

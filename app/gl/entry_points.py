@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from app.gl.argument_types import checked_numbers
 from app.gl.current import normalised
 
 
@@ -141,6 +142,7 @@ def _components(name: str, spelling: Spelling, args) -> tuple:
     values = args[0] if spelling.vector else args
     if len(values) != spelling.components:
         raise TypeError(f"{name}: {spelling.components} components, not {len(values)}")
+    checked_numbers(name, values)  # float("1") would take a string
     return tuple(values)
 
 

@@ -82,7 +82,16 @@ def readable_pointer(data, gl_type: int, needed: int, function: str):
     elif isinstance(data, np.ndarray):
         holder = np.ascontiguousarray(data)
     else:
-        holder = np.ascontiguousarray(np.asarray(data, dtype=TYPES[gl_type]))
+        try:  # None would become one NaN as a float array: refused with the rest
+            holder = None if data is None else np.asarray(data, dtype=TYPES[gl_type])
+        except (TypeError, ValueError):
+            holder = None
+        if holder is None or holder.ndim == 0:  # a lone number is no pixel data either
+            raise TypeError(
+                f"{function}: the pixel data is {type(data).__name__}; accepted: bytes, bytearray, "
+                "memoryview, a numpy or ctypes array, or a sequence of numbers"
+            )
+        holder = np.ascontiguousarray(holder)
     if holder.nbytes < needed:
         raise ValueError(f"{function}: the pixel data has {holder.nbytes} bytes, the call needs {needed}")
     return holder.ctypes.data_as(ctypes.c_void_p), holder
