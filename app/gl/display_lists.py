@@ -38,8 +38,9 @@ import numpy as np
 
 from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, index_dtype, to_array, vertex_array
 from app.gl.draw_batch import SHAPES, takes_pipeline
-from app.gl.lighting_state import MATERIAL_PROPERTIES, Material
+from app.gl.lighting_state import MATERIAL_PROPERTIES
 from app.gl.polygon_edges import corner_flags
+from app.models.materials import MaterialState
 
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
 MAX_LIST_NESTING = 64  # GL_MAX_LIST_NESTING
@@ -47,8 +48,8 @@ NAN = float("nan")
 UNKNOWN_COLOR, UNKNOWN_NORMAL = (NAN,) * 4, (NAN,) * 3
 
 
-def unknown_material() -> Material:
-    return Material(UNKNOWN_COLOR, UNKNOWN_COLOR, UNKNOWN_COLOR, UNKNOWN_COLOR, NAN)
+def unknown_material() -> MaterialState:
+    return MaterialState(UNKNOWN_COLOR, UNKNOWN_COLOR, UNKNOWN_COLOR, UNKNOWN_COLOR, NAN)
 
 
 def _known(values: tuple) -> bool:

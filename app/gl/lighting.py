@@ -10,7 +10,8 @@ can be kept per version (app/gl/program_selection.py does)."""
 from __future__ import annotations
 
 from app.enums import GL
-from app.gl.lighting_state import COLOR_MATERIAL_PROPERTIES, LightSource
+from app.gl.lighting_state import COLOR_MATERIAL_PROPERTIES
+from app.models.lights import Light
 
 # Light kinds in the order their uniforms are uploaded; each is a `LIGHTS_<KIND>` count.
 KINDS = ("directional", "directional_spot", "point", "point_attenuated", "spot", "spot_attenuated")
@@ -21,14 +22,14 @@ LIGHTING_CAPABILITIES = frozenset(
 )
 
 
-def light_kind(light: LightSource) -> str:
+def light_kind(light: Light) -> str:
     if not light.positional:
         return "directional_spot" if light.spot else "directional"
     base = "spot" if light.spot else "point"
     return base + "_attenuated" if light.attenuated else base
 
 
-def enabled_lights(state) -> list[LightSource]:
+def enabled_lights(state) -> list[Light]:
     """The enabled lights grouped by kind (stable within a kind): the order of `u_light`."""
     lights = [
         light for enum, light in zip(LIGHT_ENUMS, state.lighting.lights, strict=True) if enum in state.enabled

@@ -9,6 +9,8 @@ GL_COLOR_MATERIAL is kept lazily (app/gl/lighting_state.py, `Lighting.take_track
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from app.enums import GL, extensions
@@ -44,37 +46,41 @@ class LightingCalls:
     def glLightfv(self, light, pname, params) -> None:
         if light not in LIGHT_ENUMS:
             return self.errors.record("GL_INVALID_ENUM", f"glLight light {light}")
-        source = self.state.lighting.lights[light - GL["GL_LIGHT0"]]
+        index = light - GL["GL_LIGHT0"]
         if pname in COLORS:
-            setattr(source, COLORS[pname], _floats(params, 4))
+            self._set_light(index, **{COLORS[pname]: _floats(params, 4)})
         elif pname == GL["GL_POSITION"]:
             eye = self.state.modelview.top @ np.array(_floats(params, 4))
-            source.position = tuple(float(v) for v in eye)
+            self._set_light(index, position=tuple(float(v) for v in eye))
         elif pname == GL["GL_SPOT_DIRECTION"]:
             eye = self.state.modelview.top[:3, :3] @ np.array(_floats(params, 3))
-            source.spot_direction = tuple(float(v) for v in eye)
+            self._set_light(index, spot_direction=tuple(float(v) for v in eye))
         elif pname in SCALAR_LIGHT:
-            return self._light_scalar(source, pname, _floats(params, 1)[0])
+            self._light_scalar(index, pname, _floats(params, 1)[0])
         else:
-            return self.errors.record("GL_INVALID_ENUM", f"glLight pname {pname}")
+            self.errors.record("GL_INVALID_ENUM", f"glLight pname {pname}")
+
+    def _set_light(self, index: int, **changes) -> None:
+        """Lights are frozen (app/models/lights.py): a change replaces the light."""
+        lights = self.state.lighting.lights
+        lights[index] = replace(lights[index], **changes)
         self.state.lighting.touch()
 
-    def _light_scalar(self, source, pname, value: float) -> None:
+    def _light_scalar(self, index: int, pname, value: float) -> None:
         if pname == GL["GL_SPOT_EXPONENT"]:
             if not 0.0 <= value <= 128.0:
                 return self.errors.record("GL_INVALID_VALUE", f"GL_SPOT_EXPONENT {value}")
-            source.spot_exponent = value
+            self._set_light(index, spot_exponent=value)
         elif pname == GL["GL_SPOT_CUTOFF"]:
             if not (0.0 <= value <= 90.0 or value == 180.0):
                 return self.errors.record("GL_INVALID_VALUE", f"GL_SPOT_CUTOFF {value}")
-            source.spot_cutoff = value
+            self._set_light(index, spot_cutoff=value)
         else:
             if value < 0.0:
                 return self.errors.record("GL_INVALID_VALUE", f"attenuation {value}")
-            k = list(source.attenuation)
+            k = list(self.state.lighting.lights[index].attenuation)
             k[ATTENUATIONS[pname]] = value
-            source.attenuation = tuple(k)
-        self.state.lighting.touch()
+            self._set_light(index, attenuation=tuple(k))
 
     @command()
     def glLightf(self, light, pname, param) -> None:
@@ -82,7 +88,7 @@ class LightingCalls:
             return self.errors.record("GL_INVALID_ENUM", f"glLightf pname {pname}")
         if light not in LIGHT_ENUMS:
             return self.errors.record("GL_INVALID_ENUM", f"glLight light {light}")
-        self._light_scalar(self.state.lighting.lights[light - GL["GL_LIGHT0"]], pname, float(param))
+        self._light_scalar(light - GL["GL_LIGHT0"], pname, float(param))
 
     glLighti = glLightf
 

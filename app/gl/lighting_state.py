@@ -11,6 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from app.enums import GL
+from app.models.lights import Light
+from app.models.materials import MaterialState
 
 MAX_LIGHTS = 8
 WHITE = (1.0, 1.0, 1.0, 1.0)
@@ -28,56 +30,10 @@ COLOR_MATERIAL_PROPERTIES = {
 
 
 @dataclass
-class LightSource:
-    ambient: tuple = BLACK
-    diffuse: tuple = BLACK
-    specular: tuple = BLACK
-    position: tuple = (0.0, 0.0, 1.0, 0.0)  # eye coordinates
-    spot_direction: tuple = (0.0, 0.0, -1.0)  # eye coordinates
-    spot_exponent: float = 0.0
-    spot_cutoff: float = 180.0
-    attenuation: tuple = (1.0, 0.0, 0.0)  # constant, linear, quadratic
-
-    @classmethod
-    def initial(cls, index: int) -> LightSource:
-        """GL's initial light: light 0 has white diffuse and specular, the others black."""
-        return cls(diffuse=WHITE, specular=WHITE) if index == 0 else cls()
-
-    @property
-    def positional(self) -> bool:
-        return self.position[3] != 0.0
-
-    @property
-    def spot(self) -> bool:
-        return self.spot_cutoff != 180.0
-
-    @property
-    def attenuated(self) -> bool:
-        # Directional lights are never attenuated (the specification's att_i = 1 for w = 0).
-        return self.positional and tuple(self.attenuation) != (1.0, 0.0, 0.0)
-
-
-@dataclass
-class Material:
-    ambient: tuple = (0.2, 0.2, 0.2, 1.0)
-    diffuse: tuple = (0.8, 0.8, 0.8, 1.0)
-    specular: tuple = BLACK
-    emission: tuple = BLACK
-    shininess: float = 0.0
-
-    def copy(self) -> Material:
-        return Material(self.ambient, self.diffuse, self.specular, self.emission, self.shininess)
-
-    def values(self) -> tuple[float, ...]:
-        """17 floats: ambient, diffuse, specular, emission (RGBA each), shininess."""
-        return self.ambient + self.diffuse + self.specular + self.emission + (self.shininess,)
-
-
-@dataclass
 class Lighting:
-    lights: list[LightSource] = field(default_factory=lambda: [LightSource.initial(i) for i in range(8)])
-    front: Material = field(default_factory=Material)
-    back: Material = field(default_factory=Material)
+    lights: list[Light] = field(default_factory=lambda: [Light.gl_default(i) for i in range(MAX_LIGHTS)])
+    front: MaterialState = field(default_factory=MaterialState)
+    back: MaterialState = field(default_factory=MaterialState)
     model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
     local_viewer: bool = False
     two_side: bool = False
@@ -100,7 +56,7 @@ class Lighting:
         self.version += 1
         self.material_version += 1
 
-    def materials(self, face: int) -> list[Material]:
+    def materials(self, face: int) -> list[MaterialState]:
         if face == GL["GL_FRONT"]:
             return [self.front]
         if face == GL["GL_BACK"]:

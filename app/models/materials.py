@@ -29,8 +29,9 @@ GL_SHININESS = 0x1601
 @dataclass(frozen=True)
 class Material:
     """One glMaterial parameter set: RGBA reflection factors and GL shininess (0..128). The lighting
-    model (app/oracle/lighting_model.py) evaluates these; the ray tracer's surfaces add mirror and
-    refraction to RGB factors (`TracerMaterial` in app/raytrace/scene_file.py)."""
+        model (app/oracle/lighting_model.py) evaluates these; the ray tracer's surfaces add mirror and
+        refraction to RGB factors (`TracerMaterial` in app/raytrace/scene_file.py); GL's own per-face state,
+    which glMaterial changes property by property, is a `MaterialState` (below)."""
 
     name: str
     ambient: RGBA
@@ -38,6 +39,27 @@ class Material:
     specular: RGBA
     emission: RGBA = (0.0, 0.0, 0.0, 1.0)
     shininess: float = 0.0
+
+
+@dataclass
+class MaterialState:
+    """One face's glMaterial state as GL keeps it (state table 6.13), GL's initial values: mutable,
+    since glMaterial, GL_COLOR_MATERIAL and display lists change single properties of it
+    (app/gl/lighting_state.py). A `Material` is a named, frozen set of the same values to apply;
+    the lighting model (app/oracle/lighting_model.py) evaluates either."""
+
+    ambient: RGBA = (0.2, 0.2, 0.2, 1.0)
+    diffuse: RGBA = (0.8, 0.8, 0.8, 1.0)
+    specular: RGBA = (0.0, 0.0, 0.0, 1.0)
+    emission: RGBA = (0.0, 0.0, 0.0, 1.0)
+    shininess: float = 0.0
+
+    def copy(self) -> MaterialState:
+        return MaterialState(self.ambient, self.diffuse, self.specular, self.emission, self.shininess)
+
+    def values(self) -> tuple[float, ...]:
+        """17 floats: ambient, diffuse, specular, emission (RGBA each), shininess."""
+        return self.ambient + self.diffuse + self.specular + self.emission + (self.shininess,)
 
 
 def _material(name: str, ambient, diffuse, specular, shininess_fraction: float, alpha: float = 1.0):

@@ -40,37 +40,17 @@ and no colour material or glMaterial-in-glBegin varies the shininess.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields
-from types import SimpleNamespace
 
 import numpy as np
+
+from app.models.lights import Light
+from app.models.materials import MaterialState
+
+__all__ = ["Light", "LightModel", "apply_light", "as_light", "evaluate", "light_terms", "quantize"]
 
 SPECULAR_FORMS = ("half", "reflect")
 WHITE = (1.0, 1.0, 1.0, 1.0)
 BLACK = (0.0, 0.0, 0.0, 1.0)
-
-
-@dataclass(frozen=True)
-class Light:
-    """One GL light source (GL_LIGHT<i>'s parameters) in eye coordinates, with GL's defaults for lights
-    1…7 (use `Light.gl_default(0)` for light 0's white diffuse and specular). The emulation keeps the
-    same parameters as its light state; the ray tracer's lights are points with one colour
-    (`PointLight` in app/raytrace/scene_file.py)."""
-
-    ambient: tuple = BLACK
-    diffuse: tuple = BLACK
-    specular: tuple = BLACK
-    position: tuple = (0.0, 0.0, 1.0, 0.0)  # w = 0: a direction towards the light; w ≠ 0: a point
-    spot_direction: tuple = (0.0, 0.0, -1.0)
-    spot_exponent: float = 0.0
-    spot_cutoff: float = 180.0  # degrees; 180 means no spotlight, else 0…90
-    attenuation: tuple = (1.0, 0.0, 0.0)  # constant, linear, quadratic
-
-    @classmethod
-    def gl_default(cls, index: int = 0, **changes) -> Light:
-        """GL's initial state of GL_LIGHT<index>: light 0 has white diffuse and specular."""
-        if index == 0:
-            changes = {"diffuse": WHITE, "specular": WHITE, **changes}
-        return cls(**changes)
 
 
 def apply_light(gl, index: int, light: Light) -> None:
@@ -102,17 +82,10 @@ class LightModel:
     mesa_shininess_zero: bool = False  # reproduce Mesa's (n·L)^(n·L) quirk (module docstring)
 
 
-def gl_default_material():
-    """GL's initial material (front and back), as a mutable object with the attributes of
-    app/models/materials.py's `Material` (those `evaluate` reads)."""
-    return SimpleNamespace(
-        name="gl-default",
-        ambient=(0.2, 0.2, 0.2, 1.0),
-        diffuse=(0.8, 0.8, 0.8, 1.0),
-        specular=(0.0, 0.0, 0.0, 1.0),
-        emission=(0.0, 0.0, 0.0, 1.0),
-        shininess=0.0,
-    )
+def gl_default_material() -> MaterialState:
+    """GL's initial material (front and back), mutable as GL's own state is
+    (app/models/materials.py's `MaterialState`)."""
+    return MaterialState()
 
 
 def as_light(value) -> Light:

@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.models.lights import Light
 from app.models.materials import Material
 from app.oracle import reference
-from app.oracle.lighting_model import Light
 from app.oracle.metrics import compare
 from app.stability import shading_cases as sc
 from app.stability.common import entry, finite, gl_state_finite, lit_square_view

@@ -23,11 +23,12 @@ import numpy as np
 
 from app.gl import glu
 from app.models import glut_solids, teapot
+from app.models.lights import Light
 from app.models.lod import SLICE_LADDER, stacks_for_slices
 from app.models.materials import Material
 from app.models.mesh import GL_TRIANGLE_STRIP, GL_TRIANGLES, Mesh
 from app.oracle import reference
-from app.oracle.lighting_model import Light, LightModel, apply_light
+from app.oracle.lighting_model import LightModel, apply_light
 
 SHADINGS = ("flat", "gouraud", "phong")
 CLEAR = (0.0, 0.0, 0.0, 0.0)
