@@ -8,11 +8,11 @@ pipeline through PyOpenGL. The same scene code runs on both; that is the accurac
 from __future__ import annotations
 
 
-def headless(size=(400, 300), backend="auto", fixed_function="emulated"):
+def headless(size=(400, 300), backend="auto", fixed_function="emulated", checked=False):
     """Context manager yielding a `gl` namespace for an offscreen framebuffer of `size`."""
     from app.scene.offscreen import open_headless
 
-    return open_headless(size=size, backend=backend, fixed_function=fixed_function)
+    return open_headless(size=size, backend=backend, fixed_function=fixed_function, checked=checked)
 
 
 __all__ = ["headless"]

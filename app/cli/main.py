@@ -12,6 +12,7 @@ import traceback
 from app.cli.args import CliError, OneLineParser
 from app.cli.commands import COMMANDS
 from app.context import BackendUnavailable
+from app.enums.gl_error import GLError
 from app.glut.errors import ProgramError
 from app.pictures.files import WriteError
 from app.raytrace.scene_file import SceneFileError
@@ -55,6 +56,7 @@ def _run(argv: list[str] | None) -> int:
         WriteError,
         ProgramError,
         SceneFileError,
+        GLError,
     ) as exc:  # the user's file:line: message, or a scene file a scene reads
         print(f"datorgrafik: error: {exc}", file=sys.stderr)
         return 2

@@ -62,11 +62,12 @@ class EmulatedGL(
     GlutCalls,
     RasterCalls,
 ):
-    def __init__(self, core: CoreContext, size: tuple[int, int]):
+    def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core
         self.ctx: moderngl.Context = core.ctx
         self.driver = Driver(core.get_proc_address)
         self.errors = ErrorFlag()
+        self.errors.checked = checked  # a recorded error raises GLError (app/gl/errors.py)
         self.state = State(*size)
         self.current = self.state.current
         self.programs = ProgramCache(self.ctx)

@@ -20,7 +20,9 @@ class GluCalls:
         self.glMultMatrixd(m.T.ravel())
 
     def gluOrtho2D(self, left, right, bottom, top) -> None:
-        self.glMultMatrixd(glu.ortho_2d(left, right, bottom, top).T.ravel())
+        # libGLU's is glOrtho(left, right, bottom, top, -1, 1): an empty volume is glOrtho's
+        # GL_INVALID_VALUE, recorded, not an exception
+        self.glOrtho(left, right, bottom, top, -1.0, 1.0)
 
     def _glu_matrices(self, model, proj, view):
         s = self.state

@@ -19,8 +19,9 @@ _MISSING = object()
 class NativeGL:
     """Attribute lookup falls through to PyOpenGL; a few names are the project's own."""
 
-    def __init__(self, size: tuple[int, int]):
+    def __init__(self, size: tuple[int, int], checked: bool = False):
         choose_osmesa()
+        self._checked = checked
         try:
             from OpenGL import GL, GLU, osmesa
         except Exception as exc:  # PyOpenGL raises assorted errors when libOSMesa is missing
@@ -35,6 +36,10 @@ class NativeGL:
             raise BackendUnavailable("OSMesa refused a compatibility-profile context")
         self._buffer = np.zeros((self.height, self.width, 4), np.uint8)
         self.make_current()
+        # PyOpenGL's error checking lets the first checked call after a context is made current
+        # pass unchecked (measured: a first glEnable(0x1234) raised nothing and its error was
+        # gone): a harmless first call here, so the user's first wrong call is the one that raises.
+        GL.glFlush()
         for name in extensions.NAMES:
             setattr(self, name, getattr(extensions, name))
 
@@ -58,6 +63,8 @@ class NativeGL:
         for module in self._modules:
             value = getattr(module, name, _MISSING)
             if value is not _MISSING:
+                if self._checked and callable(value) and name.startswith("gl"):
+                    value = _reworded(value, name)
                 setattr(self, name, value)
                 return value
         raise AttributeError(f"the native pipeline has no {name!r}")
@@ -121,3 +128,28 @@ class NativeGL:
         GL.glFinish()
         self._osmesa.OSMesaDestroyContext(self._handle)
         self._handle = None
+
+
+def _reworded(function, name: str):
+    """PyOpenGL's GLError (its ERROR_CHECKING, process-wide) reworded as the emulation's checked
+    mode words it: the call, the error's name, the user's file and line (app/enums/gl_error.py)."""
+    from OpenGL import GL
+    from OpenGL.error import GLError as PyOpenGLError
+
+    from app.enums.gl_error import GLError, user_call
+
+    glu = name.startswith("glu")  # libGLU's own GL calls are C's, unchecked: read the flag after
+
+    def call(*args, **kwargs):
+        try:
+            result = function(*args, **kwargs)
+        except PyOpenGLError as exc:
+            raise GLError(int(exc.err), name, "", user_call(2)[1]) from None
+        if glu:
+            code = int(GL.glGetError())
+            if code:
+                raise GLError(code, name, "", user_call(2)[1])
+        return result
+
+    call.__name__ = call.__qualname__ = name
+    return call

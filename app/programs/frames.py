@@ -36,7 +36,8 @@ def render_frames(
         raise ValueError(f"frames must be at least 1, not {frames}")
     width, height = size or scene.size
     program = getattr(scene, "is_program", False)
-    with app.headless((width, height), backend=backend, fixed_function=fixed_function) as gl:
+    # checked, as the window runs them: a GL error raises GLError naming the call and the line
+    with app.headless((width, height), backend, fixed_function, checked=True) as gl:
         scene.init(gl)
         scene.reshape(gl, width, height)
         if time is not None and not program:

@@ -17,8 +17,8 @@ from app.oracle.native import NativeGL
 
 
 class NativeInWindow(NativeGL):
-    def __init__(self, core, size):
-        super().__init__(size)
+    def __init__(self, core, size, checked: bool = False):
+        super().__init__(size, checked=checked)
         self._core = core
         self.fbo = None
         self._texture = None

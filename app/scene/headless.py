@@ -23,11 +23,14 @@ def start_scene(scene: Scene, gl, width: int, height: int) -> None:
 
 
 @contextmanager
-def started_scene(scene: Scene, size=None, backend="auto", fixed_function="emulated") -> Iterator:
+def started_scene(
+    scene: Scene, size=None, backend="auto", fixed_function="emulated", checked=True
+) -> Iterator:
     """A headless `gl` of `size` (default the scene's own) with `scene` started in it; the caller
-    displays, times or reads back, and the context closes (its GL error state checked) on leaving."""
+    displays, times or reads back, and the context closes (its GL error state checked) on leaving.
+    Scenes run checked: a GL error raises GLError naming the call and the scene's line."""
     width, height = size or scene.size
-    with open_headless((width, height), backend=backend, fixed_function=fixed_function) as gl:
+    with open_headless((width, height), backend, fixed_function, checked=checked) as gl:
         start_scene(scene, gl, width, height)
         yield gl
 

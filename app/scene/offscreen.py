@@ -16,14 +16,16 @@ def check_size(size) -> tuple[int, int]:
 
 
 @contextmanager
-def open_headless(size=(400, 300), backend="auto", fixed_function="emulated"):
+def open_headless(size=(400, 300), backend="auto", fixed_function="emulated", checked=False):
+    """`checked`: a GL error raises `GLError` naming the call and the user's line (docs/errors.md)
+    instead of waiting for glGetError; the CLI and the window run scenes and programs checked."""
     size = check_size(size)
     if fixed_function not in FIXED_FUNCTIONS:
         raise ValueError(f"unknown fixed_function {fixed_function!r}; accepted: {', '.join(FIXED_FUNCTIONS)}")
     if fixed_function == "native":
         from app.oracle.native import NativeGL
 
-        gl = NativeGL(size)
+        gl = NativeGL(size, checked=checked)
         try:
             yield gl
             check_no_error(gl)
@@ -34,7 +36,7 @@ def open_headless(size=(400, 300), backend="auto", fixed_function="emulated"):
     from app.gl.emulator import EmulatedGL
 
     core = open_core(backend)
-    gl = EmulatedGL(core, size)
+    gl = EmulatedGL(core, size, checked=checked)
     try:
         yield gl
         check_no_error(gl)

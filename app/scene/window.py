@@ -138,7 +138,8 @@ class WindowApp(WindowInput, WindowLayers, WindowRecording):
             self.gl.release()
         self.release_last_good()
         window = glfw.get_framebuffer_size(self.window)
-        self.gl = self.new_gl(self.core, self.scene_size(window))
+        # checked: a GL error the scene makes is shown with its call and line (docs/errors.md)
+        self.gl = self.new_gl(self.core, self.scene_size(window), checked=True)
         self.reset_input()
         self.error = None
         self.watched = self.source_mtime()
