@@ -67,12 +67,14 @@ class LightingCalls:
         self.state.lighting.touch()
 
     def _light_scalar(self, index: int, pname, value: float) -> None:
+        # The range checks are written as Mesa's (value < low or value > high), so a NaN passes and
+        # is stored, as Mesa stores it, instead of being refused.
         if pname == GL["GL_SPOT_EXPONENT"]:
-            if not 0.0 <= value <= 128.0:
+            if value < 0.0 or value > 128.0:
                 return self.errors.record("GL_INVALID_VALUE", f"GL_SPOT_EXPONENT {value}")
             self._set_light(index, spot_exponent=value)
         elif pname == GL["GL_SPOT_CUTOFF"]:
-            if not (0.0 <= value <= 90.0 or value == 180.0):
+            if (value < 0.0 or value > 90.0) and value != 180.0:
                 return self.errors.record("GL_INVALID_VALUE", f"GL_SPOT_CUTOFF {value}")
             self._set_light(index, spot_cutoff=value)
         else:
@@ -133,7 +135,7 @@ class LightingCalls:
             )
         elif pname == GL["GL_SHININESS"]:
             value = _floats(params, 1)[0]
-            if not 0.0 <= value <= 128.0:
+            if value < 0.0 or value > 128.0:  # as Mesa: a NaN is stored, not refused
                 return self.errors.record("GL_INVALID_VALUE", f"GL_SHININESS {value}")
             names = ("shininess",)
         elif pname == GL["GL_COLOR_INDEXES"]:

@@ -3,8 +3,6 @@ specification writes them (section 2.11.2). Math convention: column vectors, M[r
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 
@@ -26,7 +24,11 @@ def rotation(angle_deg: float, x: float, y: float, z: float) -> np.ndarray:
     if length == 0.0:  # GL leaves the matrix unchanged for a zero axis (Mesa does the same)
         return m
     u = axis / length
-    c, s = math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg))
+    # numpy's sin and cos of an infinite angle are NaN (math's raise): the matrix becomes NaN, as
+    # Mesa's does.
+    radians = np.radians(np.float64(angle_deg))
+    with np.errstate(invalid="ignore"):
+        c, s = float(np.cos(radians)), float(np.sin(radians))
     cross = np.array([[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]])
     m[:3, :3] = np.outer(u, u) * (1 - c) + c * np.eye(3) + s * cross
     return m
