@@ -30,6 +30,7 @@ import numpy as np
 from app.context import CoreContext
 from app.enums import GL, extensions
 from app.gl.assembly import PrimitiveAssembly
+from app.gl.client_arrays import ClientArrays
 from app.gl.display_list_calls import DisplayListCalls
 from app.gl.display_lists import DisplayLists
 from app.gl.draw_batch import DrawBatch
@@ -50,6 +51,7 @@ from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
+from app.gl.vertex_array_calls import VertexArrayCalls
 
 
 class EmulatedGL(
@@ -61,6 +63,7 @@ class EmulatedGL(
     GluCalls,
     GlutCalls,
     RasterCalls,
+    VertexArrayCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int]):
         self.core = core
@@ -69,6 +72,7 @@ class EmulatedGL(
         self.errors = ErrorFlag()
         self.state = State(*size)
         self.current = self.state.current
+        self.client_arrays = ClientArrays()  # vertex arrays' pointers and enables (client state)
         self.programs = ProgramCache(self.ctx)
         # The pipeline, in a vertex's order.
         self.assembly = PrimitiveAssembly(self.state, self.current, self.errors)

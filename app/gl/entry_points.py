@@ -1,5 +1,5 @@
 """Every spelling of the generated entry-point families — glVertex, glColor, glNormal, glRasterPos,
-glWindowPos — in one table that names each function, and how each one reaches its stage.
+glWindowPos, glRect — in one table that names each function, and how each one reaches its stage.
 
 The hot spellings (`direct`) are the stage's own method, bound on each namespace as it is made
 (app/gl/emulator.py): a call of glVertex3f is then one call into vertex specification, with nothing
@@ -17,7 +17,7 @@ from app.gl.current import normalised
 
 @dataclass(frozen=True)
 class Spelling:
-    family: str  # "vertex", "color", "normal", "raster_pos", "window_pos"
+    family: str  # "vertex", "color", "normal", "raster_pos", "window_pos", "rect"
     components: int
     suffix: str  # the GL type suffix: s, i, f, d, b, ub, us, ui
     vector: bool = False  # the ...v form: one sequence argument
@@ -134,11 +134,26 @@ ENTRY_POINTS = {
     "glWindowPos3f": Spelling("window_pos", 3, "f"),
     "glWindowPos3fv": Spelling("window_pos", 3, "f", vector=True),
     "glWindowPos3dv": Spelling("window_pos", 3, "d", vector=True),
+    # glRect: two corners, a polygon through ImmediateCalls.rectangle (app/gl/immediate.py); the
+    # vector forms take each corner as one sequence
+    "glRects": Spelling("rect", 4, "s"),
+    "glRectsv": Spelling("rect", 4, "s", vector=True),
+    "glRecti": Spelling("rect", 4, "i"),
+    "glRectiv": Spelling("rect", 4, "i", vector=True),
+    "glRectf": Spelling("rect", 4, "f"),
+    "glRectfv": Spelling("rect", 4, "f", vector=True),
+    "glRectd": Spelling("rect", 4, "d"),
+    "glRectdv": Spelling("rect", 4, "d", vector=True),
 }
 
 
 def _components(name: str, spelling: Spelling, args) -> tuple:
-    values = args[0] if spelling.vector else args
+    if spelling.family == "rect" and spelling.vector:
+        if len(args) != 2:
+            raise TypeError(f"{name}: two corners (x, y), not {len(args)} arguments")
+        values = tuple(args[0]) + tuple(args[1])
+    else:
+        values = args[0] if spelling.vector else args
     if len(values) != spelling.components:
         raise TypeError(f"{name}: {spelling.components} components, not {len(values)}")
     return tuple(values)
@@ -181,6 +196,11 @@ def bind(gl, name: str, spelling: Spelling):
 
         def call(*args):
             gl.glWindowPos3d(*(tuple(float(v) for v in _components(name, spelling, args)) + pad))
+
+    elif family == "rect":
+
+        def call(*args):
+            gl.rectangle(*(float(v) for v in _components(name, spelling, args)))
 
     else:
         raise ValueError(f"{name}: unknown family {family}")

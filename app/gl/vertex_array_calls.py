@@ -1,0 +1,205 @@
+"""Vertex arrays (GL 1.1 §2.8): the glXxxPointer calls and glEnable/DisableClientState set client
+state (app/gl/client_arrays.py), which display lists do not record (GL 1.x §5.4); the draws read the
+arrays into primitive assembly (app/gl/assembly.py), as glBegin/glEnd would with one glVertex per
+element, so a display list being compiled copies the data then, as GL says it does.
+
+glDrawArrays, glDrawElements and glDrawRangeElements read every array with numpy in one pass and hand
+assembly all vertices at once, in the layout glBegin chose: no Python work per vertex. glArrayElement
+is a vertex of an open glBegin/glEnd, and goes through the current attributes like glColor, glNormal
+and glVertex. Where an array is disabled, its attribute is the current one (or, while a list
+compiles, the list's view of it, filled in at playback)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.batch import LIT
+from app.gl.client_arrays import (
+    ARRAYS,
+    COLOR_ARRAY,
+    NORMAL_ARRAY,
+    TEXTURE_COORD_ARRAY,
+    TYPES,
+    UNSUPPORTED_ARRAYS,
+    VERTEX_ARRAY,
+    Pointer,
+)
+from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.interleaved_formats import INTERLEAVED
+
+BYTE, SHORT, INT = GL["GL_BYTE"], GL["GL_SHORT"], GL["GL_INT"]
+FLOAT, DOUBLE = GL["GL_FLOAT"], GL["GL_DOUBLE"]
+INDEX_TYPES = {GL["GL_UNSIGNED_BYTE"], GL["GL_UNSIGNED_SHORT"], GL["GL_UNSIGNED_INT"]}
+# glXxxPointer: (the sizes GL accepts, the types GL accepts) for each array.
+ACCEPTED = {
+    VERTEX_ARRAY: ((2, 3, 4), {SHORT, INT, FLOAT, DOUBLE}),
+    NORMAL_ARRAY: ((3,), {BYTE, SHORT, INT, FLOAT, DOUBLE}),
+    COLOR_ARRAY: ((3, 4), set(TYPES)),
+    TEXTURE_COORD_ARRAY: ((1, 2, 3, 4), {SHORT, INT, FLOAT, DOUBLE}),
+}
+
+
+class VertexArrayCalls:
+    # --- client state --------------------------------------------------------------------
+    def _client_state(self, function: str, array, on: bool) -> None:
+        if array in UNSUPPORTED_ARRAYS:
+            raise unsupported(function, UNSUPPORTED_ARRAYS[array])
+        if array not in ARRAYS:
+            return self.errors.record("GL_INVALID_ENUM", f"{function}({array})")
+        (self.client_arrays.enabled.add if on else self.client_arrays.enabled.discard)(int(array))
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glEnableClientState(self, array) -> None:
+        self._client_state("glEnableClientState", array, True)
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glDisableClientState(self, array) -> None:
+        self._client_state("glDisableClientState", array, False)
+
+    def _pointer(self, function: str, array: int, size, type_, stride, pointer) -> None:
+        sizes, types = ACCEPTED[array]
+        if size not in sizes or stride < 0:
+            return self.errors.record("GL_INVALID_VALUE", f"{function}: size {size}, stride {stride}")
+        if type_ not in types:
+            return self.errors.record("GL_INVALID_ENUM", f"{function}: type {type_}")
+        if pointer is None or isinstance(pointer, int):
+            raise unsupported(function, "a buffer-object offset as the pointer")
+        self.client_arrays.pointers[array] = Pointer(int(size), int(type_), int(stride), pointer)
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glVertexPointer(self, size, type, stride, pointer) -> None:  # noqa: A002 - GL's names
+        self._pointer("glVertexPointer", VERTEX_ARRAY, size, type, stride, pointer)
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glNormalPointer(self, type, stride, pointer) -> None:  # noqa: A002
+        self._pointer("glNormalPointer", NORMAL_ARRAY, 3, type, stride, pointer)
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glColorPointer(self, size, type, stride, pointer) -> None:  # noqa: A002
+        self._pointer("glColorPointer", COLOR_ARRAY, size, type, stride, pointer)
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glTexCoordPointer(self, size, type, stride, pointer) -> None:  # noqa: A002
+        # Kept for when texturing exists; no draw reads it yet (glEnable(GL_TEXTURE_2D) is refused).
+        self._pointer("glTexCoordPointer", TEXTURE_COORD_ARRAY, size, type, stride, pointer)
+
+    def glIndexPointer(self, *args) -> None:
+        raise unsupported("glIndexPointer", "colour-index mode")
+
+    def glEdgeFlagPointer(self, *args) -> None:
+        raise unsupported("glEdgeFlagPointer", "an edge-flag array")
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glInterleavedArrays(self, format, stride, pointer) -> None:  # noqa: A002
+        layout = INTERLEAVED.get(format)
+        if layout is None:
+            return self.errors.record("GL_INVALID_ENUM", f"glInterleavedArrays: format {format}")
+        if stride < 0:
+            return self.errors.record("GL_INVALID_VALUE", f"glInterleavedArrays: stride {stride}")
+        if pointer is None or isinstance(pointer, int):
+            raise unsupported("glInterleavedArrays", "a buffer-object offset as the pointer")
+        texture, color, normal, (vertex_size, vertex_offset), record = layout
+        stride = int(stride) or record
+        arrays = self.client_arrays
+        # GL 1.1: the format enables exactly its arrays, and disables the others.
+        arrays.enabled.difference_update(ARRAYS)
+        parts = {VERTEX_ARRAY: (vertex_size, FLOAT, vertex_offset)}
+        if texture is not None:
+            parts[TEXTURE_COORD_ARRAY] = (texture[0], FLOAT, texture[1])
+        if color is not None:
+            parts[COLOR_ARRAY] = color
+        if normal is not None:
+            parts[NORMAL_ARRAY] = (3, FLOAT, normal)
+        for array, (size, type_, offset) in parts.items():
+            arrays.pointers[array] = Pointer(size, type_, stride, pointer, offset, as_bytes=True)
+            arrays.enabled.add(array)
+
+    # --- the draws: geometry through primitive assembly ----------------------------------
+    def _outside_begin(self, function: str) -> bool:
+        if self.assembly.mode is not None:
+            self.errors.record("GL_INVALID_OPERATION", f"{function} between glBegin and glEnd")
+            return False
+        return True
+
+    def _draw_elements_of(self, function: str, mode, indices: np.ndarray) -> None:
+        """One primitive of `mode` whose vertices are the arrays' elements at `indices`."""
+        vertex = self.client_arrays.active(VERTEX_ARRAY)
+        assembly = self.assembly
+        assembly.begin(mode)
+        if assembly.mode is None:  # refused: an invalid mode
+            return
+        if vertex is not None and indices.size:
+            self.current.floats = self._vertices(function, vertex, indices).ravel().tolist()
+        assembly.end()
+
+    def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray) -> np.ndarray:
+        """(n, floats of the layout): position, then the current attributes with the enabled
+        arrays' values in their place."""
+        values = np.array(self.current.values, dtype=np.float64)
+        out = np.empty((indices.size, 4 + values.size))
+        out[:, 4:] = values
+        out[:, 2:4] = (0.0, 1.0)
+        out[:, : vertex.size] = vertex.read(indices, function)
+        normal_at = 4
+        if self.assembly.layout != LIT:  # the vertices carry the colour
+            color = self.client_arrays.active(COLOR_ARRAY)
+            if color is not None:
+                out[:, 7] = 1.0
+                out[:, 4 : 4 + color.size] = color.normalised(indices, function)
+            normal_at = 8
+        normal = self.client_arrays.active(NORMAL_ARRAY)
+        if normal is not None:
+            out[:, normal_at : normal_at + 3] = normal.normalised(indices, function)
+        return out
+
+    def glDrawArrays(self, mode, first, count) -> None:
+        if not self._outside_begin("glDrawArrays"):
+            return
+        if first < 0 or count < 0:
+            return self.errors.record("GL_INVALID_VALUE", f"glDrawArrays: first {first}, count {count}")
+        self._draw_elements_of("glDrawArrays", mode, np.arange(int(first), int(first) + int(count)))
+
+    def _indices(self, function: str, count, type_, indices) -> np.ndarray | None:
+        if count < 0:
+            self.errors.record("GL_INVALID_VALUE", f"{function}: count {count}")
+            return None
+        if type_ not in INDEX_TYPES:
+            self.errors.record("GL_INVALID_ENUM", f"{function}: type {type_}")
+            return None
+        if indices is None or isinstance(indices, int):
+            raise unsupported(function, "a buffer-object offset as the indices")
+        read = Pointer(1, int(type_), 0, indices).read(np.arange(int(count)), function)
+        return read[:, 0].astype(np.int64)
+
+    def glDrawElements(self, mode, count, type, indices) -> None:  # noqa: A002
+        if not self._outside_begin("glDrawElements"):
+            return
+        chosen = self._indices("glDrawElements", count, type, indices)
+        if chosen is not None:
+            self._draw_elements_of("glDrawElements", mode, chosen)
+
+    def glDrawRangeElements(self, mode, start, end, count, type, indices) -> None:  # noqa: A002
+        if not self._outside_begin("glDrawRangeElements"):
+            return
+        if end < start:
+            return self.errors.record("GL_INVALID_VALUE", f"glDrawRangeElements: end {end} < start {start}")
+        chosen = self._indices("glDrawRangeElements", count, type, indices)
+        if chosen is not None:
+            self._draw_elements_of("glDrawRangeElements", mode, chosen)
+
+    def glArrayElement(self, i) -> None:
+        """One vertex of the open primitive from the arrays' element `i`: the colour and normal
+        become current, as glColor and glNormal would make them, then the position is a glVertex."""
+        arrays, current, at = self.client_arrays, self.current, np.array([int(i)])
+        color = arrays.active(COLOR_ARRAY)
+        if color is not None:
+            rgba = tuple(float(v) for v in color.normalised(at, "glArrayElement")[0])
+            current.set_color(rgba + (1.0,) if color.size == 3 else rgba)
+        normal = arrays.active(NORMAL_ARRAY)
+        if normal is not None:
+            current.set_normal(tuple(float(v) for v in normal.normalised(at, "glArrayElement")[0]))
+        vertex = arrays.active(VERTEX_ARRAY)
+        if vertex is not None:
+            position = tuple(float(v) for v in vertex.read(at, "glArrayElement")[0])
+            current.vertex4(*(position + (0.0, 1.0)[vertex.size - 2 :] if vertex.size < 4 else position))
