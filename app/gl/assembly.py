@@ -48,7 +48,9 @@ class PrimitiveAssembly:
         self.layout = self.sink.layout_for(self.state)
         self.current.start(self.layout != LIT)
 
-    def end(self) -> None:
+    def end(self, split_as_clipped: bool = False) -> None:
+        """`split_as_clipped`: smooth GL_QUADS take the clipped draw's diagonal whether or not the
+        draw is clipped, as Mesa splits glDrawElements' quads (app/gl/vertex_array_calls.py)."""
         if self.mode is None:
             return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
         mode, vertices = self.mode, self.current.take()
@@ -67,6 +69,9 @@ class PrimitiveAssembly:
         if indices.size:
             clipped = self._clipped_indices(mode, count, shade_model)
             edges = self._edge_flags(mode, count, shade_model, clipped is not None)
+            if split_as_clipped and clipped is not None:
+                indices, clipped = clipped, None
+                edges = None if edges is None else (edges[1], None)
             self.sink.add(kind, layout, vertices, indices, clipped, edges)
 
     def _edge_flags(self, mode: int, count: int, shade_model: int, has_clipped: bool):

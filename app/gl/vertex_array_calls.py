@@ -122,16 +122,21 @@ class VertexArrayCalls:
             return False
         return True
 
-    def _draw_elements_of(self, function: str, mode, indices: np.ndarray) -> None:
-        """One primitive of `mode` whose vertices are the arrays' elements at `indices`."""
+    def _draw_elements_of(self, function: str, mode, indices: np.ndarray, indexed: bool = False) -> None:
+        """One primitive of `mode` whose vertices are the arrays' elements at `indices`. `indexed`
+        (glDrawElements, glDrawRangeElements): Mesa splits their smooth quads along the 1–3
+        diagonal even where the draw is not clipped, unlike glDrawArrays' 0–2 (measured with
+        corner-coloured quads, tests/gl/test_vertex_arrays.py)."""
         vertex = self.client_arrays.active(VERTEX_ARRAY)
         assembly = self.assembly
         assembly.begin(mode)
         if assembly.mode is None:  # refused: an invalid mode
             return
-        if vertex is not None and indices.size:
-            self.current.floats = self._vertices(function, vertex, indices).ravel().tolist()
-        assembly.end()
+        try:
+            if vertex is not None and indices.size:
+                self.current.floats = self._vertices(function, vertex, indices).ravel().tolist()
+        finally:  # an array too short raises with the primitive closed and empty
+            assembly.end(split_as_clipped=indexed)
 
     def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled
@@ -177,7 +182,7 @@ class VertexArrayCalls:
             return
         chosen = self._indices("glDrawElements", count, type, indices)
         if chosen is not None:
-            self._draw_elements_of("glDrawElements", mode, chosen)
+            self._draw_elements_of("glDrawElements", mode, chosen, indexed=True)
 
     def glDrawRangeElements(self, mode, start, end, count, type, indices) -> None:  # noqa: A002
         if not self._outside_begin("glDrawRangeElements"):
@@ -186,7 +191,7 @@ class VertexArrayCalls:
             return self.errors.record("GL_INVALID_VALUE", f"glDrawRangeElements: end {end} < start {start}")
         chosen = self._indices("glDrawRangeElements", count, type, indices)
         if chosen is not None:
-            self._draw_elements_of("glDrawRangeElements", mode, chosen)
+            self._draw_elements_of("glDrawRangeElements", mode, chosen, indexed=True)
 
     def glArrayElement(self, i) -> None:
         """One vertex of the open primitive from the arrays' element `i`: the colour and normal
