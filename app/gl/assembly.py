@@ -17,6 +17,8 @@ never pay for it."""
 
 from __future__ import annotations
 
+import numpy as np
+
 from app.enums import GL
 from app.gl.batch import BASIC, FLOATS, LIT, WITH_MATERIAL
 from app.gl.polygon_edges import POLYGON_PRIMITIVES
@@ -48,12 +50,16 @@ class PrimitiveAssembly:
         self.layout = self.sink.layout_for(self.state)
         self.current.start(self.layout != LIT)
 
-    def end(self, split_as_clipped: bool = False) -> None:
+    def end(self, split_as_clipped: bool = False, vertices=None) -> None:
         """`split_as_clipped`: smooth GL_QUADS take the clipped draw's diagonal whether or not the
-        draw is clipped, as Mesa splits glDrawElements' quads (app/gl/vertex_array_calls.py)."""
+        draw is clipped, as Mesa splits glDrawElements' quads; `vertices`: the primitive's vertices
+        as one (n, floats of the layout) float32 array instead of the glVertex calls' list (both from
+        the vertex-array draws, app/gl/vertex_array_calls.py)."""
         if self.mode is None:
             return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
-        mode, vertices = self.mode, self.current.take()
+        mode, taken = self.mode, self.current.take()
+        if vertices is None:
+            vertices = taken
         self.mode = None
         layout = self.layout
         if self._material_start is not None:
@@ -61,9 +67,9 @@ class PrimitiveAssembly:
             self._material_start = None
             self.current.set_material_tail(())
             layout = WITH_MATERIAL
-        if not vertices:
+        if not len(vertices):
             return
-        count = len(vertices) // FLOATS[layout]
+        count = len(vertices) if isinstance(vertices, np.ndarray) else len(vertices) // FLOATS[layout]
         shade_model = self.state.shade_model
         kind, indices = self.indices.get(mode, count, shade_model)
         if indices.size:

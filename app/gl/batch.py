@@ -97,22 +97,30 @@ class Batch:
         # Edge flags (app/gl/polygon_edges.py) of each part's triangles, kept only while line mode
         # needs them: (flags, flags of the clipped indices) or None where every edge is drawn.
         self.edge_parts: list[tuple | None] = []
+        # A vertex-array draw's vertices, already float32 (n, floats of the layout): such a draw
+        # is batched alone, so its array goes to the draw as it is, not through a list.
+        self.array: np.ndarray | None = None
 
     def add(
         self, key: tuple[str, str], vertices: list[float], indices: np.ndarray, clipped=None, edges=None
     ) -> bool:
-        """Append; False when the kind or layout differs (the caller flushes and adds again)."""
-        if self.key is not None and key != self.key:
+        """Append; False when the kind or layout differs, or an array meets other vertices (the
+        caller flushes and adds again). `vertices`: a flat list, or one draw's float32 array."""
+        is_array = isinstance(vertices, np.ndarray)
+        if self.key is not None and (key != self.key or is_array or self.array is not None):
             return False
         self.key = key
-        self.values += vertices
+        if is_array:
+            self.array = vertices
+        else:
+            self.values += vertices
         self.index_parts.append(indices)
         self.clipped_parts.append(clipped)
         self.edge_parts.append(edges)
         if clipped is not None:
             self.divisible = False
         self.offsets.append(self.count)
-        self.count += len(vertices) // FLOATS[key[1]]
+        self.count += len(vertices) if is_array else len(vertices) // FLOATS[key[1]]
         return True
 
     def take(
@@ -126,7 +134,7 @@ class Batch:
         if not self.index_parts:
             return None
         key = self.key
-        vertices = to_array([self.values], FLOATS[key[1]])
+        vertices = self.array if self.array is not None else to_array([self.values], FLOATS[key[1]])
         parts = self.index_parts
         clipped = (
             is_clipped is not None and any(c is not None for c in self.clipped_parts) and is_clipped(vertices)
@@ -151,4 +159,5 @@ class Batch:
             )
         self.key, self.values, self.index_parts, self.clipped_parts = None, [], [], []
         self.offsets, self.count, self.divisible, self.edge_parts = [], 0, True, []
+        self.array = None
         return key, vertices, indices, edges

@@ -250,7 +250,8 @@ class DisplayLists:
         # Smooth quads take the 1–3 diagonal, as Mesa's compiled lists have them whether or not the
         # draw is clipped (measured: immediate mode's 0–2 split differs inside the view).
         chosen = indices if clipped is None else clipped
-        compiling.geometry.append((to_array([vertices], FLOATS[layout]), chosen, indices))
+        rows = vertices if isinstance(vertices, np.ndarray) else to_array([vertices], FLOATS[layout])
+        compiling.geometry.append((rows, chosen, indices))
         flags = None if edges is None else edges[0 if clipped is None else 1]
         unclipped_flags = None if edges is None else edges[0]
         compiling.edge_flags.append((len(chosen), flags, unclipped_flags))

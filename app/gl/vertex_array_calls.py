@@ -132,17 +132,18 @@ class VertexArrayCalls:
         assembly.begin(mode)
         if assembly.mode is None:  # refused: an invalid mode
             return
+        vertices = None
         try:
             if vertex is not None and indices.size:
-                self.current.floats = self._vertices(function, vertex, indices).ravel().tolist()
+                vertices = self._vertices(function, vertex, indices)
         finally:  # an array too short raises with the primitive closed and empty
-            assembly.end(split_as_clipped=indexed)
+            assembly.end(split_as_clipped=indexed, vertices=vertices)
 
     def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled
         arrays' values in their place."""
         values = np.array(self.current.values, dtype=np.float64)
-        out = np.empty((indices.size, 4 + values.size))
+        out = np.empty((indices.size, 4 + values.size), np.float32)
         out[:, 4:] = values
         out[:, 2:4] = (0.0, 1.0)
         out[:, : vertex.size] = vertex.read(indices, function)

@@ -1,0 +1,111 @@
+"""`bench vertex_arrays`: a lit sphere drawn from vertex arrays (glDrawArrays, glDrawElements) and the
+same vertices in immediate mode, emulated and on Mesa's native pipeline, side by side in one process.
+
+The sphere is a latitude-longitude grid of `SLICES` × `STACKS` quads as triangles (6 vertices each,
+6144 for 32 × 32), with unit normals. The emulation reads an array draw with numpy in one pass
+(app/gl/vertex_array_calls.py), where immediate mode makes one Python call per glNormal and
+glVertex. Rows follow app/bench/harness.py; `ratio` is the emulation's arrays over Mesa's arrays."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.bench.harness import measure, row
+from app.scene.offscreen import open_headless
+
+SIZE = (256, 256)
+SLICES, STACKS = 32, 32
+
+
+def sphere_triangles(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.ndarray, np.ndarray]:
+    """(positions, normals) float32, (6 · slices · stacks, 3) each: a unit sphere as triangles."""
+    lat = np.linspace(-np.pi / 2, np.pi / 2, stacks + 1)
+    lon = np.linspace(0.0, 2 * np.pi, slices + 1)
+    la, lo = np.meshgrid(lat, lon, indexing="ij")
+    points = np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)], axis=-1)
+    i, j = np.meshgrid(np.arange(stacks), np.arange(slices), indexing="ij")
+    corners = [(i, j), (i, j + 1), (i + 1, j + 1), (i, j), (i + 1, j + 1), (i + 1, j)]
+    triangles = np.stack([points[a, b] for a, b in corners], axis=2).reshape(-1, 3)
+    triangles = triangles.astype(np.float32)
+    return triangles, triangles.copy()
+
+
+def _setup(gl) -> None:
+    w, h = SIZE
+    gl.glViewport(0, 0, w, h)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -3.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+
+
+def _methods(positions: np.ndarray, normals: np.ndarray):
+    count = len(positions)
+    indices = np.arange(count, dtype=np.uint16)
+    pairs = [tuple(map(float, p)) for p in positions]
+
+    def clear(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+
+    def arrays(gl):
+        clear(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, count)
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    def elements(gl):
+        clear(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+        gl.glDrawElements(gl.GL_TRIANGLES, count, gl.GL_UNSIGNED_SHORT, indices)
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    def immediate(gl):
+        clear(gl)
+        normal, vertex = gl.glNormal3f, gl.glVertex3f
+        gl.glBegin(gl.GL_TRIANGLES)
+        for p in pairs:  # the normal is the position on a unit sphere
+            normal(*p)
+            vertex(*p)
+        gl.glEnd()
+
+    return {"glDrawArrays": arrays, "glDrawElements": elements, "immediate": immediate}
+
+
+def bench_vertex_arrays(repeats: int = 20) -> list[dict]:
+    positions, normals = sphere_triangles()
+    methods = _methods(positions, normals)
+    samples: dict[str, list[float]] = {}
+    for pipeline in ("emulated", "native"):
+        with open_headless(SIZE, fixed_function=pipeline) as gl:
+            _setup(gl)
+            for name, frame in methods.items():
+                label = name if pipeline == "emulated" else f"native {name}"
+                samples[label] = measure(lambda frame=frame, gl=gl: frame(gl), gl.glFinish, repeats)
+    rows = []
+    for name in methods:
+        pair = {name: samples[name], f"native {name}": samples[f"native {name}"]}
+        rows.append(
+            row(f"sphere {SLICES}x{STACKS} ({len(positions)} vertices), {name}", f"native {name}", pair)
+        )
+    side = {"glDrawArrays": samples["glDrawArrays"], "immediate": samples["immediate"]}
+    rows.append(row("emulated: vertex arrays vs immediate", "immediate", side))
+    return rows
+
+
+if __name__ == "__main__":
+    from app.bench.harness import table
+
+    print(table(bench_vertex_arrays()))
