@@ -21,8 +21,19 @@ uniform sampler2D u_pixels;
 in vec2 v_texcoord;
 out vec4 f_color;
 
+#if defined BITMAP
+// glBitmap: the texture is the bitmap's mask (1 where a bit is set); set bits write the raster
+// colour, clear bits leave the framebuffer alone (GL 1.x 3.7: they make no fragment).
+uniform vec4 u_color;
+
+void main() {
+    if (texture(u_pixels, v_texcoord).r < 0.5) discard;
+    f_color = u_color;
+}
+#else
 void main() {
     f_color = texture(u_pixels, v_texcoord);
 }
+#endif
 
 #endif

@@ -30,6 +30,7 @@ import numpy as np
 from app.context import CoreContext
 from app.enums import GL, extensions
 from app.gl.assembly import PrimitiveAssembly
+from app.gl.bitmap_calls import BitmapCalls
 from app.gl.client_arrays import ClientArrays
 from app.gl.display_list_calls import DisplayListCalls
 from app.gl.display_lists import DisplayLists
@@ -64,6 +65,7 @@ class EmulatedGL(
     GlutCalls,
     RasterCalls,
     VertexArrayCalls,
+    BitmapCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int]):
         self.core = core

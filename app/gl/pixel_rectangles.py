@@ -169,6 +169,33 @@ class PixelRectangles:
         self.draw.fragment_state(polygons=False)
         self._attribute_free_array(program).render(moderngl.TRIANGLE_STRIP, vertices=4)
 
+    def draw_bitmap(self, mask: np.ndarray, x0: int, y0: int) -> None:
+        """glBitmap's fragments: `mask` ((height, width) booleans, row 0 at the bottom) with its
+        lower left corner on window pixel (x0, y0), in the raster colour at the raster depth;
+        unzoomed, as GL never zooms a bitmap."""
+        s = self.state
+        height, width = mask.shape
+        texture = self.texture("unorm8", width, height)
+        rgba = np.repeat(mask.astype(np.uint8)[:, :, None] * np.uint8(255), 4, axis=2)
+        texture.write(rgba.tobytes(), alignment=1)
+        program = self.programs.get(Variant("pixel_rectangle.glsl", (("BITMAP", "1"),)))
+        fw, fh = np.float32(s.width), np.float32(s.height)
+        one, two = np.float32(1.0), np.float32(2.0)
+        x1, y1 = np.float32(x0 + width), np.float32(y0 + height)
+        rect = (
+            np.float32(x0) / fw * two - one,
+            np.float32(y0) / fh * two - one,
+            x1 / fw * two - one,
+            y1 / fh * two - one,
+        )
+        program["u_rect"].value = tuple(float(v) for v in rect)
+        program["u_depth"].value = float(np.float32(s.raster.window[2]) * two - one)
+        program["u_max_coord"].value = (width / texture.width, height / texture.height)
+        program["u_color"].value = tuple(float(v) for v in s.raster.color)
+        texture.use(0)
+        self.draw.fragment_state(polygons=False)
+        self._attribute_free_array(program).render(moderngl.TRIANGLE_STRIP, vertices=4)
+
     def luminance_framebuffer(self) -> moderngl.Framebuffer:
         """The colour buffer as (L = R + G + B, A) in a float target, for GL_LUMINANCE reads."""
         size = self.framebuffer.size

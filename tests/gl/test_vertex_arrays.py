@@ -293,3 +293,27 @@ def test_polygons_in_line_mode_draw_their_outlines(call, mode):
         gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
     assert_matches(program, (32, 32))
+
+
+def test_array_draws_between_immediate_primitives_keep_their_order():
+    # The batch draws an array alone: the immediate triangles before and after it stay in order.
+    def program(gl):
+        unlit(gl)
+        gl.glColor3f(1.0, 0.0, 0.0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(-1.0, -1.0)
+        gl.glVertex2f(0.5, -1.0)
+        gl.glVertex2f(-1.0, 0.5)
+        gl.glEnd()
+        arrays_on(gl, normals=None)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 24)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 48, 24)
+        arrays_off(gl)
+        gl.glColor3f(0.0, 0.0, 1.0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glVertex2f(1.0, 1.0)
+        gl.glVertex2f(-0.5, 1.0)
+        gl.glVertex2f(1.0, -0.5)
+        gl.glEnd()
+
+    assert_matches(program, (32, 32))

@@ -1,0 +1,41 @@
+"""glBitmap (GL 1.x §3.7): a bitmap drawn at the raster position in the raster colour, then the raster
+position advanced. The bits are unpacked when glBitmap is called (app/gl/bitmap.py), with the
+GL_UNPACK_* state of that moment, so a display list keeps the bitmap as it was compiled, as GL says;
+`bitmap_mask` is the command the list records."""
+
+from __future__ import annotations
+
+import math
+
+from app.gl.bitmap import unpack_bits
+from app.gl.commands import command
+from app.gl.state import RasterPosition
+
+# Mesa adds this before flooring the corner (main/drawpix.c), so a raster position a rounding error
+# below an integer still lands on it.
+EPSILON = 0.0001
+
+
+class BitmapCalls:
+    def glBitmap(self, width, height, xorig, yorig, xmove, ymove, bitmap) -> None:
+        if width < 0 or height < 0:
+            inside = self.assembly.mode is not None
+            code = "GL_INVALID_OPERATION" if inside else "GL_INVALID_VALUE"
+            return self.errors.record(code, f"glBitmap: size {width}x{height}")
+        mask = unpack_bits("glBitmap", int(width), int(height), bitmap, self.state.unpack)
+        self.bitmap_mask(mask, float(xorig), float(yorig), float(xmove), float(ymove))
+
+    @command()
+    def bitmap_mask(self, mask, xorig: float, yorig: float, xmove: float, ymove: float) -> None:
+        """glBitmap with its bits unpacked: (height, width) booleans, row 0 at the bottom."""
+        raster = self.state.raster
+        if not raster.valid:
+            return
+        x, y, z = raster.window
+        if mask.size:
+            x0 = math.floor(x + EPSILON - xorig)
+            y0 = math.floor(y + EPSILON - yorig)
+            self.pixels.draw_bitmap(mask, x0, y0)
+        self.state.raster = RasterPosition(
+            window=(x + xmove, y + ymove, z), clip_w=raster.clip_w, valid=True, color=raster.color
+        )
