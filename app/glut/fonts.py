@@ -4,10 +4,9 @@
 pixel-unpack state at its defaults, advancing the raster position by the glyph's width. On Mesa,
 freeglut itself draws them (app/glut/session.py), which makes it the oracle for what follows.
 
-The emulation has no glBitmap. There a glyph is drawn with what it has, to the same pixels: each run
-of set bits in a glyph row is one glDrawPixels of the raster colour at that window position
-(glWindowPos), whose fragments meet the same depth test a bitmap's fragments meet; then the raster
-position is moved on by the advance, and the raster and current colours are put back."""
+On the emulation a glyph is drawn the same way, through the emulation's own glBitmap
+(app/gl/bitmap_calls.py), with the unpack state freeglut sets around it (alignment 1, no row length,
+no skips) and put back afterwards, as freeglut's glPushClientAttrib/glPopClientAttrib do."""
 
 from __future__ import annotations
 
@@ -145,31 +144,10 @@ UNPACK = ("GL_UNPACK_ALIGNMENT", "GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS", 
 
 
 def draw_emulated(gl, chosen: Font, width: int, rows: bytes, xmove: float, ymove: float) -> None:
-    """glBitmap's fragments, as glDrawPixels of the raster colour over each run of set bits."""
-    if not gl.glGetBooleanv(gl.GL_CURRENT_RASTER_POSITION_VALID):
-        return
-    zoom = (float(gl.glGetFloatv(gl.GL_ZOOM_X)), float(gl.glGetFloatv(gl.GL_ZOOM_Y)))
-    x, y, z, _w = (float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION))
-    raster_color = [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_COLOR)]
-    current_color = [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_COLOR)]
-    near, far = (float(v) for v in gl.glGetFloatv(gl.GL_DEPTH_RANGE))
-    depth = (z - near) / (far - near) if far != near else 0.0  # glWindowPos maps z through the range
+    """One glyph as freeglut's glutBitmapCharacter draws it: glBitmap under freeglut's unpack state."""
     unpack = {name: int(gl.glGetIntegerv(getattr(gl, name))) for name in UNPACK}
-    if zoom != (1.0, 1.0):
-        gl.glPixelZoom(1.0, 1.0)  # a zoom scales pixel rectangles, never bitmaps
     for name in UNPACK:
         gl.glPixelStorei(getattr(gl, name), 1 if name == "GL_UNPACK_ALIGNMENT" else 0)
-    gl.glColor4f(*raster_color)  # glWindowPos takes the raster colour from the current colour
-    left, bottom = math.floor(x - chosen.xorig), math.floor(y - chosen.yorig)
-    for row, line in enumerate(bits(width, chosen.height, rows)):
-        edges = np.flatnonzero(np.diff(np.concatenate(([0], line.astype(np.int8), [0]))))
-        for start, stop in zip(edges[::2], edges[1::2], strict=True):
-            gl.glWindowPos3d(left + int(start), bottom + row, depth)
-            pixels = np.tile(np.array(raster_color, np.float32), int(stop - start))
-            gl.glDrawPixels(int(stop - start), 1, gl.GL_RGBA, gl.GL_FLOAT, pixels)
-    gl.glWindowPos3d(x + xmove, y + ymove, depth)
-    gl.glColor4f(*current_color)
+    gl.glBitmap(width, chosen.height, chosen.xorig, chosen.yorig, xmove, ymove, rows or None)
     for name, value in unpack.items():
         gl.glPixelStorei(getattr(gl, name), value)
-    if zoom != (1.0, 1.0):
-        gl.glPixelZoom(*zoom)

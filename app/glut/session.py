@@ -21,7 +21,6 @@ class Session:
         self.files = files
         self.native = isinstance(gl, NativeGL)
         self.bound: dict[str, object] = {}
-        self.pixel_transfer_changed = False  # glBitmap ignores it, glDrawPixels would not
         self.found_absent: list[str] = []  # names a program's `if not glX:` found missing, in order
 
     def __enter__(self):
@@ -60,8 +59,6 @@ class Session:
             if target is None:
                 raise NotImplementedError(self.missing_message(name, "GLUT"))
             return target
-        if name.startswith("glPixelTransfer") and not self.native:
-            return self._recording_transfer(_attribute(self.gl, name))
         target = _attribute(self.gl, name)
         if target is None and real_name:
             target = _attribute(self.gl, real_name)
@@ -95,16 +92,6 @@ class Session:
         if self.native or kind == "GLUT":
             return f"{name} ({where}) is not available to programs here ({kind})"
         return f"{name} ({where}) is not emulated yet; {GL_CALLS_HINT}"
-
-    def _recording_transfer(self, call):
-        scales = {int(getattr(self.gl, f"GL_{c}_SCALE")) for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH")}
-
-        def glPixelTransfer(pname, value):
-            if float(value) != (1.0 if int(pname) in scales else 0.0):  # GL's defaults: scale 1, rest 0
-                self.pixel_transfer_changed = True
-            return call(pname, value)
-
-        return glPixelTransfer if call is not None else None
 
     # --- GLUT's bitmap fonts -----------------------------------------------------------
     def glutBitmapCharacter(self, font, character):
@@ -160,11 +147,6 @@ class Session:
     def _bitmap(self, chosen, width, rows, xmove, ymove, height=None):
         if height == 0:
             chosen = fonts.Font(chosen.name, 0, 0.0, 0.0, chosen.glyphs)
-        if self.pixel_transfer_changed:
-            raise NotImplementedError(
-                f"glutBitmapCharacter ({place(self.files)}) after glPixelTransfer: the emulation draws "
-                "glyphs as pixel rectangles, which the transfer would change; glBitmap is not emulated yet"
-            )
         fonts.draw_emulated(self.gl, chosen, width, rows, xmove, ymove)
 
 

@@ -43,7 +43,9 @@ def test_corpus_tables_what_runs_what_matches_and_what_is_missing(tmp_path):
         rows["hello.py"]["runs_emulated"] and rows["hello.py"]["frame1"] == rows["hello.py"]["frame30"] == 1.0
     )
     assert not rows["missing.py"]["runs_emulated"]
-    assert rows["missing.py"]["emulated_missing"].startswith("glRectf (missing.py:9) is not emulated yet")
+    assert rows["missing.py"]["emulated_missing"].startswith(
+        "glPassThrough (missing.py:9) is not emulated yet"
+    )
     table = (tmp_path / "out" / "corpus.md").read_text()
     assert "| `hello.py` | yes | ✓ 100.00% | ✓ 100.00% |  |" in table
     assert "1 of 2 run on the emulation; 1 match Mesa on frames 1 and 30" in table
@@ -51,7 +53,7 @@ def test_corpus_tables_what_runs_what_matches_and_what_is_missing(tmp_path):
     assert text.startswith("before\n<!-- begin:corpus -->\n") and text.endswith(
         "<!-- end:corpus -->\nafter\n"
     )
-    assert "old" not in text and "| `missing.py` | no | — | — | glRectf (missing.py:9)" in text
+    assert "old" not in text and "| `missing.py` | no | — | — | glPassThrough (missing.py:9)" in text
 
 
 def test_corpus_needs_a_folder_or_download(tmp_path):
