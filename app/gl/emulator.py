@@ -41,6 +41,7 @@ from app.gl.entry_points import install_on_class, install_on_namespace
 from app.gl.errors import ErrorFlag
 from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
+from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
@@ -62,6 +63,7 @@ class EmulatedGL(
     DisplayListCalls,
     ImmediateCalls,
     GluCalls,
+    GluQuadricCalls,
     GlutCalls,
     RasterCalls,
     VertexArrayCalls,
@@ -159,6 +161,8 @@ class EmulatedGL(
 
 
 for _name, _value in GL.items():
+    setattr(EmulatedGL, _name, _value)
+for _name, _value in GLU_CONSTANTS.items():
     setattr(EmulatedGL, _name, _value)
 for _name in extensions.NAMES:
     setattr(EmulatedGL, _name, getattr(extensions, _name))
