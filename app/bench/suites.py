@@ -19,7 +19,7 @@ SUITES = {
     "viewer": "app.bench.viewer:bench_viewer",
     "scenes": "app.bench.scenes:bench_scenes",
     "startup": "app.bench.startup:bench_startup",
-    "vertex_arrays": "app.bench.vertex_arrays:bench_vertex_arrays",
+    "geometry": "app.bench.geometry:bench_geometry",
 }
 
 

@@ -10,11 +10,16 @@ quad.c computes in single precision where its variables are GLfloat and in doubl
 expression is (its angles are GLfloat, then passed to the double sin/cos; its radii and heights are
 the caller's GLdouble): the float32/float64 steps below follow it expression by expression, so the
 vertices are libGLU's to the bit. Texture coordinates are left out (no texturing yet); gluQuadricTexture
-still changes the sphere's tessellation as in libGLU (no fans at the poles)."""
+still changes the sphere's tessellation as in libGLU (no fans at the poles).
+
+Each shape is a pure function of its arguments and kept (`lru_cache`): a program drawing the same
+gluSphere every frame pays its tessellation (7 ms for 32 × 32 in Python) once, then only the calls.
+The lists returned are shared: callers must not change them."""
 
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -44,6 +49,7 @@ def _mul(a: float, b: float) -> float:
     return float(f32(a) * f32(b))
 
 
+@lru_cache(maxsize=64)
 def sphere(radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=OUTSIDE, texture=False):
     """gluSphere(GLU_FILL): fans at the poles (quad strips there too when texturing), quad strips between."""
     slices, stacks = min(slices, CACHE_SIZE - 1), min(stacks, CACHE_SIZE - 1)
@@ -133,6 +139,7 @@ def sphere(radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=
     return out + strips
 
 
+@lru_cache(maxsize=64)
 def cylinder(
     base: float, top: float, height: float, slices: int, stacks: int, normals=SMOOTH, orientation=OUTSIDE
 ):
@@ -174,6 +181,7 @@ def cylinder(
     return out
 
 
+@lru_cache(maxsize=64)
 def partial_disk(
     inner: float,
     outer: float,

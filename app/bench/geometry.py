@@ -1,5 +1,6 @@
-"""`bench vertex_arrays`: a lit sphere drawn from vertex arrays (glDrawArrays, glDrawElements) and the
-same vertices in immediate mode, emulated and on Mesa's native pipeline, side by side in one process.
+"""`bench geometry`: a lit sphere drawn from vertex arrays (glDrawArrays, glDrawElements) and the
+same vertices in immediate mode, and GLU's sphere and cylinder, emulated and on Mesa's native pipeline
+(libGLU there), side by side in one process.
 
 The sphere is a latitude-longitude grid of `SLICES` × `STACKS` quads as triangles (6 vertices each,
 6144 for 32 × 32), with unit normals. The emulation reads an array draw with numpy in one pass
@@ -81,10 +82,38 @@ def _methods(positions: np.ndarray, normals: np.ndarray):
             vertex(*p)
         gl.glEnd()
 
-    return {"glDrawArrays": arrays, "glDrawElements": elements, "immediate": immediate}
+    def glu_sphere(gl):
+        clear(gl)
+        gl.gluSphere(quadric(gl), 1.0, SLICES, STACKS)
+
+    def glu_cylinder(gl):
+        clear(gl)
+        gl.glPushMatrix()
+        gl.glTranslatef(0.0, 0.0, -1.0)
+        gl.gluCylinder(quadric(gl), 1.0, 0.5, 2.0, SLICES, 8)
+        gl.glPopMatrix()
+
+    return {
+        "glDrawArrays": arrays,
+        "glDrawElements": elements,
+        "immediate": immediate,
+        f"gluSphere {SLICES}x{STACKS}": glu_sphere,
+        f"gluCylinder {SLICES}x8": glu_cylinder,
+    }
 
 
-def bench_vertex_arrays(repeats: int = 20) -> list[dict]:
+_QUADRICS: dict[int, object] = {}
+
+
+def quadric(gl):
+    """One quadric per context, made on first use (gluNewQuadric)."""
+    key = id(gl)
+    if key not in _QUADRICS:
+        _QUADRICS[key] = gl.gluNewQuadric()
+    return _QUADRICS[key]
+
+
+def bench_geometry(repeats: int = 20) -> list[dict]:
     positions, normals = sphere_triangles()
     methods = _methods(positions, normals)
     samples: dict[str, list[float]] = {}
@@ -94,12 +123,16 @@ def bench_vertex_arrays(repeats: int = 20) -> list[dict]:
             for name, frame in methods.items():
                 label = name if pipeline == "emulated" else f"native {name}"
                 samples[label] = measure(lambda frame=frame, gl=gl: frame(gl), gl.glFinish, repeats)
+            _QUADRICS.pop(id(gl), None)
     rows = []
     for name in methods:
         pair = {name: samples[name], f"native {name}": samples[f"native {name}"]}
-        rows.append(
-            row(f"sphere {SLICES}x{STACKS} ({len(positions)} vertices), {name}", f"native {name}", pair)
+        label = (
+            name
+            if name.startswith("glu")
+            else f"sphere {SLICES}x{STACKS} ({len(positions)} vertices), {name}"
         )
+        rows.append(row(label, f"native {name}", pair))
     side = {"glDrawArrays": samples["glDrawArrays"], "immediate": samples["immediate"]}
     rows.append(row("emulated: vertex arrays vs immediate", "immediate", side))
     return rows
@@ -108,4 +141,4 @@ def bench_vertex_arrays(repeats: int = 20) -> list[dict]:
 if __name__ == "__main__":
     from app.bench.harness import table
 
-    print(table(bench_vertex_arrays()))
+    print(table(bench_geometry()))
