@@ -3,7 +3,7 @@ settings, and gluSphere, gluCylinder, gluDisk, gluPartialDisk drawn through glBe
 glVertex3f with exactly the calls libGLU makes (the tessellation is app/models/quadrics.py), so they
 go where libGLU's go: into the batch, or into the display list being compiled.
 
-Only GLU_FILL is drawn; GLU_LINE, GLU_POINT and GLU_SILHOUETTE raise NotImplementedError when a shape
+GLU_FILL and GLU_LINE are drawn; GLU_POINT and GLU_SILHOUETTE raise NotImplementedError when a shape
 is drawn with them. Invalid sizes draw nothing, as libGLU reports them only to a GLU_ERROR callback
 (gluQuadricCallback is not emulated)."""
 
@@ -25,7 +25,7 @@ GLU_CONSTANTS = {
     "GLU_FILL": 100012,
     "GLU_SILHOUETTE": 100013,
 }
-FILL = GLU_CONSTANTS["GLU_FILL"]
+FILL, LINE = GLU_CONSTANTS["GLU_FILL"], GLU_CONSTANTS["GLU_LINE"]
 DRAW_STYLES = {v: k for k, v in GLU_CONSTANTS.items() if v in (100010, 100011, 100012, 100013)}
 NORMALS = (quadrics.SMOOTH, quadrics.FLAT, quadrics.NONE)
 ORIENTATIONS = (quadrics.OUTSIDE, quadrics.INSIDE)
@@ -74,10 +74,11 @@ class GluQuadricCalls:
     def gluQuadricCallback(self, quad, which, callback) -> None:
         raise unsupported("gluQuadricCallback", "a GLU_ERROR callback")
 
-    def _filled(self, function: str, quad) -> Quadric:
+    def _drawable(self, function: str, quad) -> Quadric:
         quad = _quadric(function, quad)
-        if quad.draw_style != FILL:
-            raise unsupported(function, f"draw style {DRAW_STYLES[quad.draw_style]} (only GLU_FILL)")
+        if quad.draw_style not in (FILL, LINE):
+            style = DRAW_STYLES[quad.draw_style]
+            raise unsupported(function, f"draw style {style} (GLU_FILL and GLU_LINE are)")
         return quad
 
     def _issue(self, primitives) -> None:
@@ -92,19 +93,34 @@ class GluQuadricCalls:
                 self.glEnd()
 
     def gluSphere(self, quad, radius, slices, stacks) -> None:
-        q = self._filled("gluSphere", quad)
+        q = self._drawable("gluSphere", quad)
         if slices < 2 or stacks < 1 or radius < 0.0:
             return
         self._issue(
-            quadrics.sphere(float(radius), int(slices), int(stacks), q.normals, q.orientation, q.texture)
+            quadrics.sphere(
+                float(radius),
+                int(slices),
+                int(stacks),
+                q.normals,
+                q.orientation,
+                q.texture,
+                q.draw_style == LINE,
+            )
         )
 
     def gluCylinder(self, quad, base, top, height, slices, stacks) -> None:
-        q = self._filled("gluCylinder", quad)
+        q = self._drawable("gluCylinder", quad)
         if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
             return
         shape = quadrics.cylinder(
-            float(base), float(top), float(height), int(slices), int(stacks), q.normals, q.orientation
+            float(base),
+            float(top),
+            float(height),
+            int(slices),
+            int(stacks),
+            q.normals,
+            q.orientation,
+            q.draw_style == LINE,
         )
         self._issue(shape)
 
@@ -112,7 +128,7 @@ class GluQuadricCalls:
         self.gluPartialDisk(quad, inner, outer, slices, loops, 0.0, 360.0)
 
     def gluPartialDisk(self, quad, inner, outer, slices, loops, start, sweep) -> None:
-        q = self._filled("gluPartialDisk", quad)
+        q = self._drawable("gluPartialDisk", quad)
         if slices < 2 or loops < 1 or outer <= 0.0 or inner < 0.0 or inner > outer:
             return
         shape = quadrics.partial_disk(
@@ -124,5 +140,6 @@ class GluQuadricCalls:
             float(sweep),
             q.normals,
             q.orientation,
+            q.draw_style == LINE,
         )
         self._issue(shape)

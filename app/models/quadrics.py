@@ -1,5 +1,6 @@
 """GLU's quadrics as libGLU (SGI's GLU, Mesa's GLU 9.0, quad.c) makes them: gluSphere, gluCylinder and
-gluPartialDisk (gluDisk is a full one) in the GLU_FILL draw style, vertex for vertex and call for call.
+gluPartialDisk (gluDisk is a full one) in the GLU_FILL and GLU_LINE draw styles, vertex for vertex and
+call for call.
 
 Each shape is a list of primitives `(mode, calls)`: the glBegin mode and, in order, the calls libGLU
 makes inside it — ("n", x, y, z) for glNormal3f, ("v", x, y, z) for glVertex3f — and ("n", …) before
@@ -25,7 +26,7 @@ import numpy as np
 
 PI = 3.14159265358979323846
 CACHE_SIZE = 240
-GL_TRIANGLE_FAN, GL_QUAD_STRIP = 0x0006, 0x0008
+GL_LINE_STRIP, GL_TRIANGLE_FAN, GL_QUAD_STRIP = 0x0003, 0x0006, 0x0008
 SMOOTH, FLAT, NONE = 100000, 100001, 100002  # GLU_SMOOTH, GLU_FLAT, GLU_NONE
 OUTSIDE, INSIDE = 100020, 100021  # GLU_OUTSIDE, GLU_INSIDE
 f32 = np.float32
@@ -50,7 +51,9 @@ def _mul(a: float, b: float) -> float:
 
 
 @lru_cache(maxsize=64)
-def sphere(radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=OUTSIDE, texture=False):
+def sphere(
+    radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=OUTSIDE, texture=False, lines=False
+):
     """gluSphere(GLU_FILL): fans at the poles (quad strips there too when texturing), quad strips between."""
     slices, stacks = min(slices, CACHE_SIZE - 1), min(stacks, CACHE_SIZE - 1)
     outside = orientation == OUTSIDE
@@ -73,6 +76,29 @@ def sphere(radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=
     for cache in (sin1a, cos1a, sin3a, cos3a):
         cache.append(cache[0])
     sin2a, cos2a = sin1a, cos1a
+    if lines:  # GLU_LINE: the inner parallels, then the meridians, as line strips
+        out = []
+        for j in range(1, stacks):
+            s1, c1, s2, c2 = sin1b[j], cos1b[j], sin2b[j], cos2b[j]
+            calls = []
+            for i in range(slices + 1):
+                if normals == FLAT:
+                    calls.append(("n", _mul(sin3a[i], s2), _mul(cos3a[i], s2), c2))
+                elif normals == SMOOTH:
+                    calls.append(("n", _mul(sin2a[i], s2), _mul(cos2a[i], s2), c2))
+                calls.append(("v", _mul(s1, sin1a[i]), _mul(s1, cos1a[i]), c1))
+            out.append((GL_LINE_STRIP, calls))
+        for i in range(slices):
+            s1, c1, s2, c2 = sin1a[i], cos1a[i], sin2a[i], cos2a[i]
+            calls = []
+            for j in range(stacks + 1):
+                if normals == FLAT:
+                    calls.append(("n", _mul(s2, sin3b[j]), _mul(c2, sin3b[j]), cos3b[j]))
+                elif normals == SMOOTH:
+                    calls.append(("n", _mul(s2, sin2b[j]), _mul(c2, sin2b[j]), cos2b[j]))
+                calls.append(("v", _mul(s1, sin1b[j]), _mul(c1, sin1b[j]), cos1b[j]))
+            out.append((GL_LINE_STRIP, calls))
+        return out
 
     def smooth_normal(i: int, s: float, c: float) -> tuple:
         return ("n", _mul(sin2a[i], s), _mul(cos2a[i], s), c)
@@ -141,7 +167,14 @@ def sphere(radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=
 
 @lru_cache(maxsize=64)
 def cylinder(
-    base: float, top: float, height: float, slices: int, stacks: int, normals=SMOOTH, orientation=OUTSIDE
+    base: float,
+    top: float,
+    height: float,
+    slices: int,
+    stacks: int,
+    normals=SMOOTH,
+    orientation=OUTSIDE,
+    lines=False,
 ):
     """gluCylinder(GLU_FILL): one quad strip per stack, from z = 0 (radius `base`) to `height`."""
     slices = min(slices, CACHE_SIZE - 1)
@@ -164,6 +197,30 @@ def cylinder(
     for cache in (sin_c, cos_c, sin2, cos2, sin3, cos3):
         cache.append(cache[0])
     out = []
+
+    def ring(j: int) -> tuple[float, float]:
+        return _f(j * height / stacks), _f(base - float(f32(delta) * (f32(j) / f32(stacks))))
+
+    if lines:  # GLU_LINE: a circle per stack boundary, then a line per slice
+        for j in range(stacks + 1):
+            z, r = ring(j)
+            calls = []
+            for i in range(slices + 1):
+                if normals == FLAT:
+                    calls.append(("n", sin3[i], cos3[i], z_normal))
+                elif normals == SMOOTH:
+                    calls.append(("n", sin2[i], cos2[i], z_normal))
+                calls.append(("v", _mul(r, sin_c[i]), _mul(r, cos_c[i]), z))
+            out.append((GL_LINE_STRIP, calls))
+        for i in range(slices):
+            if normals in (FLAT, SMOOTH):
+                out.append((None, [("n", sin2[i], cos2[i], 0.0)]))
+            calls = []
+            for j in range(stacks + 1):
+                z, r = ring(j)
+                calls.append(("v", _mul(r, sin_c[i]), _mul(r, cos_c[i]), z))
+            out.append((GL_LINE_STRIP, calls))
+        return out
     for j in range(stacks):
         z_low, z_high = _f(j * height / stacks), _f((j + 1) * height / stacks)
         r_low = _f(base - float(f32(delta) * (f32(j) / f32(stacks))))
@@ -191,6 +248,7 @@ def partial_disk(
     sweep: float,
     normals=SMOOTH,
     orientation=OUTSIDE,
+    lines=False,
 ):
     """gluPartialDisk(GLU_FILL) (gluDisk: start 0, sweep 360): a fan in the middle where the inner
     radius is 0, quad strips for the loops outside it, the normal +z (-z inside) set once before."""
@@ -213,6 +271,23 @@ def partial_disk(
     def radius_at(j: int) -> float:
         return _f(outer - float(f32(delta) * (f32(j) / f32(loops))))
 
+    if lines:  # GLU_LINE: the loops' circles, then the spokes
+        if inner == outer:
+            circle = [("v", _f(inner * sin_c[i]), _f(inner * cos_c[i]), 0.0) for i in range(slices + 1)]
+            return out + [(GL_LINE_STRIP, circle)]
+        for j in range(loops + 1):
+            r = radius_at(j)
+            out.append(
+                (GL_LINE_STRIP, [("v", _mul(r, sin_c[i]), _mul(r, cos_c[i]), 0.0) for i in range(slices + 1)])
+            )
+        spokes = slices if sweep == 360.0 else slices + 1
+        for i in range(spokes):
+            calls = [
+                ("v", _mul(radius_at(j), sin_c[i]), _mul(radius_at(j), cos_c[i]), 0.0)
+                for j in range(loops + 1)
+            ]
+            out.append((GL_LINE_STRIP, calls))
+        return out
     if inner == 0.0:
         finish = loops - 1
         r = radius_at(loops - 1)

@@ -18,10 +18,19 @@ SHAPES = {
     "annulus": lambda gl, q: gl.gluDisk(q, 0.4, 1.1, 9, 2),
     "partial-disk": lambda gl, q: gl.gluPartialDisk(q, 0.3, 1.0, 10, 3, 30.0, 200.0),
     "partial-disk-negative": lambda gl, q: gl.gluPartialDisk(q, 0.0, 1.0, 7, 2, 100.0, -120.0),
+    "ring": lambda gl, q: gl.gluDisk(q, 0.7, 0.7, 12, 1),  # inner = outer: one circle in GLU_LINE
 }
 
 
-def scene(gl, shape, normals="GLU_SMOOTH", orientation="GLU_OUTSIDE", shade="GL_SMOOTH", texture=False):
+def scene(
+    gl,
+    shape,
+    normals="GLU_SMOOTH",
+    orientation="GLU_OUTSIDE",
+    shade="GL_SMOOTH",
+    texture=False,
+    style="GLU_FILL",
+):
     camera(gl, 4.0)
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
     gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
@@ -36,13 +45,14 @@ def scene(gl, shape, normals="GLU_SMOOTH", orientation="GLU_OUTSIDE", shade="GL_
     q = gl.gluNewQuadric()
     gl.gluQuadricNormals(q, getattr(gl, normals))
     gl.gluQuadricOrientation(q, getattr(gl, orientation))
+    gl.gluQuadricDrawStyle(q, getattr(gl, style))
     if texture:
         gl.gluQuadricTexture(q, gl.GL_TRUE)
     SHAPES[shape](gl, q)
     gl.gluDeleteQuadric(q)
 
 
-@pytest.mark.parametrize("shape", list(SHAPES))
+@pytest.mark.parametrize("shape", [s for s in SHAPES if s != "ring"])
 @pytest.mark.parametrize("normals", ["GLU_SMOOTH", "GLU_FLAT", "GLU_NONE"])
 @pytest.mark.parametrize("orientation", ["GLU_OUTSIDE", "GLU_INSIDE"])
 def test_quadrics_match_libglu(shape, normals, orientation):
@@ -53,6 +63,12 @@ def test_quadrics_match_libglu(shape, normals, orientation):
 @pytest.mark.parametrize("normals", ["GLU_SMOOTH", "GLU_FLAT"])
 def test_flat_shaded_quadrics_match_libglu(shape, normals):
     assert_matches(lambda gl: scene(gl, shape, normals, shade="GL_FLAT"), (32, 32))
+
+
+@pytest.mark.parametrize("shape", [*SHAPES, "ring"])
+@pytest.mark.parametrize("normals", ["GLU_SMOOTH", "GLU_FLAT", "GLU_NONE"])
+def test_line_style_quadrics_match_libglu(shape, normals):
+    assert_matches(lambda gl: scene(gl, shape, normals, style="GLU_LINE"), (32, 32))
 
 
 @pytest.mark.parametrize("orientation", ["GLU_OUTSIDE", "GLU_INSIDE"])
@@ -85,8 +101,8 @@ def test_quadrics_in_a_display_list_match_libglu():
 def test_draw_styles_other_than_fill_are_refused_by_name():
     with app.headless((16, 16), backend="auto") as gl:
         q = gl.gluNewQuadric()
-        gl.gluQuadricDrawStyle(q, gl.GLU_LINE)
-        with pytest.raises(NotImplementedError, match="gluSphere: draw style GLU_LINE"):
+        gl.gluQuadricDrawStyle(q, gl.GLU_SILHOUETTE)
+        with pytest.raises(NotImplementedError, match="gluSphere: draw style GLU_SILHOUETTE"):
             gl.gluSphere(q, 1.0, 8, 8)
         with pytest.raises(TypeError, match="gluCylinder: 3 is not a quadric"):
             gl.gluCylinder(3, 1.0, 1.0, 1.0, 8, 1)
