@@ -209,3 +209,57 @@ class VertexArrayCalls:
         if vertex is not None:
             position = tuple(float(v) for v in vertex.read(at, "glArrayElement")[0])
             current.vertex4(*(position + (0.0, 1.0)[vertex.size - 2 :] if vertex.size < 4 else position))
+
+
+# PyOpenGL's typed spellings: glVertexPointerd(array) and the like take the size from the array's last
+# dimension and the type from the suffix; glDrawElementsui(mode, indices) counts the indices.
+SUFFIX_TYPES = {
+    "b": GL["GL_BYTE"],
+    "ub": GL["GL_UNSIGNED_BYTE"],
+    "s": GL["GL_SHORT"],
+    "us": GL["GL_UNSIGNED_SHORT"],
+    "i": GL["GL_INT"],
+    "ui": GL["GL_UNSIGNED_INT"],
+    "f": GL["GL_FLOAT"],
+    "d": GL["GL_DOUBLE"],
+}
+TYPED_POINTERS = {
+    "glVertexPointer": ("b", "s", "i", "f", "d"),
+    "glNormalPointer": ("b", "s", "i", "f", "d"),
+    "glColorPointer": ("b", "ub", "s", "us", "i", "ui", "f", "d"),
+    "glTexCoordPointer": ("b", "s", "i", "f", "d"),
+}
+
+
+def _typed_pointer(base: str, suffix: str):
+    gl_type = SUFFIX_TYPES[suffix]
+    dtype = TYPES[gl_type][0]
+
+    def call(self, pointer) -> None:
+        array = np.asarray(pointer, dtype=dtype)
+        if base == "glNormalPointer":
+            return self.glNormalPointer(gl_type, 0, array)
+        size = array.shape[-1] if array.ndim > 1 else 1
+        return getattr(self, base)(size, gl_type, 0, array)
+
+    call.__name__ = call.__qualname__ = base + suffix
+    return call
+
+
+def _typed_elements(suffix: str):
+    gl_type = SUFFIX_TYPES[suffix]
+    dtype = TYPES[gl_type][0]
+
+    def call(self, mode, indices) -> None:
+        array = np.asarray(indices, dtype=dtype).reshape(-1)
+        return self.glDrawElements(mode, array.size, gl_type, array)
+
+    call.__name__ = call.__qualname__ = "glDrawElements" + suffix
+    return call
+
+
+for _base, _suffixes in TYPED_POINTERS.items():
+    for _suffix in _suffixes:
+        setattr(VertexArrayCalls, _base + _suffix, _typed_pointer(_base, _suffix))
+for _suffix in ("ub", "us", "ui"):
+    setattr(VertexArrayCalls, "glDrawElements" + _suffix, _typed_elements(_suffix))

@@ -317,3 +317,20 @@ def test_array_draws_between_immediate_primitives_keep_their_order():
         gl.glEnd()
 
     assert_matches(program, (32, 32))
+
+
+def test_pyopengls_typed_spellings_match_native():
+    def program(gl):
+        unlit(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glVertexPointerd(np.array(SQUARE, np.float64))
+        gl.glColorPointerub(np.array(SQUARE_COLOURS, np.uint8))
+        gl.glDrawElementsui(gl.GL_TRIANGLE_FAN, [4, 0, 1, 2, 3, 0])
+        gl.glVertexPointerf(np.array(SQUARE, np.float32) * 0.5)
+        gl.glColorPointerf(np.ones((5, 4), np.float32))
+        gl.glDrawElementsus(gl.GL_LINE_LOOP, [0, 1, 2, 3])
+        gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    assert_matches(program, (32, 32))
