@@ -6,6 +6,7 @@ import numpy as np
 
 from app.enums import GL, extensions
 from app.gl import transforms
+from app.gl.client_arrays import ARRAYS as CLIENT_ARRAYS
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
@@ -138,6 +139,8 @@ class StateCalls:
 
     @command(flush=False, compiled=IMMEDIATE)
     def glIsEnabled(self, cap) -> bool:
+        if cap in CLIENT_ARRAYS:  # vertex arrays: client state (app/gl/client_arrays.py)
+            return int(cap) in self.client_arrays.enabled
         return int(cap) in self.state.enabled
 
     @command()

@@ -334,3 +334,14 @@ def test_pyopengls_typed_spellings_match_native():
         gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
     assert_matches(program, (32, 32))
+
+
+def test_is_enabled_reports_the_client_arrays():
+    with app.headless((16, 16), backend="auto") as gl:
+        assert not gl.glIsEnabled(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glInterleavedArrays(gl.GL_N3F_V3F, 0, np.zeros(12, np.float32))
+        assert gl.glIsEnabled(gl.GL_VERTEX_ARRAY) and gl.glIsEnabled(gl.GL_NORMAL_ARRAY)
+        assert not gl.glIsEnabled(gl.GL_COLOR_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        assert not gl.glIsEnabled(gl.GL_VERTEX_ARRAY)
