@@ -97,21 +97,21 @@ class Batch:
         # Edge flags (app/gl/polygon_edges.py) of each part's triangles, kept only while line mode
         # needs them: (flags, flags of the clipped indices) or None where every edge is drawn.
         self.edge_parts: list[tuple | None] = []
-        # A vertex-array draw's vertices, already float32 (n, floats of the layout): such a draw
-        # is batched alone, so its array goes to the draw as it is, not through a list.
-        self.array: np.ndarray | None = None
+        # Vertex-array draws' vertices, already float32 (n, floats of the layout): they are batched
+        # apart from glVertex lists, so their arrays go to the draw as they are (joined when several).
+        self.arrays: list[np.ndarray] = []
 
     def add(
         self, key: tuple[str, str], vertices: list[float], indices: np.ndarray, clipped=None, edges=None
     ) -> bool:
-        """Append; False when the kind or layout differs, or an array meets other vertices (the
+        """Append; False when the kind or layout differs, or an array meets a list of vertices (the
         caller flushes and adds again). `vertices`: a flat list, or one draw's float32 array."""
         is_array = isinstance(vertices, np.ndarray)
-        if self.key is not None and (key != self.key or is_array or self.array is not None):
+        if self.key is not None and (key != self.key or is_array != bool(self.arrays)):
             return False
         self.key = key
         if is_array:
-            self.array = vertices
+            self.arrays.append(vertices)
         else:
             self.values += vertices
         self.index_parts.append(indices)
@@ -134,7 +134,10 @@ class Batch:
         if not self.index_parts:
             return None
         key = self.key
-        vertices = self.array if self.array is not None else to_array([self.values], FLOATS[key[1]])
+        if self.arrays:
+            vertices = self.arrays[0] if len(self.arrays) == 1 else np.concatenate(self.arrays)
+        else:
+            vertices = to_array([self.values], FLOATS[key[1]])
         parts = self.index_parts
         clipped = (
             is_clipped is not None and any(c is not None for c in self.clipped_parts) and is_clipped(vertices)
@@ -159,5 +162,5 @@ class Batch:
             )
         self.key, self.values, self.index_parts, self.clipped_parts = None, [], [], []
         self.offsets, self.count, self.divisible, self.edge_parts = [], 0, True, []
-        self.array = None
+        self.arrays = []
         return key, vertices, indices, edges

@@ -10,7 +10,11 @@ is drawn with them. Invalid sizes draw nothing, as libGLU reports them only to a
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
+import numpy as np
+
+from app.gl.batch import LIT
 from app.gl.commands import unsupported
 from app.models import quadrics
 
@@ -39,6 +43,37 @@ class Quadric:
     texture: bool = False
     orientation: int = quadrics.OUTSIDE
     draw_style: int = FILL
+
+
+SHAPES = {"sphere": quadrics.sphere, "cylinder": quadrics.cylinder, "partial_disk": quadrics.partial_disk}
+
+
+@lru_cache(maxsize=64)
+def primitive_arrays(shape: str, *args) -> tuple:
+    """The shape's primitives (app/models/quadrics.py, called with `args`) each as (mode, positions
+    (n, 3), normals (n, 3), rows with no normal of libGLU's yet (bool (n,) or None), the last normal
+    set or None); made once for the same arguments."""
+    return tuple(_primitive_arrays(mode, calls) for mode, calls in SHAPES[shape](*args))
+
+
+def _primitive_arrays(mode, calls):
+    positions, normals, missing = [], [], []
+    normal = None
+    for kind, x, y, z in calls:
+        if kind == "n":
+            normal = (x, y, z)
+        else:
+            positions.append((x, y, z))
+            normals.append(normal or (0.0, 0.0, 0.0))
+            missing.append(normal is None)
+    holes = np.array(missing, bool)
+    return (
+        mode,
+        np.array(positions, np.float32).reshape(-1, 3),
+        np.array(normals, np.float32).reshape(-1, 3),
+        holes if holes.any() else None,
+        normal,
+    )
 
 
 def _quadric(function: str, quad) -> Quadric:
@@ -81,38 +116,50 @@ class GluQuadricCalls:
             raise unsupported(function, f"draw style {style} (GLU_FILL and GLU_LINE are)")
         return quad
 
-    def _issue(self, primitives) -> None:
-        """libGLU's calls: glBegin, glNormal3f and glVertex3f in its order."""
-        normal, vertex = self.current.normal3, self.current.vertex3
-        for mode, calls in primitives:
+    def _issue(self, shape: str, *args) -> None:
+        """libGLU's calls, with what they leave: each primitive goes to assembly as one array of its
+        vertices (positions, libGLU's normals, the current normal where libGLU sets none yet), and
+        the current normal is the last one libGLU set, as after its glNormal3f calls."""
+        current, assembly = self.current, self.assembly
+        if assembly.mode is not None:  # glBegin inside glBegin: GL's error, as libGLU's would get
+            return self.errors.record("GL_INVALID_OPERATION", "a GLU quadric between glBegin and glEnd")
+        for mode, positions, normals, missing, last in primitive_arrays(shape, *args):
             if mode is not None:
-                self.glBegin(mode)
-            for kind, x, y, z in calls:
-                (vertex if kind == "v" else normal)(x, y, z)
-            if mode is not None:
-                self.glEnd()
+                assembly.begin(mode)
+                values = np.array(current.values, dtype=np.float32)
+                rows = np.empty((len(positions), 4 + values.size), np.float32)
+                rows[:, 4:] = values
+                rows[:, :3] = positions
+                rows[:, 3] = 1.0
+                at = 4 if assembly.layout == LIT else 8  # the normal's columns in the layout
+                if missing is None:
+                    rows[:, at : at + 3] = normals
+                else:
+                    rows[~missing, at : at + 3] = normals[~missing]
+                assembly.end(vertices=rows)
+            if last is not None:
+                current.set_normal(last)
 
     def gluSphere(self, quad, radius, slices, stacks) -> None:
         q = self._drawable("gluSphere", quad)
         if slices < 2 or stacks < 1 or radius < 0.0:
             return
-        self._issue(
-            quadrics.sphere(
-                float(radius),
-                int(slices),
-                int(stacks),
-                q.normals,
-                q.orientation,
-                q.texture,
-                q.draw_style == LINE,
-            )
+        args = (
+            float(radius),
+            int(slices),
+            int(stacks),
+            q.normals,
+            q.orientation,
+            q.texture,
+            q.draw_style == LINE,
         )
+        self._issue("sphere", *args)
 
     def gluCylinder(self, quad, base, top, height, slices, stacks) -> None:
         q = self._drawable("gluCylinder", quad)
         if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
             return
-        shape = quadrics.cylinder(
+        args = (
             float(base),
             float(top),
             float(height),
@@ -122,7 +169,7 @@ class GluQuadricCalls:
             q.orientation,
             q.draw_style == LINE,
         )
-        self._issue(shape)
+        self._issue("cylinder", *args)
 
     def gluDisk(self, quad, inner, outer, slices, loops) -> None:
         self.gluPartialDisk(quad, inner, outer, slices, loops, 0.0, 360.0)
@@ -131,7 +178,7 @@ class GluQuadricCalls:
         q = self._drawable("gluPartialDisk", quad)
         if slices < 2 or loops < 1 or outer <= 0.0 or inner < 0.0 or inner > outer:
             return
-        shape = quadrics.partial_disk(
+        args = (
             float(inner),
             float(outer),
             int(slices),
@@ -142,4 +189,4 @@ class GluQuadricCalls:
             q.orientation,
             q.draw_style == LINE,
         )
-        self._issue(shape)
+        self._issue("partial_disk", *args)
