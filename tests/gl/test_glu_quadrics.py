@@ -109,3 +109,16 @@ def test_draw_styles_other_than_fill_are_refused_by_name():
         gl.gluQuadricDrawStyle(q, gl.GLU_FILL)
         gl.gluSphere(q, 1.0, 1, 8)  # too few slices: libGLU draws nothing, no GL error
         assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+@pytest.mark.parametrize("shape", ["sphere", "cylinder", "disk"])
+def test_the_current_normal_after_a_quadric_is_libglus_last(shape):
+    def program(gl):
+        scene(gl, shape)
+        gl.glBegin(gl.GL_TRIANGLES)  # no glNormal: lit with the normal libGLU left current
+        gl.glVertex3f(-1.0, -1.0, 0.5)
+        gl.glVertex3f(1.0, -1.0, 0.5)
+        gl.glVertex3f(0.0, 1.0, 0.5)
+        gl.glEnd()
+
+    assert_matches(program, (32, 32))
