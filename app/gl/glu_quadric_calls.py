@@ -3,8 +3,9 @@ settings, and gluSphere, gluCylinder, gluDisk, gluPartialDisk drawn through glBe
 glVertex3f with exactly the calls libGLU makes (the tessellation is app/models/quadrics.py), so they
 go where libGLU's go: into the batch, or into the display list being compiled.
 
-GLU_FILL and GLU_LINE are drawn; GLU_POINT and GLU_SILHOUETTE raise NotImplementedError when a shape
-is drawn with them. Invalid sizes draw nothing, as libGLU reports them only to a GLU_ERROR callback
+GLU_FILL and GLU_LINE are drawn, GLU_SILHOUETTE for disks and for spheres without GLU_FLAT normals;
+the rest raises NotImplementedError when a shape is drawn (GLU_POINT with GLU_FLAT normals and the
+flat-normal silhouette read a normal cache libGLU never fills). Invalid sizes draw nothing, as libGLU reports them only to a GLU_ERROR callback
 (gluQuadricCallback is not emulated)."""
 
 from __future__ import annotations
@@ -29,7 +30,8 @@ GLU_CONSTANTS = {
     "GLU_FILL": 100012,
     "GLU_SILHOUETTE": 100013,
 }
-FILL, LINE = GLU_CONSTANTS["GLU_FILL"], GLU_CONSTANTS["GLU_LINE"]
+FILL, LINE, SILHOUETTE = (GLU_CONSTANTS[f"GLU_{name}"] for name in ("FILL", "LINE", "SILHOUETTE"))
+STYLES = {FILL: "fill", LINE: "line", SILHOUETTE: "silhouette"}  # the model's names (app/models/quadrics.py)
 DRAW_STYLES = {v: k for k, v in GLU_CONSTANTS.items() if v in (100010, 100011, 100012, 100013)}
 NORMALS = (quadrics.SMOOTH, quadrics.FLAT, quadrics.NONE)
 ORIENTATIONS = (quadrics.OUTSIDE, quadrics.INSIDE)
@@ -111,9 +113,9 @@ class GluQuadricCalls:
 
     def _drawable(self, function: str, quad) -> Quadric:
         quad = _quadric(function, quad)
-        if quad.draw_style not in (FILL, LINE):
+        if quad.draw_style not in STYLES:
             style = DRAW_STYLES[quad.draw_style]
-            raise unsupported(function, f"draw style {style} (GLU_FILL and GLU_LINE are)")
+            raise unsupported(function, f"draw style {style} (GLU_FILL, GLU_LINE and GLU_SILHOUETTE are)")
         return quad
 
     def _issue(self, shape: str, *args) -> None:
@@ -142,6 +144,9 @@ class GluQuadricCalls:
 
     def gluSphere(self, quad, radius, slices, stacks) -> None:
         q = self._drawable("gluSphere", quad)
+        if q.draw_style == SILHOUETTE and q.normals == quadrics.FLAT:
+            # libGLU reads its vertex-normal cache there without having filled it
+            raise unsupported("gluSphere", "GLU_SILHOUETTE with GLU_FLAT normals")
         if slices < 2 or stacks < 1 or radius < 0.0:
             return
         args = (
@@ -151,12 +156,14 @@ class GluQuadricCalls:
             q.normals,
             q.orientation,
             q.texture,
-            q.draw_style == LINE,
+            STYLES[q.draw_style],
         )
         self._issue("sphere", *args)
 
     def gluCylinder(self, quad, base, top, height, slices, stacks) -> None:
         q = self._drawable("gluCylinder", quad)
+        if q.draw_style == SILHOUETTE:
+            raise unsupported("gluCylinder", "draw style GLU_SILHOUETTE")
         if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
             return
         args = (
@@ -167,7 +174,7 @@ class GluQuadricCalls:
             int(stacks),
             q.normals,
             q.orientation,
-            q.draw_style == LINE,
+            STYLES[q.draw_style],
         )
         self._issue("cylinder", *args)
 
@@ -187,6 +194,6 @@ class GluQuadricCalls:
             float(sweep),
             q.normals,
             q.orientation,
-            q.draw_style == LINE,
+            STYLES[q.draw_style],
         )
         self._issue("partial_disk", *args)

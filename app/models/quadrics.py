@@ -1,5 +1,5 @@
 """GLU's quadrics as libGLU (SGI's GLU, Mesa's GLU 9.0, quad.c) makes them: gluSphere, gluCylinder and
-gluPartialDisk (gluDisk is a full one) in the GLU_FILL and GLU_LINE draw styles, vertex for vertex and
+gluPartialDisk (gluDisk is a full one) in the GLU_FILL, GLU_LINE and GLU_SILHOUETTE draw styles, vertex for vertex and
 call for call.
 
 Each shape is a list of primitives `(mode, calls)`: the glBegin mode and, in order, the calls libGLU
@@ -52,7 +52,7 @@ def _mul(a: float, b: float) -> float:
 
 @lru_cache(maxsize=64)
 def sphere(
-    radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=OUTSIDE, texture=False, lines=False
+    radius: float, slices: int, stacks: int, normals=SMOOTH, orientation=OUTSIDE, texture=False, style="fill"
 ):
     """gluSphere(GLU_FILL): fans at the poles (quad strips there too when texturing), quad strips between."""
     slices, stacks = min(slices, CACHE_SIZE - 1), min(stacks, CACHE_SIZE - 1)
@@ -76,7 +76,7 @@ def sphere(
     for cache in (sin1a, cos1a, sin3a, cos3a):
         cache.append(cache[0])
     sin2a, cos2a = sin1a, cos1a
-    if lines:  # GLU_LINE: the inner parallels, then the meridians, as line strips
+    if style != "fill":  # GLU_LINE and GLU_SILHOUETTE: the inner parallels, then the meridians
         out = []
         for j in range(1, stacks):
             s1, c1, s2, c2 = sin1b[j], cos1b[j], sin2b[j], cos2b[j]
@@ -174,7 +174,7 @@ def cylinder(
     stacks: int,
     normals=SMOOTH,
     orientation=OUTSIDE,
-    lines=False,
+    style="fill",
 ):
     """gluCylinder(GLU_FILL): one quad strip per stack, from z = 0 (radius `base`) to `height`."""
     slices = min(slices, CACHE_SIZE - 1)
@@ -201,8 +201,8 @@ def cylinder(
     def ring(j: int) -> tuple[float, float]:
         return _f(j * height / stacks), _f(base - float(f32(delta) * (f32(j) / f32(stacks))))
 
-    if lines:  # GLU_LINE: a circle per stack boundary, then a line per slice
-        for j in range(stacks + 1):
+    if style != "fill":  # GLU_LINE: a circle per stack boundary, then (GLU_SILHOUETTE: only) the slices
+        for j in range(stacks + 1 if style == "line" else 0):
             z, r = ring(j)
             calls = []
             for i in range(slices + 1):
@@ -248,7 +248,7 @@ def partial_disk(
     sweep: float,
     normals=SMOOTH,
     orientation=OUTSIDE,
-    lines=False,
+    style="fill",
 ):
     """gluPartialDisk(GLU_FILL) (gluDisk: start 0, sweep 360): a fan in the middle where the inner
     radius is 0, quad strips for the loops outside it, the normal +z (-z inside) set once before."""
@@ -271,7 +271,27 @@ def partial_disk(
     def radius_at(j: int) -> float:
         return _f(outer - float(f32(delta) * (f32(j) / f32(loops))))
 
-    if lines:  # GLU_LINE: the loops' circles, then the spokes
+    if style == "silhouette":  # the outer and inner circles, and the two edges of a partial disk
+        if sweep < 360.0:
+            for i in (0, slices):
+                out.append(
+                    (
+                        GL_LINE_STRIP,
+                        [
+                            ("v", _mul(radius_at(j), sin_c[i]), _mul(radius_at(j), cos_c[i]), 0.0)
+                            for j in range(loops + 1)
+                        ],
+                    )
+                )
+        for j in (0, loops):
+            r = radius_at(j)
+            out.append(
+                (GL_LINE_STRIP, [("v", _mul(r, sin_c[i]), _mul(r, cos_c[i]), 0.0) for i in range(slices + 1)])
+            )
+            if inner == outer:
+                break
+        return out
+    if style == "line":  # the loops' circles, then the spokes
         if inner == outer:
             circle = [("v", _f(inner * sin_c[i]), _f(inner * cos_c[i]), 0.0) for i in range(slices + 1)]
             return out + [(GL_LINE_STRIP, circle)]

@@ -65,10 +65,22 @@ def test_flat_shaded_quadrics_match_libglu(shape, normals):
     assert_matches(lambda gl: scene(gl, shape, normals, shade="GL_FLAT"), (32, 32))
 
 
-@pytest.mark.parametrize("shape", [*SHAPES, "ring"])
-@pytest.mark.parametrize("normals", ["GLU_SMOOTH", "GLU_FLAT", "GLU_NONE"])
-def test_line_style_quadrics_match_libglu(shape, normals):
-    assert_matches(lambda gl: scene(gl, shape, normals, style="GLU_LINE"), (32, 32))
+def _drawn_in_line_styles():
+    """(shape, normals, style): every line-style case but those the emulation refuses (the
+    cylinder's silhouette, the flat-normal sphere's: test_draw_styles_the_emulation_refuses_are_named)."""
+    for shape in [*SHAPES, "ring"]:
+        for normals in ("GLU_SMOOTH", "GLU_FLAT", "GLU_NONE"):
+            for style in ("GLU_LINE", "GLU_SILHOUETTE"):
+                refused = shape in ("cylinder", "cone") or (
+                    shape.startswith("sphere") and normals == "GLU_FLAT"
+                )
+                if style == "GLU_LINE" or not refused:
+                    yield shape, normals, style
+
+
+@pytest.mark.parametrize(("shape", "normals", "style"), list(_drawn_in_line_styles()))
+def test_line_style_quadrics_match_libglu(shape, normals, style):
+    assert_matches(lambda gl: scene(gl, shape, normals, style=style), (32, 32))
 
 
 @pytest.mark.parametrize("orientation", ["GLU_OUTSIDE", "GLU_INSIDE"])
@@ -98,11 +110,17 @@ def test_quadrics_in_a_display_list_match_libglu():
     assert_matches(program, (32, 32))
 
 
-def test_draw_styles_other_than_fill_are_refused_by_name():
+def test_draw_styles_the_emulation_refuses_are_named():
     with app.headless((16, 16), backend="auto") as gl:
         q = gl.gluNewQuadric()
+        gl.gluQuadricDrawStyle(q, gl.GLU_POINT)
+        with pytest.raises(NotImplementedError, match="gluSphere: draw style GLU_POINT"):
+            gl.gluSphere(q, 1.0, 8, 8)
         gl.gluQuadricDrawStyle(q, gl.GLU_SILHOUETTE)
-        with pytest.raises(NotImplementedError, match="gluSphere: draw style GLU_SILHOUETTE"):
+        with pytest.raises(NotImplementedError, match="gluCylinder: draw style GLU_SILHOUETTE"):
+            gl.gluCylinder(q, 1.0, 1.0, 1.0, 8, 1)
+        gl.gluQuadricNormals(q, gl.GLU_FLAT)
+        with pytest.raises(NotImplementedError, match="gluSphere: GLU_SILHOUETTE with GLU_FLAT"):
             gl.gluSphere(q, 1.0, 8, 8)
         with pytest.raises(TypeError, match="gluCylinder: 3 is not a quadric"):
             gl.gluCylinder(3, 1.0, 1.0, 1.0, 8, 1)
