@@ -108,9 +108,6 @@ class GluQuadricCalls:
         # tessellation already follows it, as libGLU's does.
         _quadric("gluQuadricTexture", quad).texture = bool(texture)
 
-    def gluQuadricCallback(self, quad, which, callback) -> None:
-        raise unsupported("gluQuadricCallback", "a GLU_ERROR callback")
-
     def _drawable(self, function: str, quad) -> Quadric:
         quad = _quadric(function, quad)
         if quad.draw_style not in STYLES:

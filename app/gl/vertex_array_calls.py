@@ -84,12 +84,6 @@ class VertexArrayCalls:
         # Kept for when texturing exists; no draw reads it yet (glEnable(GL_TEXTURE_2D) is refused).
         self._pointer("glTexCoordPointer", TEXTURE_COORD_ARRAY, size, type, stride, pointer)
 
-    def glIndexPointer(self, *args) -> None:
-        raise unsupported("glIndexPointer", "colour-index mode")
-
-    def glEdgeFlagPointer(self, *args) -> None:
-        raise unsupported("glEdgeFlagPointer", "an edge-flag array")
-
     @command(flush=False, compiled=IMMEDIATE)
     def glInterleavedArrays(self, format, stride, pointer) -> None:  # noqa: A002
         layout = INTERLEAVED.get(format)
@@ -223,7 +217,7 @@ SUFFIX_TYPES = {
     "f": GL["GL_FLOAT"],
     "d": GL["GL_DOUBLE"],
 }
-TYPED_POINTERS = {
+TYPED_POINTERS = {  # glIndexPointer and glEdgeFlagPointer are not emulated: no index or edge-flag arrays
     "glVertexPointer": ("b", "s", "i", "f", "d"),
     "glNormalPointer": ("b", "s", "i", "f", "d"),
     "glColorPointer": ("b", "ub", "s", "us", "i", "ui", "f", "d"),
