@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 
 from app.gl.bitmap import unpack_bits
-from app.gl.commands import command
+from app.gl.commands import command, unsupported
 from app.gl.state import RasterPosition
 
 # Mesa adds this before flooring the corner (main/drawpix.c), so a raster position a rounding error
@@ -32,10 +32,16 @@ class BitmapCalls:
         if not raster.valid:
             return
         x, y, z = raster.window
+        if mask.size and raster.lit:
+            raise unsupported("glBitmap", "a raster position set with GL_LIGHTING on (its lit colour)")
         if mask.size:
             x0 = math.floor(x + EPSILON - xorig)
             y0 = math.floor(y + EPSILON - yorig)
             self.pixels.draw_bitmap(mask, x0, y0)
         self.state.raster = RasterPosition(
-            window=(x + xmove, y + ymove, z), clip_w=raster.clip_w, valid=True, color=raster.color
+            window=(x + xmove, y + ymove, z),
+            clip_w=raster.clip_w,
+            valid=True,
+            color=raster.color,
+            lit=raster.lit,
         )

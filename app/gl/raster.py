@@ -72,7 +72,8 @@ class RasterCalls:
             float(ndc[1] * half_h + (half_h + f4(vy))),
             float(ndc[2] * half_d + (f4(far) + f4(near)) / f4(2)),
         )
-        s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.current.color)
+        lit = GL["GL_LIGHTING"] in s.enabled
+        s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit)
 
     @command()
     def glWindowPos3d(self, x, y, z) -> None:

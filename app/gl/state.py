@@ -21,6 +21,9 @@ class RasterPosition:
     clip_w: float = 1.0
     valid: bool = True
     color: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
+    # Set by glRasterPos with GL_LIGHTING on: GL then lights the raster colour, which the emulation
+    # does not compute, so what draws in it (glBitmap) refuses instead of using the unlit colour.
+    lit: bool = False
 
 
 @dataclass

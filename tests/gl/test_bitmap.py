@@ -122,3 +122,18 @@ def test_errors():
         with pytest.raises(ValueError, match="glBitmap: 16x8 bits with this unpack state read 30 bytes"):
             gl.glBitmap(16, 8, 0, 0, 0, 0, BITS[:10])
         assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_a_lit_raster_colour_is_refused_not_drawn_unlit():
+    # GL lights the raster colour when glRasterPos runs with GL_LIGHTING on; the emulation does not
+    # compute it, so a bitmap there is refused by name (Mesa draws it in the lit colour).
+    with app.headless((16, 16), backend="auto") as gl:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glRasterPos2f(0.0, 0.0)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glBitmap(0, 0, 0, 0, 1, 0, None)  # a move only: no colour needed
+        with pytest.raises(NotImplementedError, match="glBitmap: a raster position set with GL_LIGHTING on"):
+            gl.glBitmap(8, 8, 0, 0, 0, 0, BITS)
+        gl.glRasterPos2f(0.0, 0.0)  # lighting off now: drawn
+        gl.glBitmap(8, 8, 0, 0, 0, 0, BITS)
+        assert gl.glGetError() == gl.GL_NO_ERROR
