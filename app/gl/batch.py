@@ -102,22 +102,30 @@ class Batch:
         # Edge flags (app/gl/polygon_edges.py) of each part's triangles, kept only while line mode
         # needs them: (flags, flags of the clipped indices) or None where every edge is drawn.
         self.edge_parts: list[tuple | None] = []
+        # Vertex-array draws' vertices, already float32 (n, floats of the layout): they are batched
+        # apart from glVertex lists, so their arrays go to the draw as they are (joined when several).
+        self.arrays: list[np.ndarray] = []
 
     def add(
         self, key: tuple[str, str], vertices: list[float], indices: np.ndarray, clipped=None, edges=None
     ) -> bool:
-        """Append; False when the kind or layout differs (the caller flushes and adds again)."""
-        if self.key is not None and key != self.key:
+        """Append; False when the kind or layout differs, or an array meets a list of vertices (the
+        caller flushes and adds again). `vertices`: a flat list, or one draw's float32 array."""
+        is_array = isinstance(vertices, np.ndarray)
+        if self.key is not None and (key != self.key or is_array != bool(self.arrays)):
             return False
         self.key = key
-        self.values += vertices
+        if is_array:
+            self.arrays.append(vertices)
+        else:
+            self.values += vertices
         self.index_parts.append(indices)
         self.clipped_parts.append(clipped)
         self.edge_parts.append(edges)
         if clipped is not None:
             self.divisible = False
         self.offsets.append(self.count)
-        self.count += len(vertices) // FLOATS[key[1]]
+        self.count += len(vertices) if is_array else len(vertices) // FLOATS[key[1]]
         return True
 
     def take(
@@ -131,11 +139,14 @@ class Batch:
         if not self.index_parts:
             return None
         key = self.key
-        try:
-            vertices = to_array([self.values], FLOATS[key[1]])
-        except TypeError:
-            self._empty()  # the refused vertices are dropped, so later draws and the close work
-            raise
+        if self.arrays:
+            vertices = self.arrays[0] if len(self.arrays) == 1 else np.concatenate(self.arrays)
+        else:
+            try:
+                vertices = to_array([self.values], FLOATS[key[1]])
+            except TypeError:
+                self._empty()  # the refused vertices are dropped, so later draws and the close work
+                raise
         parts = self.index_parts
         clipped = (
             is_clipped is not None and any(c is not None for c in self.clipped_parts) and is_clipped(vertices)
@@ -164,3 +175,4 @@ class Batch:
     def _empty(self) -> None:
         self.key, self.values, self.index_parts, self.clipped_parts = None, [], [], []
         self.offsets, self.count, self.divisible, self.edge_parts = [], 0, True, []
+        self.arrays = []

@@ -30,6 +30,8 @@ import numpy as np
 from app.context import CoreContext
 from app.enums import GL, extensions
 from app.gl.assembly import PrimitiveAssembly
+from app.gl.bitmap_calls import BitmapCalls
+from app.gl.client_arrays import ClientArrays
 from app.gl.display_list_calls import DisplayListCalls
 from app.gl.display_lists import DisplayLists
 from app.gl.draw_batch import DrawBatch
@@ -39,6 +41,7 @@ from app.gl.entry_points import install_on_class, install_on_namespace
 from app.gl.errors import ErrorFlag
 from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
+from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
@@ -50,6 +53,7 @@ from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
+from app.gl.vertex_array_calls import VertexArrayCalls
 
 
 class EmulatedGL(
@@ -59,8 +63,11 @@ class EmulatedGL(
     DisplayListCalls,
     ImmediateCalls,
     GluCalls,
+    GluQuadricCalls,
     GlutCalls,
     RasterCalls,
+    VertexArrayCalls,
+    BitmapCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core
@@ -70,6 +77,7 @@ class EmulatedGL(
         self.errors.checked = checked  # a recorded error raises GLError (app/gl/errors.py)
         self.state = State(*size)
         self.current = self.state.current
+        self.client_arrays = ClientArrays()  # vertex arrays' pointers and enables (client state)
         self.programs = ProgramCache(self.ctx)
         # The pipeline, in a vertex's order.
         self.assembly = PrimitiveAssembly(self.state, self.current, self.errors)
@@ -154,6 +162,8 @@ class EmulatedGL(
 
 
 for _name, _value in GL.items():
+    setattr(EmulatedGL, _name, _value)
+for _name, _value in GLU_CONSTANTS.items():
     setattr(EmulatedGL, _name, _value)
 for _name in extensions.NAMES:
     setattr(EmulatedGL, _name, getattr(extensions, _name))

@@ -1,0 +1,196 @@
+"""GLU's quadric objects on the emulated namespace, with PyOpenGL's names: gluNewQuadric and its
+settings, and gluSphere, gluCylinder, gluDisk, gluPartialDisk drawn through glBegin/glNormal3f/
+glVertex3f with exactly the calls libGLU makes (the tessellation is app/models/quadrics.py), so they
+go where libGLU's go: into the batch, or into the display list being compiled.
+
+GLU_FILL and GLU_LINE are drawn, GLU_SILHOUETTE for disks and for spheres without GLU_FLAT normals;
+the rest raises NotImplementedError when a shape is drawn (GLU_POINT with GLU_FLAT normals and the
+flat-normal silhouette read a normal cache libGLU never fills). Invalid sizes draw nothing, as libGLU reports them only to a GLU_ERROR callback
+(gluQuadricCallback is not emulated)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from app.gl.batch import LIT
+from app.gl.commands import unsupported
+from app.models import quadrics
+
+GLU_CONSTANTS = {
+    "GLU_SMOOTH": quadrics.SMOOTH,
+    "GLU_FLAT": quadrics.FLAT,
+    "GLU_NONE": quadrics.NONE,
+    "GLU_OUTSIDE": quadrics.OUTSIDE,
+    "GLU_INSIDE": quadrics.INSIDE,
+    "GLU_POINT": 100010,
+    "GLU_LINE": 100011,
+    "GLU_FILL": 100012,
+    "GLU_SILHOUETTE": 100013,
+}
+FILL, LINE, SILHOUETTE = (GLU_CONSTANTS[f"GLU_{name}"] for name in ("FILL", "LINE", "SILHOUETTE"))
+STYLES = {FILL: "fill", LINE: "line", SILHOUETTE: "silhouette"}  # the model's names (app/models/quadrics.py)
+DRAW_STYLES = {v: k for k, v in GLU_CONSTANTS.items() if v in (100010, 100011, 100012, 100013)}
+NORMALS = (quadrics.SMOOTH, quadrics.FLAT, quadrics.NONE)
+ORIENTATIONS = (quadrics.OUTSIDE, quadrics.INSIDE)
+
+
+@dataclass
+class Quadric:
+    """libGLU's GLUquadric: its defaults are gluNewQuadric's."""
+
+    normals: int = quadrics.SMOOTH
+    texture: bool = False
+    orientation: int = quadrics.OUTSIDE
+    draw_style: int = FILL
+
+
+SHAPES = {"sphere": quadrics.sphere, "cylinder": quadrics.cylinder, "partial_disk": quadrics.partial_disk}
+
+
+@lru_cache(maxsize=64)
+def primitive_arrays(shape: str, *args) -> tuple:
+    """The shape's primitives (app/models/quadrics.py, called with `args`) each as (mode, positions
+    (n, 3), normals (n, 3), rows with no normal of libGLU's yet (bool (n,) or None), the last normal
+    set or None); made once for the same arguments."""
+    return tuple(_primitive_arrays(mode, calls) for mode, calls in SHAPES[shape](*args))
+
+
+def _primitive_arrays(mode, calls):
+    positions, normals, missing = [], [], []
+    normal = None
+    for kind, x, y, z in calls:
+        if kind == "n":
+            normal = (x, y, z)
+        else:
+            positions.append((x, y, z))
+            normals.append(normal or (0.0, 0.0, 0.0))
+            missing.append(normal is None)
+    holes = np.array(missing, bool)
+    return (
+        mode,
+        np.array(positions, np.float32).reshape(-1, 3),
+        np.array(normals, np.float32).reshape(-1, 3),
+        holes if holes.any() else None,
+        normal,
+    )
+
+
+def _quadric(function: str, quad) -> Quadric:
+    if not isinstance(quad, Quadric):
+        raise TypeError(f"{function}: {quad!r} is not a quadric; accepted: what gluNewQuadric returned")
+    return quad
+
+
+class GluQuadricCalls:
+    def gluNewQuadric(self) -> Quadric:
+        return Quadric()
+
+    def gluDeleteQuadric(self, quad) -> None:
+        _quadric("gluDeleteQuadric", quad)
+
+    def gluQuadricNormals(self, quad, normals) -> None:
+        if normals in NORMALS:  # libGLU ignores other values (a GLU_INVALID_ENUM to the callback)
+            _quadric("gluQuadricNormals", quad).normals = int(normals)
+
+    def gluQuadricOrientation(self, quad, orientation) -> None:
+        if orientation in ORIENTATIONS:
+            _quadric("gluQuadricOrientation", quad).orientation = int(orientation)
+
+    def gluQuadricDrawStyle(self, quad, draw_style) -> None:
+        if draw_style in DRAW_STYLES:
+            _quadric("gluQuadricDrawStyle", quad).draw_style = int(draw_style)
+
+    def gluQuadricTexture(self, quad, texture) -> None:
+        # Kept: texture coordinates are not generated until texturing exists, but the sphere's
+        # tessellation already follows it, as libGLU's does.
+        _quadric("gluQuadricTexture", quad).texture = bool(texture)
+
+    def _drawable(self, function: str, quad) -> Quadric:
+        quad = _quadric(function, quad)
+        if quad.draw_style not in STYLES:
+            style = DRAW_STYLES[quad.draw_style]
+            raise unsupported(function, f"draw style {style} (GLU_FILL, GLU_LINE and GLU_SILHOUETTE are)")
+        return quad
+
+    def _issue(self, shape: str, *args) -> None:
+        """libGLU's calls, with what they leave: each primitive goes to assembly as one array of its
+        vertices (positions, libGLU's normals, the current normal where libGLU sets none yet), and
+        the current normal is the last one libGLU set, as after its glNormal3f calls."""
+        current, assembly = self.current, self.assembly
+        if assembly.mode is not None:  # glBegin inside glBegin: GL's error, as libGLU's would get
+            return self.errors.record("GL_INVALID_OPERATION", "a GLU quadric between glBegin and glEnd")
+        for mode, positions, normals, missing, last in primitive_arrays(shape, *args):
+            if mode is not None:
+                assembly.begin(mode)
+                values = np.array(current.values, dtype=np.float32)
+                rows = np.empty((len(positions), 4 + values.size), np.float32)
+                rows[:, 4:] = values
+                rows[:, :3] = positions
+                rows[:, 3] = 1.0
+                at = 4 if assembly.layout == LIT else 8  # the normal's columns in the layout
+                if missing is None:
+                    rows[:, at : at + 3] = normals
+                else:
+                    rows[~missing, at : at + 3] = normals[~missing]
+                assembly.end(vertices=rows)
+            if last is not None:
+                current.set_normal(last)
+
+    def gluSphere(self, quad, radius, slices, stacks) -> None:
+        q = self._drawable("gluSphere", quad)
+        if q.draw_style == SILHOUETTE and q.normals == quadrics.FLAT:
+            # libGLU reads its vertex-normal cache there without having filled it
+            raise unsupported("gluSphere", "GLU_SILHOUETTE with GLU_FLAT normals")
+        if slices < 2 or stacks < 1 or radius < 0.0:
+            return
+        args = (
+            float(radius),
+            int(slices),
+            int(stacks),
+            q.normals,
+            q.orientation,
+            q.texture,
+            STYLES[q.draw_style],
+        )
+        self._issue("sphere", *args)
+
+    def gluCylinder(self, quad, base, top, height, slices, stacks) -> None:
+        q = self._drawable("gluCylinder", quad)
+        if q.draw_style == SILHOUETTE:
+            raise unsupported("gluCylinder", "draw style GLU_SILHOUETTE")
+        if slices < 2 or stacks < 1 or base < 0.0 or top < 0.0 or height < 0.0:
+            return
+        args = (
+            float(base),
+            float(top),
+            float(height),
+            int(slices),
+            int(stacks),
+            q.normals,
+            q.orientation,
+            STYLES[q.draw_style],
+        )
+        self._issue("cylinder", *args)
+
+    def gluDisk(self, quad, inner, outer, slices, loops) -> None:
+        self.gluPartialDisk(quad, inner, outer, slices, loops, 0.0, 360.0)
+
+    def gluPartialDisk(self, quad, inner, outer, slices, loops, start, sweep) -> None:
+        q = self._drawable("gluPartialDisk", quad)
+        if slices < 2 or loops < 1 or outer <= 0.0 or inner < 0.0 or inner > outer:
+            return
+        args = (
+            float(inner),
+            float(outer),
+            int(slices),
+            int(loops),
+            float(start),
+            float(sweep),
+            q.normals,
+            q.orientation,
+            STYLES[q.draw_style],
+        )
+        self._issue("partial_disk", *args)
