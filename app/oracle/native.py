@@ -123,6 +123,13 @@ class NativeGL:
     def release(self) -> None:
         from OpenGL import GL
 
+        # A glBegin left open (a test or program raising inside it) leaves PyOpenGL's process-wide
+        # error checker suspended, so every later native context would check nothing: PyOpenGL
+        # closes such a block, in the context that opened it, when asked before a context goes.
+        from OpenGL import error
+
+        if hasattr(error, "end_abandoned_block"):
+            error.end_abandoned_block()
         # Mesa crashes destroying a context whose vertex buffer still holds an unfinished
         # primitive (a glBegin with too few vertices); finishing first drains it.
         GL.glFinish()
