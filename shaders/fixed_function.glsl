@@ -249,6 +249,7 @@ vec4 shade(vec3 P, vec3 N, Material m SECONDARY_OUT) {
 #define v_back_specular vs_back_specular
 #define v_back_emission vs_back_emission
 #define v_shininess vs_shininess
+#define v_texcoord vs_texcoord
 in float in_edge_flag;  // 1 where the edge from this corner to the triangle's next is the polygon's
 out float vs_edge_flag;
 #endif
@@ -266,6 +267,18 @@ in vec4 in_color;
 in vec4 in_front_ambient, in_front_diffuse, in_front_specular, in_front_emission;
 in vec4 in_back_ambient, in_back_diffuse, in_back_specular, in_back_emission;
 in float in_front_shininess, in_back_shininess;
+#endif
+#if defined TEXTURE
+// The texture coordinate, through the texture matrix; interpolated with perspective as GL's is.
+#if defined TEXCOORD_UNIFORM
+uniform vec4 u_texcoord;  // the current one: a display list or GLUT solid whose vertices carry none
+#define VERTEX_TEXCOORD u_texcoord
+#else
+in vec4 in_texcoord;
+#define VERTEX_TEXCOORD in_texcoord
+#endif
+uniform mat4 u_texture_matrix;
+out vec4 v_texcoord;
 #endif
 uniform mat4 u_clip_from_object;
 uniform float u_point_size;
@@ -310,6 +323,9 @@ void main() {
     gl_PointSize = u_point_size;
 #if defined POLYGON_LINES
     vs_edge_flag = in_edge_flag;
+#endif
+#if defined TEXTURE
+    v_texcoord = u_texture_matrix * VERTEX_TEXCOORD;
 #endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre
@@ -377,6 +393,10 @@ uniform int u_line_faces;  // bit 0: front-facing triangles become lines, bit 1:
 uniform bool u_front_ccw;  // glFrontFace(GL_CCW)
 
 in float vs_edge_flag[];
+#if defined TEXTURE
+in vec4 vs_texcoord[];
+out vec4 v_texcoord;
+#endif
 #if !defined LIGHTING
 SHADE in vec4 vs_color[];
 SHADE out vec4 v_color;
@@ -418,6 +438,9 @@ SHADE out vec4 v_back_secondary;
 // chosen colour goes out in both slots.
 void corner(int at, int shaded, bool back) {
     gl_Position = gl_in[at].gl_Position;
+#if defined TEXTURE
+    v_texcoord = vs_texcoord[at];  // interpolated along the edge whatever the shade model
+#endif
 #if !defined LIGHTING
     v_color = vs_color[shaded];
 #elif defined PHONG_SHADING
@@ -476,6 +499,47 @@ void main() {
 #elif defined FRAGMENT_SHADER
 
 out vec4 f_color;
+
+#if defined TEXTURE
+// The texture environment (GL 1.1 §3.8.9, table 3.22) on the fragment's colour f. The texture's
+// swizzle (app/gl/texture_calls.py) gives t its base format's components; TEXTURE_HAS_COLOR and
+// TEXTURE_HAS_ALPHA say which of them the format has, the others come from the fragment.
+uniform sampler2D u_texture;
+in vec4 v_texcoord;
+vec4 texture_environment(vec4 f) {
+    vec2 st = v_texcoord.xy / v_texcoord.w;
+#if defined TEXTURE_CLAMP_S
+    st.x = clamp(st.x, 0.0, 1.0);  // GL_CLAMP: the sampler then blends the border in at the edge
+#endif
+#if defined TEXTURE_CLAMP_T
+    st.y = clamp(st.y, 0.0, 1.0);
+#endif
+    vec4 t = texture(u_texture, st);
+    vec4 c = f;
+#if defined TEXTURE_REPLACE
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = t.rgb;
+#endif
+#if defined TEXTURE_HAS_ALPHA
+    c.a = t.a;
+#endif
+#elif defined TEXTURE_MODULATE
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = f.rgb * t.rgb;
+#endif
+#if defined TEXTURE_HAS_ALPHA
+    c.a = f.a * t.a;
+#endif
+#elif defined TEXTURE_DECAL
+#if defined TEXTURE_HAS_ALPHA
+    c.rgb = mix(f.rgb, t.rgb, t.a);
+#else
+    c.rgb = t.rgb;
+#endif
+#endif
+    return c;
+}
+#endif
 
 #if !defined LIGHTING
 SHADE in vec4 v_color;
@@ -547,6 +611,9 @@ void main() {
 #else
     f_color = v_front_primary;
 #endif
+#endif
+#if defined TEXTURE
+    f_color = texture_environment(f_color);
 #endif
 }
 

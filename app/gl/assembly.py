@@ -18,7 +18,7 @@ never pay for it."""
 from __future__ import annotations
 
 from app.enums import GL
-from app.gl.batch import BASIC, FLOATS, LIT, WITH_MATERIAL
+from app.gl.batch import BASIC, FLOATS, LIT, LIT_TEX, TEXTURED, WITH_MATERIAL
 from app.gl.polygon_edges import POLYGON_PRIMITIVES
 from app.gl.primitives import ASSEMBLY, IndexCache
 
@@ -46,7 +46,7 @@ class PrimitiveAssembly:
         self.mode = int(mode)
         self._material_start = None
         self.layout = self.sink.layout_for(self.state)
-        self.current.start(self.layout != LIT)
+        self.current.start(self.layout not in (LIT, LIT_TEX), self.layout in TEXTURED)
 
     def end(self) -> None:
         if self.mode is None:
@@ -93,6 +93,11 @@ class PrimitiveAssembly:
         """Called before a glMaterial changes the materials while a primitive is open."""
         if self._material_start is not None:
             return
+        if self.layout in TEXTURED:
+            raise NotImplementedError(
+                "glMaterial: a material between glBegin and glEnd with GL_TEXTURE_2D enabled is not"
+                " supported by the emulation"
+            )
         if self.layout == LIT:  # the material layout extends BASIC: give the vertices a colour
             color = self.current.color  # read by no variant here (lighting on, no colour material)
             flat, basic = self.current.floats, []

@@ -46,14 +46,21 @@ class CurrentAttributes:
         self._carry_color = True
         self._color_part: tuple = self.color  # the colour as vertices carry it: () in the LIT layout
         self.material_tail: tuple = ()  # both faces' materials, after a glMaterial inside glBegin
+        # The texture coordinate (s, t, r, q), and as vertices carry it: () unless texturing is on
+        # at glBegin (app/gl/texturing.py), so untextured vertices stay as small as before.
+        self.texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+        self._carry_texcoord = False
+        self._tex_part: tuple = ()
         self.values: tuple = self.color + self.normal  # what a glVertex appends to its position
         self.open = False  # between glBegin and glEnd
         self.floats: list = []  # the open primitive's vertices, floats in a row
 
-    def start(self, carry_color: bool) -> None:
-        """glBegin: a new primitive, whose vertices carry the colour or not."""
+    def start(self, carry_color: bool, carry_texcoord: bool = False) -> None:
+        """glBegin: a new primitive, whose vertices carry the colour or not, the texture coordinate or not."""
         self.open = True
         self.floats = []
+        self._carry_texcoord = carry_texcoord
+        self._tex_part = self.texcoord if carry_texcoord else ()
         self.carry_color(carry_color)
 
     def take(self) -> list:
@@ -84,27 +91,27 @@ class CurrentAttributes:
         """Whether vertices carry the colour (chosen at glBegin)."""
         self._carry_color = on
         self._color_part = self.color if on else ()
-        self.values = self._color_part + self.normal + self.material_tail
+        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
 
     def set_material_tail(self, values: tuple) -> None:
         self.material_tail = values
-        self.values = self._color_part + self.normal + values
+        self.values = self._color_part + self.normal + values + self._tex_part
 
     def load(self, color: tuple, normal: tuple) -> None:
         """Both at once, as a display list's playback or its compilation sets them."""
         self.color, self.normal = color, normal
         self._color_part = color if self._carry_color else ()
-        self.values = self._color_part + normal + self.material_tail
+        self.values = self._color_part + normal + self.material_tail + self._tex_part
 
     def set_color(self, rgba: tuple) -> None:
         self.color = rgba
         if self._carry_color:
             self._color_part = rgba
-        self.values = self._color_part + self.normal + self.material_tail
+        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
 
     def set_normal(self, xyz: tuple) -> None:
         self.normal = xyz
-        self.values = self._color_part + xyz + self.material_tail
+        self.values = self._color_part + xyz + self.material_tail + self._tex_part
 
     # --- the hot spellings, inlined --------------------------------------------------------
     def color3(self, r, g, b) -> None:
@@ -112,16 +119,25 @@ class CurrentAttributes:
         self.color = color
         if self._carry_color:
             self._color_part = color
-        self.values = self._color_part + self.normal + self.material_tail
+        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
 
     def color4(self, r, g, b, a) -> None:
         color = (r, g, b, a)
         self.color = color
         if self._carry_color:
             self._color_part = color
-        self.values = self._color_part + self.normal + self.material_tail
+        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
 
     def normal3(self, x, y, z) -> None:
         normal = (x, y, z)
         self.normal = normal
-        self.values = self._color_part + normal + self.material_tail
+        self.values = self._color_part + normal + self.material_tail + self._tex_part
+
+    def set_texcoord(self, strq: tuple) -> None:
+        self.texcoord = strq
+        if self._carry_texcoord:
+            self._tex_part = strq
+            self.values = self._color_part + self.normal + self.material_tail + strq
+
+    def texcoord2(self, s, t) -> None:
+        self.set_texcoord((s, t, 0.0, 1.0))

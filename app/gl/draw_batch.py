@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import BASIC, LIT, WITH_MATERIAL, Batch
+from app.gl.batch import BASIC, BASIC_TEX, LIT, LIT_TEX, TEXTURED, WITH_MATERIAL, Batch
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
@@ -24,11 +24,12 @@ from app.gl.vertex_stream import VertexStream
 EARLY_DRAW_VERTICES = 1024
 # The shape of each batch's draw, by (kind, layout): made once, not per flush.
 SHAPES = {
-    (kind, layout): DrawShape(kind, material_per_vertex=layout == WITH_MATERIAL)
+    (kind, layout): DrawShape(kind, material_per_vertex=layout == WITH_MATERIAL, texcoords=layout in TEXTURED)
     for kind in (TRIANGLES, LINES, POINTS)
-    for layout in (BASIC, LIT, WITH_MATERIAL)
+    for layout in (BASIC, LIT, WITH_MATERIAL, BASIC_TEX, LIT_TEX)
 }
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
+GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
 GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
 
 
@@ -43,11 +44,13 @@ class DrawBatch:
 
     # --- the sink's side: what primitive assembly asks and hands over ---------------------
     def layout_for(self, state) -> str:
-        """LIT where the colour is read by no variant: lit, and no colour material."""
+        """LIT where the colour is read by no variant: lit, and no colour material; the _TEX
+        variant where texturing is on, so the vertices carry their texture coordinates."""
         enabled = state.enabled
+        textured = GL_TEXTURE_2D in enabled
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:
-            return LIT
-        return BASIC
+            return LIT_TEX if textured else LIT
+        return BASIC_TEX if textured else BASIC
 
     def wants_edge_flags(self, state) -> bool:
         """Line mode on either face: polygons are then drawn as their outlines."""

@@ -19,6 +19,7 @@ from app.gl.lighting_uniforms import UniformCache
 from app.gl.primitives import TRIANGLES
 from app.gl.program_selection import ProgramSelection
 from app.gl.shader_key import DrawShape
+from app.gl.texturing import prepare_draw
 
 DEPTH_FUNCS = {
     "NEVER": "0",
@@ -64,6 +65,7 @@ class Draw:
         key, program = self.selection.select(self.state, shape)
         color = self.state.current.color if shape.color_uniform else None
         self.uniforms.upload(program, self.state, key.lighting, color)
+        prepare_draw(program, self.state, key.texture)
         return program
 
     def outlines(self, shape: DrawShape, layout: str, corners, flags) -> Outlines:

@@ -14,6 +14,7 @@ SIGNATURES = {
     "glTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _u, _u, _p]),
     "glCopyTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _i, _i]),
     "glBindTexture": (None, [_u, _u]),
+    "glTexParameteri": (None, [_u, _u, _i]),
     "glActiveTexture": (None, [_u]),
     "glBindFramebuffer": (None, [_u, _u]),
     "glBlitFramebuffer": (None, [_i, _i, _i, _i, _i, _i, _i, _i, _u, _u]),

@@ -50,6 +50,7 @@ from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
+from app.gl.texture_calls import TextureCalls
 
 
 class EmulatedGL(
@@ -61,6 +62,7 @@ class EmulatedGL(
     GluCalls,
     GlutCalls,
     RasterCalls,
+    TextureCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int]):
         self.core = core
@@ -125,6 +127,7 @@ class EmulatedGL(
         self.meshes.release()
         self.lists.release()
         self.pixels.release()
+        self.state.textures.release()
         self.framebuffer.release()
         self.draw.release()  # the programs last
 

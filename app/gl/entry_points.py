@@ -17,7 +17,7 @@ from app.gl.current import normalised
 
 @dataclass(frozen=True)
 class Spelling:
-    family: str  # "vertex", "color", "normal", "raster_pos", "window_pos"
+    family: str  # "vertex", "color", "normal", "texcoord", "raster_pos", "window_pos"
     components: int
     suffix: str  # the GL type suffix: s, i, f, d, b, ub, us, ui
     vector: bool = False  # the ...v form: one sequence argument
@@ -94,6 +94,39 @@ ENTRY_POINTS = {
     "glNormal3fv": Spelling("normal", 3, "f", vector=True),
     "glNormal3d": Spelling("normal", 3, "d"),
     "glNormal3dv": Spelling("normal", 3, "d", vector=True),
+    # glTexCoord: (s, t, r, q), padded with 0, 0, 1 as GL pads it; integers are not normalised
+    "glTexCoord1s": Spelling("texcoord", 1, "s"),
+    "glTexCoord1sv": Spelling("texcoord", 1, "s", vector=True),
+    "glTexCoord1i": Spelling("texcoord", 1, "i"),
+    "glTexCoord1iv": Spelling("texcoord", 1, "i", vector=True),
+    "glTexCoord1f": Spelling("texcoord", 1, "f"),
+    "glTexCoord1fv": Spelling("texcoord", 1, "f", vector=True),
+    "glTexCoord1d": Spelling("texcoord", 1, "d"),
+    "glTexCoord1dv": Spelling("texcoord", 1, "d", vector=True),
+    "glTexCoord2s": Spelling("texcoord", 2, "s"),
+    "glTexCoord2sv": Spelling("texcoord", 2, "s", vector=True),
+    "glTexCoord2i": Spelling("texcoord", 2, "i"),
+    "glTexCoord2iv": Spelling("texcoord", 2, "i", vector=True),
+    "glTexCoord2f": Spelling("texcoord", 2, "f", direct=("current", "texcoord2")),
+    "glTexCoord2fv": Spelling("texcoord", 2, "f", vector=True),
+    "glTexCoord2d": Spelling("texcoord", 2, "d"),
+    "glTexCoord2dv": Spelling("texcoord", 2, "d", vector=True),
+    "glTexCoord3s": Spelling("texcoord", 3, "s"),
+    "glTexCoord3sv": Spelling("texcoord", 3, "s", vector=True),
+    "glTexCoord3i": Spelling("texcoord", 3, "i"),
+    "glTexCoord3iv": Spelling("texcoord", 3, "i", vector=True),
+    "glTexCoord3f": Spelling("texcoord", 3, "f"),
+    "glTexCoord3fv": Spelling("texcoord", 3, "f", vector=True),
+    "glTexCoord3d": Spelling("texcoord", 3, "d"),
+    "glTexCoord3dv": Spelling("texcoord", 3, "d", vector=True),
+    "glTexCoord4s": Spelling("texcoord", 4, "s"),
+    "glTexCoord4sv": Spelling("texcoord", 4, "s", vector=True),
+    "glTexCoord4i": Spelling("texcoord", 4, "i"),
+    "glTexCoord4iv": Spelling("texcoord", 4, "i", vector=True),
+    "glTexCoord4f": Spelling("texcoord", 4, "f"),
+    "glTexCoord4fv": Spelling("texcoord", 4, "f", vector=True),
+    "glTexCoord4d": Spelling("texcoord", 4, "d"),
+    "glTexCoord4dv": Spelling("texcoord", 4, "d", vector=True),
     # glRasterPos: through glRasterPos4d (app/gl/raster.py), a command lists record
     "glRasterPos2s": Spelling("raster_pos", 2, "s"),
     "glRasterPos2sv": Spelling("raster_pos", 2, "s", vector=True),
@@ -169,6 +202,13 @@ def bind(gl, name: str, spelling: Spelling):
 
         def call(*args):
             set_normal(normalised(_components(name, spelling, args), spelling.suffix))
+
+    elif family == "texcoord":
+        set_texcoord = gl.current.set_texcoord
+        pad = (0.0, 0.0, 1.0)[n - 1 :] if n < 4 else ()
+
+        def call(*args):
+            set_texcoord(tuple(float(v) for v in _components(name, spelling, args)) + pad)
 
     elif family == "raster_pos":
         pad = (0.0, 1.0)[n - 2 :] if n < 4 else ()

@@ -24,6 +24,8 @@ Key fields (`ShaderKey`):
   point_snap        points, placed as GL 1.x places non-sprite points (a size-1 point on a pixel
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
+  texture           () with texturing off (or the bound texture incomplete), else (env mode, base
+                    internal format, clamp s, clamp t, texcoord as a uniform): app/gl/texturing.py
 """
 
 from __future__ import annotations
@@ -36,6 +38,7 @@ from app.enums import GL, extensions
 from app.gl.lighting import KINDS, lighting_inputs
 from app.gl.primitives import POINTS
 from app.gl.programs import Variant
+from app.gl.texturing import texture_defines, texture_field, texture_inputs
 
 PROGRAM_FILE = "fixed_function.glsl"
 GL_LIGHTING, GL_FLAT = GL["GL_LIGHTING"], GL["GL_FLAT"]
@@ -48,6 +51,7 @@ class DrawShape(NamedTuple):
     material_per_vertex: bool = False  # the vertices carry materials (glMaterial inside glBegin)
     color_uniform: bool = False  # the current colour comes as a uniform (GLUT meshes)
     polygon_lines: bool = False  # the outline pass of polygons in line mode
+    texcoords: bool = False  # the vertices carry texture coordinates (else the current one is a uniform)
 
 
 @dataclass(frozen=True)
@@ -66,6 +70,7 @@ class ShaderKey:
     shininess_zero_quirk: bool = False
     point_snap: bool = False
     polygon_lines: bool = False
+    texture: tuple = ()
 
     def defines(self) -> tuple[tuple[str, str], ...]:
         """Only what is on: an absent feature is an absent #define and so no code."""
@@ -78,6 +83,7 @@ class ShaderKey:
             out.append(("POINT_SNAP", "1"))
         if self.polygon_lines:
             out.append(("POLYGON_LINES", "1"))
+        out += texture_defines(self.texture)
         if not self.lighting:
             return tuple(out)
         out.append(("LIGHTING", "1"))
@@ -109,29 +115,42 @@ class ShaderKey:
 
 def key_inputs(state, shape: DrawShape, lighting_part=None) -> tuple:
     """Everything the key is made of, read from the state: (shape, shade model, lighting part or None,
-    front and back shininess is 0). `lighting_part` is `lighting_inputs(state)` where the caller
-    keeps it (it is computed here otherwise)."""
+    front and back shininess is 0, texture part or None). `lighting_part` is `lighting_inputs(state)`
+    where the caller keeps it (it is computed here otherwise)."""
+    texture = texture_inputs(state)
     if GL_LIGHTING not in state.enabled:
-        return (shape, state.shade_model, None, False, False)
+        return (shape, state.shade_model, None, False, False, texture)
     lit = state.lighting
     if lighting_part is None:
         lighting_part = lighting_inputs(state)
-    return (shape, state.shade_model, lighting_part, lit.front.shininess == 0.0, lit.back.shininess == 0.0)
+    return (
+        shape,
+        state.shade_model,
+        lighting_part,
+        lit.front.shininess == 0.0,
+        lit.back.shininess == 0.0,
+        texture,
+    )
 
 
 @lru_cache(maxsize=1024)
 def key_from_inputs(inputs: tuple) -> ShaderKey:
     """The key from `key_inputs`' tuple and nothing else."""
-    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero = inputs
+    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, texture = inputs
     shading = "flat" if shade_model == GL_FLAT else "phong" if shade_model == extensions.PHONG else "smooth"
     common = {
         "color_uniform": shape.color_uniform,
         "point_snap": shape.kind == POINTS,
         "polygon_lines": shape.polygon_lines,
+        "texture": texture_field(texture, shape.texcoords),
     }
     if lighting_part is None:
         return ShaderKey(shading="smooth" if shading == "phong" else shading, **common)
     lights, two_side, local_viewer, separate_specular, specular, normals, tracked = lighting_part
+    if separate_specular and texture is not None:
+        raise NotImplementedError(
+            "glLightModel: GL_SEPARATE_SPECULAR_COLOR with GL_TEXTURE_2D enabled is not supported by the emulation"
+        )
     quirk = (
         not shape.material_per_vertex
         and front_shininess_zero

@@ -11,6 +11,7 @@ from app.gl.current import CurrentAttributes
 from app.gl.lighting_state import Lighting
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
+from app.gl.texture_state import TextureState
 
 
 @dataclass
@@ -49,6 +50,7 @@ class State:
     zoom: tuple[float, float] = (1.0, 1.0)
     raster: RasterPosition = field(default_factory=RasterPosition)
     lighting: Lighting = field(default_factory=Lighting)
+    textures: TextureState = field(default_factory=TextureState)
 
     def __post_init__(self) -> None:
         if self.viewport == (0, 0, 0, 0):

@@ -10,7 +10,7 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
 # Capabilities the emulation implements.
-CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], *LIGHTING_CAPABILITIES}
+CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], GL["GL_TEXTURE_2D"], *LIGHTING_CAPABILITIES}
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
 DEPTH_FUNCS = {
@@ -23,6 +23,7 @@ QUERIES = {
     GL["GL_MODELVIEW_MATRIX"]: lambda s: transforms.to_gl(s.modelview.top, np.float64),
     GL["GL_PROJECTION_MATRIX"]: lambda s: transforms.to_gl(s.projection.top, np.float64),
     GL["GL_TEXTURE_MATRIX"]: lambda s: transforms.to_gl(s.texture.top, np.float64),
+    GL["GL_TEXTURE_BINDING_2D"]: lambda s: s.textures.bound,
     GL["GL_VIEWPORT"]: lambda s: np.array(s.viewport, dtype=np.float64),
     GL["GL_DEPTH_RANGE"]: lambda s: np.array(s.depth_range),
     GL["GL_CURRENT_COLOR"]: lambda s: np.array(s.current.color),

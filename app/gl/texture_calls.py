@@ -1,0 +1,167 @@
+"""glGenTextures, glBindTexture, glDeleteTextures, glIsTexture, glTexImage2D, glTexParameter and
+glTexEnv (GL 1.1 §3.8), on the texture state of app/gl/texture_state.py.
+
+glTexImage2D hands the caller's bytes to the driver with the GL_UNPACK_* state, as glDrawPixels
+does (app/gl/pixel_rectangles.py), so unpacking is Mesa's own. A core profile has no luminance or
+alpha formats: the image is uploaded in the components its format has, and a texture swizzle
+makes what the shader samples the base internal format's (L, L, L, 1), (0, 0, 0, A), ... ."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.pixel_store import COMPONENTS, readable_pointer
+from app.gl.raster import UPLOAD
+from app.gl.texture_state import BASE_FORMATS, BASE_SWIZZLES, ENV_MODES, MIPMAP_FILTERS, TextureObject
+
+GL_TEXTURE_2D, GL_UNSIGNED_BYTE = GL["GL_TEXTURE_2D"], GL["GL_UNSIGNED_BYTE"]
+GL_NEAREST, GL_LINEAR, GL_CLAMP = GL["GL_NEAREST"], GL["GL_LINEAR"], GL["GL_CLAMP"]
+FILTERS = {GL_NEAREST, GL_LINEAR} | MIPMAP_FILTERS
+WRAPS = {GL["GL_REPEAT"], GL_CLAMP, GL["GL_CLAMP_TO_EDGE"], GL["GL_MIRRORED_REPEAT"]}
+OTHER_TARGETS = {GL["GL_TEXTURE_1D"], GL.get("GL_TEXTURE_3D", -1)}
+PNAMES = {
+    GL["GL_TEXTURE_MIN_FILTER"]: ("min_filter", FILTERS),
+    GL["GL_TEXTURE_MAG_FILTER"]: ("mag_filter", {GL_NEAREST, GL_LINEAR}),
+    GL["GL_TEXTURE_WRAP_S"]: ("wrap_s", WRAPS),
+    GL["GL_TEXTURE_WRAP_T"]: ("wrap_t", WRAPS),
+}
+GL_CLAMP_TO_BORDER, GL_CLAMP_TO_EDGE = GL["GL_CLAMP_TO_BORDER"], GL["GL_CLAMP_TO_EDGE"]
+
+
+def _combined_swizzle(upload: str, base: str) -> str:
+    """The swizzle giving the base format's components of an image uploaded with swizzle `upload`."""
+    return "".join(c if c in "01" else upload["RGBA".index(c)] for c in BASE_SWIZZLES[base])
+
+
+class TextureCalls:
+    def _check_target(self, function: str, target) -> bool:
+        if target == GL_TEXTURE_2D:
+            return True
+        if target in OTHER_TARGETS:
+            raise unsupported(function, f"target {target} (GL_TEXTURE_2D is)")
+        self.errors.record("GL_INVALID_ENUM", f"{function} target {target}")
+        return False
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glGenTextures(self, n):
+        if n < 0:
+            return self.errors.record("GL_INVALID_VALUE", f"glGenTextures({n})")
+        textures = self.state.textures
+        names = list(range(textures.next_name, textures.next_name + int(n)))
+        textures.next_name += int(n)
+        # PyOpenGL's glGenTextures(1) gives the one name; more come as an array.
+        return names[0] if n == 1 else np.array(names, dtype=np.uint32)
+
+    @command()
+    def glBindTexture(self, target, texture) -> None:
+        if not self._check_target("glBindTexture", target):
+            return
+        name = int(texture)
+        textures = self.state.textures
+        if name and name not in textures.objects:
+            textures.objects[name] = TextureObject()
+            textures.next_name = max(textures.next_name, name + 1)
+        textures.bound = name
+
+    @command()
+    def glDeleteTextures(self, textures_) -> None:
+        names = [int(textures_)] if np.isscalar(textures_) else [int(n) for n in np.ravel(textures_)]
+        textures = self.state.textures
+        for name in names:
+            texture = textures.objects.pop(name, None) if name else None
+            if texture is not None:
+                texture.release()
+            if name and textures.bound == name:
+                textures.bound = 0  # GL binds the default texture in its place
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glIsTexture(self, texture) -> bool:
+        return int(texture) in self.state.textures.objects
+
+    @command()
+    def glTexImage2D(self, target, level, internalformat, width, height, border, fmt, gl_type, pixels):
+        if not self._check_target("glTexImage2D", target):
+            return
+        base = BASE_FORMATS.get(int(internalformat))
+        if base is None:
+            return self.errors.record(
+                "GL_INVALID_VALUE",
+                f"glTexImage2D internalformat {internalformat} (1–4, GL_RGB, GL_RGBA, ...)",
+            )
+        if fmt not in UPLOAD or fmt not in COMPONENTS:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexImage2D format {fmt}")
+        if level < 0 or width < 0 or height < 0 or border not in (0, 1):
+            return self.errors.record(
+                "GL_INVALID_VALUE", f"glTexImage2D level {level}, size {width}x{height}, border {border}"
+            )
+        if level != 0:
+            raise unsupported("glTexImage2D", f"level {level} (level 0 is; mipmaps are not emulated)")
+        if border:
+            raise unsupported("glTexImage2D", "border 1 (border 0 is)")
+        if gl_type != GL_UNSIGNED_BYTE:
+            raise unsupported("glTexImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
+        width, height = int(width), int(height)
+        texture = self.state.textures.current
+        texture.release()
+        texture.width, texture.height, texture.base = width, height, base
+        if width == 0 or height == 0:
+            return  # an empty image: the texture is incomplete, as GL has it
+        upload_format, upload_swizzle = UPLOAD[fmt]
+        components = {GL["GL_RED"]: 1, GL["GL_RG"]: 2, GL["GL_RGB"]: 3, GL["GL_RGBA"]: 4}[upload_format]
+        made = self.ctx.texture((width, height), components, dtype="f1")
+        made.swizzle = _combined_swizzle(upload_swizzle, base)
+        texture.texture = made
+        if pixels is not None:
+            needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
+            pointer, _holder = readable_pointer(pixels, gl_type, needed, "glTexImage2D")
+            self.pixels.upload(made, width, height, upload_format, gl_type, pointer)
+        self._apply_parameters(texture)
+
+    def _apply_parameters(self, texture: TextureObject) -> None:
+        """The sampler state of the GL texture, from GL 1.x's parameters (texturing.py explains GL_CLAMP)."""
+        if texture.texture is None:
+            return
+        driver = self.driver
+        self.pixels.bind_for_upload(texture.texture)
+        minify = texture.min_filter if texture.min_filter not in MIPMAP_FILTERS else GL_NEAREST
+        driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MIN_FILTER"], minify)
+        driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MAG_FILTER"], texture.mag_filter)
+        linear = texture.mag_filter == GL_LINEAR
+        clamp = GL_CLAMP_TO_BORDER if linear else GL_CLAMP_TO_EDGE
+        for pname, wrap in (("GL_TEXTURE_WRAP_S", texture.wrap_s), ("GL_TEXTURE_WRAP_T", texture.wrap_t)):
+            driver.glTexParameteri(GL_TEXTURE_2D, GL[pname], clamp if wrap == GL_CLAMP else wrap)
+
+    @command()
+    def glTexParameteri(self, target, pname, param) -> None:
+        if not self._check_target("glTexParameter", target):
+            return
+        if pname not in PNAMES:
+            if pname in GL.values():
+                raise unsupported("glTexParameter", f"pname {pname}")
+            return self.errors.record("GL_INVALID_ENUM", f"glTexParameter pname {pname}")
+        field, accepted = PNAMES[pname]
+        if int(param) not in accepted:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexParameter({pname}, {param})")
+        texture = self.state.textures.current
+        setattr(texture, field, int(param))
+        self._apply_parameters(texture)
+
+    def glTexParameterf(self, target, pname, param) -> None:
+        self.glTexParameteri(target, pname, int(param))
+
+    @command()
+    def glTexEnvi(self, target, pname, param) -> None:
+        if target != GL["GL_TEXTURE_ENV"] or pname != GL["GL_TEXTURE_ENV_MODE"]:
+            if target == GL["GL_TEXTURE_ENV"] and pname in GL.values():
+                raise unsupported("glTexEnv", f"pname {pname} (GL_TEXTURE_ENV_MODE is)")
+            return self.errors.record("GL_INVALID_ENUM", f"glTexEnv({target}, {pname})")
+        if int(param) not in ENV_MODES:
+            if param in (GL["GL_BLEND"], GL["GL_ADD"]):
+                raise unsupported("glTexEnv", f"mode {param} (GL_MODULATE, GL_REPLACE, GL_DECAL are)")
+            return self.errors.record("GL_INVALID_ENUM", f"glTexEnv mode {param}")
+        self.state.textures.env_mode = int(param)
+
+    def glTexEnvf(self, target, pname, param) -> None:
+        self.glTexEnvi(target, pname, int(param))

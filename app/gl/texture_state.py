@@ -1,0 +1,87 @@
+"""Texture objects and the texture environment (GL 1.1 §3.8): the names, what each 2D texture holds
+and how it is sampled, the bound name and glTexEnv's mode. One texture unit, GL_TEXTURE_2D only.
+
+A texture's image lives in a moderngl texture of the image's size. Its *base internal format*
+("rgb", "rgba", "luminance", "luminance_alpha", "alpha", "intensity") decides which of the
+fragment's components the environment replaces (GL 1.1 table 3.22), so it shapes the shader key;
+the sampler parameters are set on the GL texture itself."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from app.enums import GL
+
+# Base internal formats by the internalformat argument (1–4 are GL 1.0's component counts).
+BASE_FORMATS = {
+    1: "luminance",
+    2: "luminance_alpha",
+    3: "rgb",
+    4: "rgba",
+    GL["GL_RGB"]: "rgb",
+    GL["GL_RGB8"]: "rgb",
+    GL["GL_RGBA"]: "rgba",
+    GL["GL_RGBA8"]: "rgba",
+    GL["GL_LUMINANCE"]: "luminance",
+    GL["GL_LUMINANCE8"]: "luminance",
+    GL["GL_LUMINANCE_ALPHA"]: "luminance_alpha",
+    GL["GL_LUMINANCE8_ALPHA8"]: "luminance_alpha",
+    GL["GL_ALPHA"]: "alpha",
+    GL["GL_ALPHA8"]: "alpha",
+    GL["GL_INTENSITY"]: "intensity",
+    GL["GL_INTENSITY8"]: "intensity",
+}
+# Which RGBA component of the uploaded image each base format keeps, as a texture swizzle over it.
+BASE_SWIZZLES = {
+    "rgb": "RGB1",
+    "rgba": "RGBA",
+    "luminance": "RRR1",
+    "luminance_alpha": "RRRA",
+    "alpha": "000A",
+    "intensity": "RRRR",
+}
+GL_NEAREST, GL_LINEAR = GL["GL_NEAREST"], GL["GL_LINEAR"]
+MIPMAP_FILTERS = {GL[f"GL_{a}_MIPMAP_{b}"] for a in ("NEAREST", "LINEAR") for b in ("NEAREST", "LINEAR")}
+ENV_MODES = {GL["GL_MODULATE"]: "modulate", GL["GL_REPLACE"]: "replace", GL["GL_DECAL"]: "decal"}
+
+
+@dataclass
+class TextureObject:
+    """One texture name's state: its level-0 image (None before glTexImage2D) and its parameters."""
+
+    texture: object = None  # moderngl.Texture of the image's size
+    width: int = 0
+    height: int = 0
+    base: str = "rgba"
+    min_filter: int = GL["GL_NEAREST_MIPMAP_LINEAR"]
+    mag_filter: int = GL_LINEAR
+    wrap_s: int = GL["GL_REPEAT"]
+    wrap_t: int = GL["GL_REPEAT"]
+
+    def complete(self) -> bool:
+        """Whether sampling it is defined: an image, and a min filter that needs no mipmaps (the
+        emulation keeps level 0 only, so a mipmap filter leaves it incomplete, as GL 1.1 §3.8.9
+        has a texture without its other levels)."""
+        return self.texture is not None and self.min_filter not in MIPMAP_FILTERS
+
+    def release(self) -> None:
+        if self.texture is not None:
+            self.texture.release()
+            self.texture = None
+
+
+@dataclass
+class TextureState:
+    objects: dict[int, TextureObject] = field(default_factory=dict)  # glGenTextures' names and bound ones
+    default: TextureObject = field(default_factory=TextureObject)  # texture 0
+    bound: int = 0
+    env_mode: int = GL["GL_MODULATE"]
+    next_name: int = 1
+
+    @property
+    def current(self) -> TextureObject:
+        return self.objects[self.bound] if self.bound else self.default
+
+    def release(self) -> None:
+        for texture in (*self.objects.values(), self.default):
+            texture.release()
