@@ -18,7 +18,7 @@ never pay for it."""
 from __future__ import annotations
 
 from app.enums import GL
-from app.gl.batch import BASIC, FLOATS, LIT, LIT_TEX, TEXTURED, WITH_MATERIAL
+from app.gl.batch import BASIC, BASIC_TEX, FLOATS, LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL
 from app.gl.polygon_edges import POLYGON_PRIMITIVES
 from app.gl.primitives import ASSEMBLY, IndexCache
 
@@ -55,10 +55,12 @@ class PrimitiveAssembly:
         self.mode = None
         layout = self.layout
         if self._material_start is not None:
-            vertices = _padded(vertices, self._material_start, FLOATS[BASIC], self._material_pad)
+            vertices = _padded(
+                vertices, self._material_start, FLOATS[layout], FLOATS[BASIC], self._material_pad
+            )
             self._material_start = None
             self.current.set_material_tail(())
-            layout = WITH_MATERIAL
+            layout = MATERIAL_TEX if layout == BASIC_TEX else WITH_MATERIAL
         if not vertices:
             return
         count = len(vertices) // FLOATS[layout]
@@ -93,20 +95,15 @@ class PrimitiveAssembly:
         """Called before a glMaterial changes the materials while a primitive is open."""
         if self._material_start is not None:
             return
-        if self.layout in TEXTURED:
-            raise NotImplementedError(
-                "glMaterial: a material between glBegin and glEnd with GL_TEXTURE_2D enabled is not"
-                " supported by the emulation"
-            )
-        if self.layout == LIT:  # the material layout extends BASIC: give the vertices a colour
+        if self.layout in (LIT, LIT_TEX):  # the material layout extends BASIC: give the vertices a colour
             color = self.current.color  # read by no variant here (lighting on, no colour material)
-            flat, basic = self.current.floats, []
-            for i in range(0, len(flat), FLOATS[LIT]):
+            flat, basic, width = self.current.floats, [], FLOATS[self.layout]
+            for i in range(0, len(flat), width):
                 basic += flat[i : i + 4]
                 basic += color
-                basic += flat[i + 4 : i + FLOATS[LIT]]
+                basic += flat[i + 4 : i + width]
             self.current.floats = basic
-            self.layout = BASIC
+            self.layout = BASIC_TEX if self.layout in TEXTURED else BASIC
             self.current.carry_color(True)
         self._material_start = len(self.current.floats)
         self._material_pad = self._materials()
@@ -116,11 +113,13 @@ class PrimitiveAssembly:
         self.current.set_material_tail(self._materials())
 
 
-def _padded(flat: list, start: int, width: int, pad: tuple) -> list:
-    """`flat` with `pad` after each `width`-float vertex of its first `start` floats."""
+def _padded(flat: list, start: int, width: int, at: int, pad: tuple) -> list:
+    """`flat` with `pad` inserted `at` floats into each `width`-float vertex of its first `start`
+    floats (after the BASIC part: before a texture coordinate)."""
     out: list = []
     for i in range(0, start, width):
-        out += flat[i : i + width]
+        out += flat[i : i + at]
         out += pad
+        out += flat[i + at : i + width]
     out += flat[start:]
     return out

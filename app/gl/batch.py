@@ -13,8 +13,8 @@ Vertex layouts (float32 throughout):
                  no shader variant reads the current colour (app/gl/draw_batch.py, `layout_for`)
   WITH_MATERIAL  BASIC, then the front and back materials (ambient, diffuse, specular, emission,
                  shininess each: 17 floats a face) — 45 floats; only for glMaterial inside glBegin
-  BASIC_TEX, LIT_TEX   BASIC or LIT, then the texture coordinate (s, t, r, q): with GL_TEXTURE_2D on
-                 at glBegin (app/gl/texturing.py)
+  BASIC_TEX, LIT_TEX, MATERIAL_TEX   BASIC, LIT or WITH_MATERIAL, then the texture coordinate
+                 (s, t, r, q): with GL_TEXTURE_2D on at glBegin, and always in display lists
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ import numpy as np
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 
 BASIC, LIT, WITH_MATERIAL = "basic", "lit", "material"
-BASIC_TEX, LIT_TEX = "basic+tex", "lit+tex"
-TEXTURED = (BASIC_TEX, LIT_TEX)  # the layouts whose vertices carry the texture coordinate
+BASIC_TEX, LIT_TEX, MATERIAL_TEX = "basic+tex", "lit+tex", "material+tex"
+TEXTURED = (BASIC_TEX, LIT_TEX, MATERIAL_TEX)  # the layouts whose vertices carry the texture coordinate
 VERTEX_FLOATS = 11
 MODES = {TRIANGLES: moderngl.TRIANGLES, LINES: moderngl.LINES, POINTS: moderngl.POINTS}
 _MATERIAL = [
@@ -44,6 +44,7 @@ LAYOUTS = {
 }
 LAYOUTS[BASIC_TEX] = [*LAYOUTS[BASIC], ("in_texcoord", 4)]
 LAYOUTS[LIT_TEX] = [*LAYOUTS[LIT], ("in_texcoord", 4)]
+LAYOUTS[MATERIAL_TEX] = [*LAYOUTS[WITH_MATERIAL], ("in_texcoord", 4)]
 FLOATS = {name: sum(n for _, n in attributes) for name, attributes in LAYOUTS.items()}
 
 

@@ -36,7 +36,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from app.gl.batch import BASIC, FLOATS, WITH_MATERIAL, index_dtype, to_array, vertex_array
+from app.gl.batch import (
+    BASIC_TEX,
+    FLOATS,
+    MATERIAL_TEX,
+    TEXTURED,
+    WITH_MATERIAL,
+    index_dtype,
+    to_array,
+    vertex_array,
+)
 from app.gl.draw_batch import SHAPES, takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES, Material
 from app.gl.polygon_edges import corner_flags
@@ -44,7 +53,7 @@ from app.gl.polygon_edges import corner_flags
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
 MAX_LIST_NESTING = 64  # GL_MAX_LIST_NESTING
 NAN = float("nan")
-UNKNOWN_COLOR, UNKNOWN_NORMAL = (NAN,) * 4, (NAN,) * 3
+UNKNOWN_COLOR, UNKNOWN_NORMAL, UNKNOWN_TEXCOORD = (NAN,) * 4, (NAN,) * 3, (NAN,) * 4
 
 
 def unknown_material() -> Material:
@@ -103,7 +112,7 @@ class Compiling:
     name: int
     mode: int
     target: DisplayList
-    real: tuple  # the current colour, normal, front and back material outside the list
+    real: tuple  # the current colour, normal, front and back material, texcoord outside the list
     view: tuple  # the list's view of them, as last written into its ops
     geometry_key: tuple | None = None
     geometry: list = field(default_factory=list)
@@ -135,31 +144,36 @@ class DisplayLists:
     # --- the current values: outside the list and as the list sees them -------------------
     def _values(self) -> tuple:
         lit = self.state.lighting
-        return (self.state.current.color, self.state.current.normal, lit.front, lit.back)
+        current = self.state.current
+        return (current.color, current.normal, lit.front, lit.back, current.texcoord)
 
     def _load(self, values: tuple) -> None:
-        color, normal, front, back = values
+        color, normal, front, back, texcoord = values
         self.state.current.load(color, normal)
+        self.state.current.set_texcoord(texcoord)
         lit = self.state.lighting
         lit.front, lit.back = front, back
         lit.touch_material()
 
     def _unknown_view(self) -> tuple:
-        return (UNKNOWN_COLOR, UNKNOWN_NORMAL, unknown_material(), unknown_material())
+        return (UNKNOWN_COLOR, UNKNOWN_NORMAL, unknown_material(), unknown_material(), UNKNOWN_TEXCOORD)
 
     def _write_view(self) -> None:
         """A "current" entry for what the list set since the last one."""
         compiling = self.compiling
-        color, normal, front, back = self._values()
-        last_color, last_normal, last_front, last_back = compiling.view
+        color, normal, front, back, texcoord = self._values()
+        last_color, last_normal, last_front, last_back, last_texcoord = compiling.view
         materials = None
         if front.values() != last_front.values() or back.values() != last_back.values():
             materials = (front.copy(), back.copy())
         changed_color = color if color != last_color and _known(color) else None
         changed_normal = normal if normal != last_normal and _known(normal) else None
-        if changed_color or changed_normal or materials:
-            compiling.target.ops.append(("current", changed_color, changed_normal, materials))
-        compiling.view = (color, normal, front.copy(), back.copy())
+        changed_texcoord = texcoord if texcoord != last_texcoord and _known(texcoord) else None
+        if changed_color or changed_normal or materials or changed_texcoord:
+            compiling.target.ops.append(
+                ("current", changed_color, changed_normal, materials, changed_texcoord)
+            )
+        compiling.view = (color, normal, front.copy(), back.copy(), texcoord)
 
     # --- compiling ------------------------------------------------------------------------
     def begin(self, name: int, mode: int) -> None:
@@ -230,8 +244,9 @@ class DisplayLists:
 
     # --- the sink's side: primitives from assembly -------------------------------------------
     def layout_for(self, state) -> str:
-        """A list records the colour whatever the state: it may be played back with lighting off."""
-        return BASIC
+        """A list records the colour and the texture coordinate whatever the state: it may be played
+        back with lighting off or texturing on."""
+        return BASIC_TEX
 
     def wants_edge_flags(self, state) -> bool:
         """A list may be played back in line mode: it keeps its polygons' edge flags whatever the mode."""
@@ -319,9 +334,12 @@ class DisplayLists:
     def _current_row(self, layout: str) -> np.ndarray:
         """A whole vertex of `layout` holding the current values (the position is never used)."""
         lit = self.state.lighting
-        row = (0.0, 0.0, 0.0, 0.0) + self.state.current.color + self.state.current.normal
-        if layout == WITH_MATERIAL:
+        current = self.state.current
+        row = (0.0, 0.0, 0.0, 0.0) + current.color + current.normal
+        if layout in (WITH_MATERIAL, MATERIAL_TEX):
             row += lit.front.values() + lit.back.values()
+        if layout in TEXTURED:
+            row += tuple(current.texcoord)
         return np.array(row, dtype=np.float32)
 
     def _play_draw(self, display_list: DisplayList, index: int, run: ListDraw) -> None:
@@ -347,9 +365,11 @@ class DisplayLists:
 
         self.draw.draw(run.kind, vao, len(indices), outlines)
 
-    def _play_current(self, color, normal, materials) -> None:
+    def _play_current(self, color, normal, materials, texcoord=None) -> None:
         current = self.state.current
         current.load(color or current.color, normal or current.normal)
+        if texcoord is not None:
+            current.set_texcoord(texcoord)
         if materials is not None:
             lit = self.state.lighting
             for played, live in zip(materials, (lit.front, lit.back), strict=True):

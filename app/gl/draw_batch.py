@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import BASIC, BASIC_TEX, LIT, LIT_TEX, TEXTURED, WITH_MATERIAL, Batch
+from app.gl.batch import BASIC, BASIC_TEX, LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL, Batch
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
@@ -24,9 +24,11 @@ from app.gl.vertex_stream import VertexStream
 EARLY_DRAW_VERTICES = 1024
 # The shape of each batch's draw, by (kind, layout): made once, not per flush.
 SHAPES = {
-    (kind, layout): DrawShape(kind, material_per_vertex=layout == WITH_MATERIAL, texcoords=layout in TEXTURED)
+    (kind, layout): DrawShape(
+        kind, material_per_vertex=layout in (WITH_MATERIAL, MATERIAL_TEX), texcoords=layout in TEXTURED
+    )
     for kind in (TRIANGLES, LINES, POINTS)
-    for layout in (BASIC, LIT, WITH_MATERIAL, BASIC_TEX, LIT_TEX)
+    for layout in (BASIC, LIT, WITH_MATERIAL, BASIC_TEX, LIT_TEX, MATERIAL_TEX)
 }
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
 GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
