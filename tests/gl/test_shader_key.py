@@ -47,6 +47,32 @@ def spot_with_shininess_zero(gl) -> None:
     gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 0.0)
 
 
+def textured(internal="GL_RGBA", env="GL_MODULATE"):
+    """Texture 1, a complete 2×2 image in `internal` format, enabled under `env`."""
+
+    def setup(gl):
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+        image = bytes(range(16))
+        gl.glTexImage2D(
+            gl.GL_TEXTURE_2D, 0, getattr(gl, internal), 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image
+        )
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, getattr(gl, env))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+
+    return setup
+
+
+def textured_change(change):
+    """Texturing on first, then `change`: the key's texture field must follow the change."""
+
+    def setup(gl):
+        textured()(gl)
+        change(gl)
+
+    return setup
+
+
 # Each: (the change, what it draws with; None = the triangle), the key field that must follow.
 SHAPING = {
     "flat shading": (lambda gl: gl.glShadeModel(gl.GL_FLAT), None, "shading"),
@@ -97,6 +123,24 @@ SHAPING = {
         quad,
         "polygon_lines",
     ),
+    "texturing": (textured(), triangle, "texture"),
+    "texture environment": (textured(env="GL_REPLACE"), triangle, "texture"),
+    "texture base format": (textured(internal="GL_LUMINANCE"), triangle, "texture"),
+    "GL_CLAMP under GL_LINEAR": (
+        textured_change(
+            lambda gl: (
+                gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR),
+                gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP),
+            )
+        ),
+        triangle,
+        "texture",
+    ),
+    "texturing a GLUT solid": (
+        textured(),
+        lambda gl: gl.glutSolidCube(0.5),
+        "texture",
+    ),
 }
 # States that are values, not code: the program stays.
 NOT_SHAPING = {
@@ -110,6 +154,9 @@ NOT_SHAPING = {
     "culling": lambda gl: gl.glEnable(gl.GL_CULL_FACE),
     "point size": lambda gl: gl.glPointSize(3.0),
     "model ambient": lambda gl: gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.1, 0.1, 1.0)),
+    "texture coordinate": lambda gl: gl.glTexCoord2f(0.3, 0.7),
+    "texture matrix": lambda gl: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glRotatef(30.0, 0.0, 0.0, 1.0)),
+    "a texture bound, texturing off": textured_change(lambda gl: gl.glDisable(gl.GL_TEXTURE_2D)),
 }
 
 
