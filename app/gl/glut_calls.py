@@ -3,7 +3,8 @@ display list each is recorded as the call it is."""
 
 from __future__ import annotations
 
-from app.gl.commands import command
+from app.enums import GL
+from app.gl.commands import command, unsupported
 from app.models import glut_solids
 
 
@@ -59,10 +60,14 @@ class GlutCalls:
 
     @command()
     def glutSolidTeapot(self, size) -> None:
+        if GL["GL_TEXTURE_2D"] in self.state.enabled:  # freeglut gives the teapot its own coordinates
+            raise unsupported("glutSolidTeapot", "GL_TEXTURE_2D enabled (the teapot's texture coordinates)")
         self.meshes.draw_mesh(glut_solids.solid_teapot(float(size)))
 
     @command()
     def glutWireTeapot(self, size) -> None:
+        if GL["GL_TEXTURE_2D"] in self.state.enabled:  # freeglut gives the teapot its own coordinates
+            raise unsupported("glutWireTeapot", "GL_TEXTURE_2D enabled (the teapot's texture coordinates)")
         self.meshes.draw_mesh(glut_solids.wire_teapot(float(size)))
 
     @command()

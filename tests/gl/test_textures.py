@@ -308,3 +308,31 @@ def test_unsupported_modes_name_the_function():
         with pytest.raises(NotImplementedError, match="glTexImage2D"):
             gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
         assert gl.glGetError() == 0
+
+
+@pytest.mark.parametrize("solid", ["glutSolidCube", "glutSolidSphere"])
+def test_glut_solids_take_the_current_coordinate(solid, xvfb):
+    def program(gl):
+        load_texture(gl)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(-1, 1, -1, 1, -2, 2)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glRotatef(30, 1, 1, 0)
+        gl.glTexCoord2f(0.3, 0.6)
+        getattr(gl, solid)(*((0.8,) if solid == "glutSolidCube" else (0.8, 12, 8)))
+
+    emulated, native = both(program, SIZE)
+    assert_images_equal(emulated.image, native.image)
+    assert emulated.error == native.error == 0
+
+
+def test_a_textured_teapot_is_refused():
+    import app
+
+    with app.headless(SIZE) as gl:
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        with pytest.raises(NotImplementedError, match="glutSolidTeapot"):
+            gl.glutSolidTeapot(0.5)
