@@ -102,22 +102,105 @@ class TextureCalls:
             raise unsupported("glTexImage2D", "border 1 (border 0 is)")
         if gl_type != GL_UNSIGNED_BYTE:
             raise unsupported("glTexImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
-        width, height = int(width), int(height)
+        made = self._define_image(base, int(width), int(height), fmt)
+        if made is not None and pixels is not None:
+            self._upload(made, 0, 0, int(width), int(height), fmt, gl_type, pixels, "glTexImage2D")
+
+    def _define_image(self, base: str, width: int, height: int, fmt):
+        """A new level-0 image of the bound texture, in the components `fmt` has; None when empty."""
         texture = self.state.textures.current
         texture.release()
         texture.width, texture.height, texture.base = width, height, base
         if width == 0 or height == 0:
-            return  # an empty image: the texture is incomplete, as GL has it
+            return None  # an empty image: the texture is incomplete, as GL has it
         upload_format, upload_swizzle = UPLOAD[fmt]
         components = {GL["GL_RED"]: 1, GL["GL_RG"]: 2, GL["GL_RGB"]: 3, GL["GL_RGBA"]: 4}[upload_format]
         made = self.ctx.texture((width, height), components, dtype="f1")
         made.swizzle = _combined_swizzle(upload_swizzle, base)
-        texture.texture = made
-        if pixels is not None:
-            needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
-            pointer, _holder = readable_pointer(pixels, gl_type, needed, "glTexImage2D")
-            self.pixels.upload(made, width, height, upload_format, gl_type, pointer)
+        texture.texture, texture.upload_format = made, upload_format
         self._apply_parameters(texture)
+        return made
+
+    def _upload(
+        self, made, x: int, y: int, width: int, height: int, fmt, gl_type, pixels, function: str
+    ) -> None:
+        """The caller's pixels into the rectangle at (x, y), unpacked by the driver (GL_UNPACK_*)."""
+        needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
+        pointer, _holder = readable_pointer(pixels, gl_type, needed, function)
+        pixels_stage = self.pixels
+        pixels_stage.bind_for_upload(made)
+        for pname, value in self.state.unpack.items():
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexSubImage2D(GL_TEXTURE_2D, 0, x, y, width, height, UPLOAD[fmt][0], gl_type, pointer)
+        pixels_stage.reset_client_store("UNPACK")
+
+    @command()
+    def glTexSubImage2D(self, target, level, xoffset, yoffset, width, height, fmt, gl_type, pixels):
+        if not self._check_target("glTexSubImage2D", target):
+            return
+        if fmt not in UPLOAD or fmt not in COMPONENTS:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexSubImage2D format {fmt}")
+        texture = self.state.textures.current
+        if texture.texture is None:
+            return self.errors.record("GL_INVALID_OPERATION", "glTexSubImage2D on a texture without an image")
+        x, y, width, height = int(xoffset), int(yoffset), int(width), int(height)
+        if level != 0 or x < 0 or y < 0 or width < 0 or height < 0:
+            if level > 0:
+                raise unsupported("glTexSubImage2D", f"level {level} (level 0 is)")
+            return self.errors.record(
+                "GL_INVALID_VALUE", f"glTexSubImage2D at {x}, {y} size {width}x{height}"
+            )
+        if x + width > texture.width or y + height > texture.height:
+            return self.errors.record("GL_INVALID_VALUE", "glTexSubImage2D: the rectangle leaves the texture")
+        if gl_type != GL_UNSIGNED_BYTE:
+            raise unsupported("glTexSubImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
+        if UPLOAD[fmt][0] != texture.upload_format:
+            raise unsupported(
+                "glTexSubImage2D", f"format {fmt} on an image given in another format (the image's own is)"
+            )
+        if width and height:
+            self._upload(texture.texture, x, y, width, height, fmt, gl_type, pixels, "glTexSubImage2D")
+
+    @command()
+    def glCopyTexImage2D(self, target, level, internalformat, x, y, width, height, border) -> None:
+        if not self._check_target("glCopyTexImage2D", target):
+            return
+        base = BASE_FORMATS.get(int(internalformat))
+        if base is None or level < 0 or width < 0 or height < 0 or border not in (0, 1):
+            return self.errors.record("GL_INVALID_VALUE", "glCopyTexImage2D arguments")
+        if level != 0 or border:
+            raise unsupported("glCopyTexImage2D", f"level {level}, border {border} (level 0, border 0 are)")
+        made = self._define_image(base, int(width), int(height), GL["GL_RGBA"])
+        if made is not None:
+            self.pixels.copy_into(made, int(x), int(y), int(width), int(height))
+
+    @command()
+    def glCopyTexSubImage2D(self, target, level, xoffset, yoffset, x, y, width, height) -> None:
+        if not self._check_target("glCopyTexSubImage2D", target):
+            return
+        texture = self.state.textures.current
+        if texture.texture is None:
+            return self.errors.record(
+                "GL_INVALID_OPERATION", "glCopyTexSubImage2D on a texture without an image"
+            )
+        if level != 0:
+            raise unsupported("glCopyTexSubImage2D", f"level {level} (level 0 is)")
+        xo, yo, width, height = int(xoffset), int(yoffset), int(width), int(height)
+        if (
+            xo < 0
+            or yo < 0
+            or width < 0
+            or height < 0
+            or xo + width > texture.width
+            or yo + height > texture.height
+        ):
+            return self.errors.record(
+                "GL_INVALID_VALUE", "glCopyTexSubImage2D: the rectangle leaves the texture"
+            )
+        if width and height:
+            self.framebuffer.fbo.use()
+            self.pixels.bind_for_upload(texture.texture)
+            self.driver.glCopyTexSubImage2D(GL_TEXTURE_2D, 0, xo, yo, int(x), int(y), width, height)
 
     def _apply_parameters(self, texture: TextureObject) -> None:
         """The sampler state of the GL texture, from GL 1.x's parameters (texturing.py explains GL_CLAMP)."""

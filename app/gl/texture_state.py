@@ -53,6 +53,9 @@ class TextureObject:
     width: int = 0
     height: int = 0
     base: str = "rgba"
+    upload_format: int = GL[
+        "GL_RGBA"
+    ]  # the core format its image was uploaded in (app/gl/raster.py's UPLOAD)
     min_filter: int = GL["GL_NEAREST_MIPMAP_LINEAR"]
     mag_filter: int = GL_LINEAR
     wrap_s: int = GL["GL_REPEAT"]

@@ -336,3 +336,32 @@ def test_a_textured_teapot_is_refused():
         gl.glEnable(gl.GL_TEXTURE_2D)
         with pytest.raises(NotImplementedError, match="glutSolidTeapot"):
             gl.glutSolidTeapot(0.5)
+
+
+def test_sub_image_replaces_a_rectangle():
+    patch = RNG.integers(0, 256, (3, 5, 3), dtype=np.uint8)
+
+    def program(gl):
+        load_texture(gl, "GL_RGB", "GL_RGB")
+        gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 4, 5, 3, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, patch)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        textured_quad(gl)
+
+    assert_exact(program)
+
+
+@pytest.mark.parametrize("internal", ["GL_RGB", "GL_LUMINANCE"])
+def test_copy_from_the_framebuffer(internal):
+    def program(gl):
+        textured_quad(gl, texcoords=[(0, 0)] * 4)  # a smooth-shaded quad to copy
+        gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, getattr(gl, internal), 4, 6, 8, 8, 0)
+        gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 1, 1, 20, 18, 3, 2)
+        set_parameters(gl)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        textured_quad(gl, corners=[(1.3, 1.1), (15.2, 1.7), (14.6, 15.4), (1.1, 14.8)])
+
+    emulated, native = both(program, SIZE)
+    assert match_fraction(emulated.image, native.image) >= 0.995
+    assert emulated.error == native.error == 0
