@@ -15,6 +15,7 @@ SIGNATURES = {
     "glCopyTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _i, _i]),
     "glBindTexture": (None, [_u, _u]),
     "glTexParameteri": (None, [_u, _u, _i]),
+    "glTexImage2D": (None, [_u, _i, _i, _i, _i, _i, _u, _u, _p]),
     "glActiveTexture": (None, [_u]),
     "glBindFramebuffer": (None, [_u, _u]),
     "glBlitFramebuffer": (None, [_i, _i, _i, _i, _i, _i, _i, _i, _u, _u]),

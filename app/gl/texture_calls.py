@@ -12,6 +12,7 @@ import numpy as np
 
 from app.enums import GL
 from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.mipmaps import glu_levels, is_power_of_two, unpacked
 from app.gl.pixel_store import COMPONENTS, readable_pointer
 from app.gl.raster import UPLOAD
 from app.gl.texture_state import BASE_FORMATS, BASE_SWIZZLES, ENV_MODES, MIPMAP_FILTERS, TextureObject
@@ -27,7 +28,15 @@ PNAMES = {
     GL["GL_TEXTURE_WRAP_S"]: ("wrap_s", WRAPS),
     GL["GL_TEXTURE_WRAP_T"]: ("wrap_t", WRAPS),
 }
+PACKING = ("ALIGNMENT", "ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS")
 GL_CLAMP_TO_BORDER, GL_CLAMP_TO_EDGE = GL["GL_CLAMP_TO_BORDER"], GL["GL_CLAMP_TO_EDGE"]
+# The sized core format of each upload format, for the mipmap levels the driver defines.
+SIZED = {
+    GL["GL_RED"]: GL["GL_R8"],
+    GL["GL_RG"]: GL["GL_RG8"],
+    GL["GL_RGB"]: GL["GL_RGB8"],
+    GL["GL_RGBA"]: GL["GL_RGBA8"],
+}
 
 
 def _combined_swizzle(upload: str, base: str) -> str:
@@ -96,12 +105,12 @@ class TextureCalls:
             return self.errors.record(
                 "GL_INVALID_VALUE", f"glTexImage2D level {level}, size {width}x{height}, border {border}"
             )
-        if level != 0:
-            raise unsupported("glTexImage2D", f"level {level} (level 0 is; mipmaps are not emulated)")
         if border:
             raise unsupported("glTexImage2D", "border 1 (border 0 is)")
         if gl_type != GL_UNSIGNED_BYTE:
             raise unsupported("glTexImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
+        if level > 0:
+            return self._define_level(int(level), base, int(width), int(height), fmt, pixels)
         made = self._define_image(base, int(width), int(height), fmt)
         if made is not None and pixels is not None:
             self._upload(made, 0, 0, int(width), int(height), fmt, gl_type, pixels, "glTexImage2D")
@@ -109,17 +118,58 @@ class TextureCalls:
     def _define_image(self, base: str, width: int, height: int, fmt):
         """A new level-0 image of the bound texture, in the components `fmt` has; None when empty."""
         texture = self.state.textures.current
+        upload_format, upload_swizzle = UPLOAD[fmt]
+        same = (texture.width, texture.height, texture.upload_format) == (width, height, upload_format)
+        if texture.texture is not None and same and width and height:
+            # The same storage: the other mipmap levels stay, as GL keeps them.
+            texture.base = base
+            texture.texture.swizzle = _combined_swizzle(upload_swizzle, base)
+            self._apply_parameters(texture)
+            return texture.texture
         texture.release()
         texture.width, texture.height, texture.base = width, height, base
         if width == 0 or height == 0:
             return None  # an empty image: the texture is incomplete, as GL has it
-        upload_format, upload_swizzle = UPLOAD[fmt]
         components = {GL["GL_RED"]: 1, GL["GL_RG"]: 2, GL["GL_RGB"]: 3, GL["GL_RGBA"]: 4}[upload_format]
         made = self.ctx.texture((width, height), components, dtype="f1")
         made.swizzle = _combined_swizzle(upload_swizzle, base)
         texture.texture, texture.upload_format = made, upload_format
         self._apply_parameters(texture)
         return made
+
+    def _define_level(self, level: int, base: str, width: int, height: int, fmt, pixels, store=None) -> None:
+        """Mipmap level `level` of the bound texture, in the storage level 0 has (`store`: the
+        GL_UNPACK_* items to unpack with, the state's by default)."""
+        texture = self.state.textures.current
+        upload_format = UPLOAD[fmt][0]
+        if texture.texture is None or upload_format != texture.upload_format:
+            raise unsupported(
+                "glTexImage2D", f"level {level} before level 0, or in another format than level 0's"
+            )
+        store = self.state.unpack.items() if store is None else store
+        holder = None
+        pointer = None
+        if pixels is not None:
+            needed = self.state.unpack.bytes_needed(width, height, fmt, GL_UNSIGNED_BYTE)
+            pointer, holder = readable_pointer(pixels, GL_UNSIGNED_BYTE, needed, "glTexImage2D")
+        self.pixels.bind_for_upload(texture.texture)
+        for pname, value in store:
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexImage2D(
+            GL_TEXTURE_2D,
+            level,
+            SIZED[upload_format],
+            width,
+            height,
+            0,
+            upload_format,
+            GL_UNSIGNED_BYTE,
+            pointer,
+        )
+        self.pixels.reset_client_store("UNPACK")
+        del holder
+        texture.levels[level] = (width, height, upload_format, base)
+        self._apply_parameters(texture)
 
     def _upload(
         self, made, x: int, y: int, width: int, height: int, fmt, gl_type, pixels, function: str
@@ -208,8 +258,11 @@ class TextureCalls:
             return
         driver = self.driver
         self.pixels.bind_for_upload(texture.texture)
-        minify = texture.min_filter if texture.min_filter not in MIPMAP_FILTERS else GL_NEAREST
+        mipmapped = texture.min_filter in MIPMAP_FILTERS and texture.complete()
+        minify = texture.min_filter if texture.min_filter not in MIPMAP_FILTERS or mipmapped else GL_NEAREST
         driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MIN_FILTER"], minify)
+        top = texture.mipmap_top() if mipmapped else 0
+        driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MAX_LEVEL"], top)
         driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MAG_FILTER"], texture.mag_filter)
         linear = texture.mag_filter == GL_LINEAR
         clamp = GL_CLAMP_TO_BORDER if linear else GL_CLAMP_TO_EDGE
@@ -248,3 +301,27 @@ class TextureCalls:
 
     def glTexEnvf(self, target, pname, param) -> None:
         self.glTexEnvi(target, pname, int(param))
+
+    @command()
+    def gluBuild2DMipmaps(self, target, internalformat, width, height, fmt, gl_type, data) -> int:
+        """Level 0 from the caller's data, then every level down to 1×1 as libGLU halves them
+        (app/gl/mipmaps.py); 0, as GLU returns on success."""
+        if not self._check_target("gluBuild2DMipmaps", target):
+            return GL["GL_INVALID_ENUM"]
+        width, height = int(width), int(height)
+        if not (is_power_of_two(width) and is_power_of_two(height)):
+            raise unsupported(
+                "gluBuild2DMipmaps", f"a {width}x{height} image (sides that are powers of two are)"
+            )
+        if gl_type != GL_UNSIGNED_BYTE or fmt not in UPLOAD or fmt not in COMPONENTS:
+            raise unsupported("gluBuild2DMipmaps", f"format {fmt}, type {gl_type} (GL_UNSIGNED_BYTE is)")
+        base = BASE_FORMATS.get(int(internalformat))
+        if base is None:
+            return GL["GL_INVALID_VALUE"]
+        made = self._define_image(base, width, height, fmt)
+        self._upload(made, 0, 0, width, height, fmt, gl_type, data, "gluBuild2DMipmaps")
+        image = unpacked(data, width, height, COMPONENTS[fmt], self.state.unpack)
+        packed = [(GL[f"GL_UNPACK_{name}"], 1 if name == "ALIGNMENT" else 0) for name in PACKING]
+        for level, pixels in enumerate(glu_levels(image), start=1):
+            self._define_level(level, base, pixels.shape[1], pixels.shape[0], fmt, pixels, packed)
+        return 0

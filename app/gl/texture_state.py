@@ -60,17 +60,31 @@ class TextureObject:
     mag_filter: int = GL_LINEAR
     wrap_s: int = GL["GL_REPEAT"]
     wrap_t: int = GL["GL_REPEAT"]
+    levels: dict = field(default_factory=dict)  # level >= 1 -> (width, height, upload format, base)
+
+    def mipmap_top(self) -> int:
+        """The last level of a full mipmap chain of level 0's size (its 1×1 level)."""
+        return max(self.width, self.height, 1).bit_length() - 1
 
     def complete(self) -> bool:
-        """Whether sampling it is defined: an image, and a min filter that needs no mipmaps (the
-        emulation keeps level 0 only, so a mipmap filter leaves it incomplete, as GL 1.1 §3.8.9
-        has a texture without its other levels)."""
-        return self.texture is not None and self.min_filter not in MIPMAP_FILTERS
+        """Whether sampling it is defined (GL 1.1 §3.8.9): an image, and under a mipmap min filter
+        every level down to 1×1, each half the size of the one before, in level 0's format."""
+        if self.texture is None:
+            return False
+        if self.min_filter not in MIPMAP_FILTERS:
+            return True
+        width, height = self.width, self.height
+        for level in range(1, self.mipmap_top() + 1):
+            width, height = max(1, width // 2), max(1, height // 2)
+            if self.levels.get(level) != (width, height, self.upload_format, self.base):
+                return False
+        return True
 
     def release(self) -> None:
         if self.texture is not None:
             self.texture.release()
             self.texture = None
+        self.levels = {}
 
 
 @dataclass

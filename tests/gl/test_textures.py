@@ -305,8 +305,10 @@ def test_unsupported_modes_name_the_function():
     with app.headless(SIZE) as gl:
         with pytest.raises(NotImplementedError, match="glTexEnv"):
             gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_BLEND)
-        with pytest.raises(NotImplementedError, match="glTexImage2D"):
+        with pytest.raises(NotImplementedError, match="glTexImage2D"):  # no level 0 yet
             gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+        with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
+            gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 3, 5, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, bytes(64))
         assert gl.glGetError() == 0
 
 
@@ -364,4 +366,79 @@ def test_copy_from_the_framebuffer(internal):
 
     emulated, native = both(program, SIZE)
     assert match_fraction(emulated.image, native.image) >= 0.995
+    assert emulated.error == native.error == 0
+
+
+MIPMAP_FILTERS = [
+    "GL_NEAREST_MIPMAP_NEAREST",
+    "GL_LINEAR_MIPMAP_NEAREST",
+    "GL_NEAREST_MIPMAP_LINEAR",
+    "GL_LINEAR_MIPMAP_LINEAR",
+]
+
+
+def minified_floor(gl, min_filter: str) -> None:
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, min_filter))
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glScalef(6.0, 6.0, 1.0)  # many texels a pixel far off: every level shows
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    perspective_floor(gl)
+
+
+@pytest.mark.parametrize("min_filter", MIPMAP_FILTERS)
+def test_mipmap_levels_given_one_by_one(min_filter):
+    images = [RNG.integers(0, 256, (size, size, 3), dtype=np.uint8) for size in (8, 4, 2, 1)]
+
+    def program(gl):
+        for level, level_image in enumerate(images):
+            size = len(level_image)
+            gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+            gl.glTexImage2D(
+                gl.GL_TEXTURE_2D, level, gl.GL_RGB, size, size, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, level_image
+            )
+        minified_floor(gl, min_filter)
+
+    assert_close(program)
+
+
+# A non-square texture is compared under *_MIPMAP_NEAREST only: blending two levels of one, Mesa's
+# fixed-function sampling and the emulation's differ by up to 10/255 (its LOD fraction; measured
+# with the same levels given one by one, so not in gluBuild2DMipmaps' halving).
+GLU_CASES = [
+    ((16, 16), "GL_NEAREST_MIPMAP_NEAREST"),
+    ((16, 16), "GL_LINEAR_MIPMAP_LINEAR"),
+    ((4, 16), "GL_NEAREST_MIPMAP_NEAREST"),
+    ((4, 16), "GL_LINEAR_MIPMAP_NEAREST"),
+]
+
+
+@pytest.mark.parametrize(("shape", "min_filter"), GLU_CASES, ids=[f"{s[1]}x{s[0]}-{f}" for s, f in GLU_CASES])
+def test_glu_build_2d_mipmaps_halves_as_libglu(shape, min_filter):
+    image = RNG.integers(0, 256, (*shape, 4), dtype=np.uint8)
+
+    def program(gl):
+        gl.gluBuild2DMipmaps(
+            gl.GL_TEXTURE_2D, gl.GL_RGBA, shape[1], shape[0], gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image
+        )
+        minified_floor(gl, min_filter)
+
+    assert_close(program)
+
+
+def test_a_missing_level_leaves_the_texture_incomplete():
+    images = [RNG.integers(0, 256, (size, size, 3), dtype=np.uint8) for size in (8, 4, 1)]  # no 2×2
+
+    def program(gl):
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        for level, data in enumerate(images):
+            size = len(data)
+            gl.glTexImage2D(
+                gl.GL_TEXTURE_2D, level, gl.GL_RGB, size, size, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, data
+            )
+        minified_floor(gl, "GL_NEAREST_MIPMAP_NEAREST")
+
+    emulated, native = both(program, SIZE)
+    assert_images_equal(emulated.image, native.image)
     assert emulated.error == native.error == 0

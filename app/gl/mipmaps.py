@@ -1,0 +1,44 @@
+"""gluBuild2DMipmaps' levels as libGLU makes them (mipmap.c): each level halves the one before,
+a 2×2 box averaged with rounding, (a + b + c + d + 2) / 4, or where one side is already 1 a pair,
+(a + b) / 2; down to 1×1. Images whose sides are not powers of two libGLU first rescales with
+gluScaleImage, which the emulation does not have."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def unpacked(data, width: int, height: int, components: int, store) -> np.ndarray:
+    """(height, width, components) uint8 from the caller's bytes under the GL_UNPACK_* state."""
+    raw = np.frombuffer(memoryview(np.ascontiguousarray(data)).cast("B"), dtype=np.uint8)
+    row_bytes = (store.row_length or width) * components
+    stride = -(-row_bytes // store.alignment) * store.alignment
+    start = store.skip_rows * stride + store.skip_pixels * components
+    rows = [raw[start + y * stride : start + y * stride + width * components] for y in range(height)]
+    return np.stack(rows).reshape(height, width, components)
+
+
+def halved(image: np.ndarray) -> np.ndarray:
+    """The next level of `image` ((h, w, c) uint8), as libGLU's halveImage_ubyte and
+    halve1Dimage_ubyte compute it."""
+    height, width = image.shape[:2]
+    wide = image.astype(np.uint32)
+    if width > 1 and height > 1:
+        box = wide[0::2, 0::2] + wide[0::2, 1::2] + wide[1::2, 0::2] + wide[1::2, 1::2]
+        return ((box + 2) // 4).astype(np.uint8)
+    if width > 1:
+        return ((wide[:, 0::2] + wide[:, 1::2]) // 2).astype(np.uint8)
+    return ((wide[0::2] + wide[1::2]) // 2).astype(np.uint8)
+
+
+def glu_levels(image: np.ndarray) -> list[np.ndarray]:
+    """Levels 1, 2, … down to 1×1 of a level-0 image whose sides are powers of two."""
+    levels = []
+    while image.shape[0] > 1 or image.shape[1] > 1:
+        image = halved(image)
+        levels.append(np.ascontiguousarray(image))
+    return levels
+
+
+def is_power_of_two(n: int) -> bool:
+    return n > 0 and n & (n - 1) == 0
