@@ -12,6 +12,10 @@ With lighting on and GL_COLOR_MATERIAL off no shader variant reads the current c
 primitive's vertices leave it out (the LIT layout: 7 floats instead of 11): `carry_color(False)`.
 glColor still sets the current colour.
 
+The texture coordinate (glTexCoord) is current like the colour; vertices carry it only while
+texturing is on at glBegin (and always while a display list compiles): `start(..., carry_texcoord)`.
+It is kept with the material tail in one tuple (`_tail`), so glColor and glNormal cost what they did.
+
 The hot spellings (glColor3f, glColor4f, glNormal3f: `color3`, `color4`, `normal3`) keep the
 caller's numbers as they are: numpy converts them at the flush, so a per-call float() would only
 cost time. The other spellings convert through `set_color` / `set_normal`
@@ -51,6 +55,7 @@ class CurrentAttributes:
         self.texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
         self._carry_texcoord = False
         self._tex_part: tuple = ()
+        self._tail: tuple = ()  # the material tail and the texture part: what follows the normal
         self.values: tuple = self.color + self.normal  # what a glVertex appends to its position
         self.open = False  # between glBegin and glEnd
         self.floats: list = []  # the open primitive's vertices, floats in a row
@@ -61,6 +66,7 @@ class CurrentAttributes:
         self.floats = []
         self._carry_texcoord = carry_texcoord
         self._tex_part = self.texcoord if carry_texcoord else ()
+        self._tail = self.material_tail + self._tex_part
         self.carry_color(carry_color)
 
     def take(self) -> list:
@@ -91,27 +97,28 @@ class CurrentAttributes:
         """Whether vertices carry the colour (chosen at glBegin)."""
         self._carry_color = on
         self._color_part = self.color if on else ()
-        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
+        self.values = self._color_part + self.normal + self._tail
 
     def set_material_tail(self, values: tuple) -> None:
         self.material_tail = values
-        self.values = self._color_part + self.normal + values + self._tex_part
+        self._tail = values + self._tex_part
+        self.values = self._color_part + self.normal + self._tail
 
     def load(self, color: tuple, normal: tuple) -> None:
         """Both at once, as a display list's playback or its compilation sets them."""
         self.color, self.normal = color, normal
         self._color_part = color if self._carry_color else ()
-        self.values = self._color_part + normal + self.material_tail + self._tex_part
+        self.values = self._color_part + normal + self._tail
 
     def set_color(self, rgba: tuple) -> None:
         self.color = rgba
         if self._carry_color:
             self._color_part = rgba
-        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
+        self.values = self._color_part + self.normal + self._tail
 
     def set_normal(self, xyz: tuple) -> None:
         self.normal = xyz
-        self.values = self._color_part + xyz + self.material_tail + self._tex_part
+        self.values = self._color_part + xyz + self._tail
 
     # --- the hot spellings, inlined --------------------------------------------------------
     def color3(self, r, g, b) -> None:
@@ -119,25 +126,26 @@ class CurrentAttributes:
         self.color = color
         if self._carry_color:
             self._color_part = color
-        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
+        self.values = self._color_part + self.normal + self._tail
 
     def color4(self, r, g, b, a) -> None:
         color = (r, g, b, a)
         self.color = color
         if self._carry_color:
             self._color_part = color
-        self.values = self._color_part + self.normal + self.material_tail + self._tex_part
+        self.values = self._color_part + self.normal + self._tail
 
     def normal3(self, x, y, z) -> None:
         normal = (x, y, z)
         self.normal = normal
-        self.values = self._color_part + normal + self.material_tail + self._tex_part
+        self.values = self._color_part + normal + self._tail
 
     def set_texcoord(self, strq: tuple) -> None:
         self.texcoord = strq
         if self._carry_texcoord:
             self._tex_part = strq
-            self.values = self._color_part + self.normal + self.material_tail + strq
+            self._tail = self.material_tail + strq
+            self.values = self._color_part + self.normal + self._tail
 
     def texcoord2(self, s, t) -> None:
         self.set_texcoord((s, t, 0.0, 1.0))
