@@ -442,3 +442,18 @@ def test_a_missing_level_leaves_the_texture_incomplete():
     emulated, native = both(program, SIZE)
     assert_images_equal(emulated.image, native.image)
     assert emulated.error == native.error == 0
+
+
+def test_the_listed_shader_has_the_texture_block_only_when_texturing():
+    import app
+    from app.gl.programs import expanded
+
+    with app.headless(SIZE) as gl:
+        textured_quad(gl)
+        load_texture(gl)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        textured_quad(gl)
+        (plain_key, _, plain, _), (key, _, fragment, _) = gl.generated_shaders()
+        assert "texture=()" in plain_key and "texture=('modulate', 'rgba'" in key
+        assert "u_texture" not in expanded(plain) and "u_texture" in expanded(fragment)
+        assert gl.glGetError() == 0
