@@ -13,7 +13,10 @@
 //   (glMaterial between glBegin and glEnd), COLOR_UNIFORM (meshes: the current colour is a uniform),
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/oracle/lighting_model.py),
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
-//   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges).
+//   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
+//   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL>, TEXTURE_HAS_COLOR/ALPHA (the base format),
+//   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
+//   carry no coordinate: the current one), see app/gl/texturing.py.
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
