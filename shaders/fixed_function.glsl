@@ -14,7 +14,8 @@
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/oracle/lighting_model.py),
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
-//   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL>, TEXTURE_HAS_COLOR/ALPHA (the base format),
+//   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL|BLEND|ADD>, TEXTURE_HAS_COLOR/ALPHA, TEXTURE_INTENSITY
+//   (the base format),
 //   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
 //   carry no coordinate: the current one), see app/gl/texturing.py.
 //
@@ -509,6 +510,9 @@ out vec4 f_color;
 // TEXTURE_HAS_ALPHA say which of them the format has, the others come from the fragment.
 uniform sampler2D u_texture;
 in vec4 v_texcoord;
+#if defined TEXTURE_BLEND
+uniform vec4 u_texture_env_color;  // GL_TEXTURE_ENV_COLOR
+#endif
 vec4 texture_environment(vec4 f) {
     vec2 st = v_texcoord.xy / v_texcoord.w;
 #if defined TEXTURE_CLAMP_S
@@ -538,6 +542,24 @@ vec4 texture_environment(vec4 f) {
     c.rgb = mix(f.rgb, t.rgb, t.a);
 #else
     c.rgb = t.rgb;
+#endif
+#elif defined TEXTURE_ADD
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = min(f.rgb + t.rgb, 1.0);
+#endif
+#if defined TEXTURE_INTENSITY
+    c.a = min(f.a + t.a, 1.0);
+#elif defined TEXTURE_HAS_ALPHA
+    c.a = f.a * t.a;
+#endif
+#elif defined TEXTURE_BLEND
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = mix(f.rgb, u_texture_env_color.rgb, t.rgb);
+#endif
+#if defined TEXTURE_INTENSITY
+    c.a = mix(f.a, u_texture_env_color.a, t.a);
+#elif defined TEXTURE_HAS_ALPHA
+    c.a = f.a * t.a;
 #endif
 #endif
     return c;

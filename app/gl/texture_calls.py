@@ -291,13 +291,23 @@ class TextureCalls:
     def glTexEnvi(self, target, pname, param) -> None:
         if target != GL["GL_TEXTURE_ENV"] or pname != GL["GL_TEXTURE_ENV_MODE"]:
             if target == GL["GL_TEXTURE_ENV"] and pname in GL.values():
-                raise unsupported("glTexEnv", f"pname {pname} (GL_TEXTURE_ENV_MODE is)")
+                raise unsupported(
+                    "glTexEnv", f"pname {pname} (GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR are)"
+                )
             return self.errors.record("GL_INVALID_ENUM", f"glTexEnv({target}, {pname})")
         if int(param) not in ENV_MODES:
-            if param in (GL["GL_BLEND"], GL["GL_ADD"]):
-                raise unsupported("glTexEnv", f"mode {param} (GL_MODULATE, GL_REPLACE, GL_DECAL are)")
             return self.errors.record("GL_INVALID_ENUM", f"glTexEnv mode {param}")
         self.state.textures.env_mode = int(param)
+
+    @command()
+    def glTexEnvfv(self, target, pname, params) -> None:
+        if target == GL["GL_TEXTURE_ENV"] and pname == GL["GL_TEXTURE_ENV_COLOR"]:
+            values = tuple(float(v) for v in np.ravel(params)[:4])
+            if len(values) != 4:
+                raise ValueError(f"glTexEnvfv: GL_TEXTURE_ENV_COLOR takes 4 values, not {len(values)}")
+            self.state.textures.env_color = tuple(min(max(v, 0.0), 1.0) for v in values)
+            return
+        self.glTexEnvi(target, pname, int(np.ravel(params)[0]))
 
     def glTexEnvf(self, target, pname, param) -> None:
         self.glTexEnvi(target, pname, int(param))

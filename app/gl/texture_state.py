@@ -42,7 +42,13 @@ BASE_SWIZZLES = {
 }
 GL_NEAREST, GL_LINEAR = GL["GL_NEAREST"], GL["GL_LINEAR"]
 MIPMAP_FILTERS = {GL[f"GL_{a}_MIPMAP_{b}"] for a in ("NEAREST", "LINEAR") for b in ("NEAREST", "LINEAR")}
-ENV_MODES = {GL["GL_MODULATE"]: "modulate", GL["GL_REPLACE"]: "replace", GL["GL_DECAL"]: "decal"}
+ENV_MODES = {
+    GL["GL_MODULATE"]: "modulate",
+    GL["GL_REPLACE"]: "replace",
+    GL["GL_DECAL"]: "decal",
+    GL["GL_BLEND"]: "blend",
+    GL["GL_ADD"]: "add",
+}
 
 
 @dataclass
@@ -93,6 +99,7 @@ class TextureState:
     default: TextureObject = field(default_factory=TextureObject)  # texture 0
     bound: int = 0
     env_mode: int = GL["GL_MODULATE"]
+    env_color: tuple = (0.0, 0.0, 0.0, 0.0)  # GL_TEXTURE_ENV_COLOR, GL_BLEND's constant
     next_name: int = 1
 
     @property

@@ -64,6 +64,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
     flags = {
         "TEXTURE_HAS_COLOR": base in HAS_COLOR,
         "TEXTURE_HAS_ALPHA": base in HAS_ALPHA,
+        "TEXTURE_INTENSITY": base == "intensity",  # GL_ADD and GL_BLEND treat its alpha as a colour
         "TEXTURE_CLAMP_S": clamp_s,
         "TEXTURE_CLAMP_T": clamp_t,
         "TEXCOORD_UNIFORM": uniform,
@@ -80,3 +81,5 @@ def prepare_draw(program, state, field: tuple) -> None:
     program["u_texture_matrix"].write(transforms.to_gl(state.texture.top, np.float32).tobytes())
     if field[4]:
         program["u_texcoord"].value = tuple(float(v) for v in state.current.texcoord)
+    if field[0] == "blend" and "u_texture_env_color" in program:  # unused on an alpha texture
+        program["u_texture_env_color"].value = state.textures.env_color

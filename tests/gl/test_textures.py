@@ -81,9 +81,11 @@ def assert_close(program, at_least=0.995) -> float:
 
 
 # GL_DECAL is defined on RGB and RGBA textures only (test_decal_undefined_on_luminance_is_refused).
-CASES = [(env, fmt, internal) for env in ("GL_MODULATE", "GL_REPLACE") for fmt, internal in BASES] + [
-    ("GL_DECAL", fmt, internal) for fmt, internal in BASES if internal in ("GL_RGB", "GL_RGBA", 3)
-]
+CASES = [
+    (env, fmt, internal)
+    for env in ("GL_MODULATE", "GL_REPLACE", "GL_ADD", "GL_BLEND")
+    for fmt, internal in BASES
+] + [("GL_DECAL", fmt, internal) for fmt, internal in BASES if internal in ("GL_RGB", "GL_RGBA", 3)]
 
 
 @pytest.mark.parametrize(("env", "fmt", "internal"), CASES, ids=[f"{e}-{f}-{i}" for e, f, i in CASES])
@@ -92,6 +94,7 @@ def test_environment_on_every_base_format(env, fmt, internal):
         gl.glBindTexture(gl.GL_TEXTURE_2D, 5)
         load_texture(gl, fmt, internal)
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, getattr(gl, env))
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.9, 0.2, 0.6, 0.3))
         gl.glEnable(gl.GL_TEXTURE_2D)
         textured_quad(gl)
 
@@ -304,7 +307,7 @@ def test_unsupported_modes_name_the_function():
 
     with app.headless(SIZE) as gl:
         with pytest.raises(NotImplementedError, match="glTexEnv"):
-            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_BLEND)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_ADD)
         with pytest.raises(NotImplementedError, match="glTexImage2D"):  # no level 0 yet
             gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
         with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
