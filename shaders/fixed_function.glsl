@@ -564,6 +564,10 @@ vec4 texture_environment(vec4 f) {
 #endif
     return c;
 }
+// GL_SEPARATE_SPECULAR_COLOR: the texture applies to the primary colour, the specular is added after.
+#define TEXTURED(color) texture_environment(color)
+#else
+#define TEXTURED(color) (color)
 #endif
 
 #if !defined LIGHTING
@@ -616,16 +620,16 @@ void main() {
 #if defined SEPARATE_SPECULAR
     vec4 secondary;
     vec4 primary = shade(v_eye_position, back_face ? -N : N, m, secondary);
-    f_color = clamp(primary + secondary, 0.0, 1.0);
+    f_color = clamp(TEXTURED(primary) + secondary, 0.0, 1.0);
 #else
     f_color = shade(v_eye_position, back_face ? -N : N, m);
 #endif
 #elif defined SEPARATE_SPECULAR
 #if defined TWO_SIDE
     // Facing is decided in window space by glFrontFace, as GL decides it.
-    f_color = gl_FrontFacing ? v_front_primary + v_front_secondary : v_back_primary + v_back_secondary;
+    f_color = gl_FrontFacing ? TEXTURED(v_front_primary) + v_front_secondary : TEXTURED(v_back_primary) + v_back_secondary;
 #else
-    f_color = v_front_primary + v_front_secondary;
+    f_color = TEXTURED(v_front_primary) + v_front_secondary;
 #endif
     f_color = clamp(f_color, 0.0, 1.0);
 #else
@@ -637,7 +641,7 @@ void main() {
     f_color = v_front_primary;
 #endif
 #endif
-#if defined TEXTURE
+#if defined TEXTURE && !defined SEPARATE_SPECULAR
     f_color = texture_environment(f_color);
 #endif
 }

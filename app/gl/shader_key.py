@@ -147,10 +147,6 @@ def key_from_inputs(inputs: tuple) -> ShaderKey:
     if lighting_part is None:
         return ShaderKey(shading="smooth" if shading == "phong" else shading, **common)
     lights, two_side, local_viewer, separate_specular, specular, normals, tracked = lighting_part
-    if separate_specular and texture is not None:
-        raise NotImplementedError(
-            "glLightModel: GL_SEPARATE_SPECULAR_COLOR with GL_TEXTURE_2D enabled is not supported by the emulation"
-        )
     quirk = (
         not shape.material_per_vertex
         and front_shininess_zero

@@ -460,3 +460,43 @@ def test_the_listed_shader_has_the_texture_block_only_when_texturing():
         assert "texture=()" in plain_key and "texture=('modulate', 'rgba'" in key
         assert "u_texture" not in expanded(plain) and "u_texture" in expanded(fragment)
         assert gl.glGetError() == 0
+
+
+def separate_specular_floor(gl, two_side=False, phong=False) -> None:
+    load_texture(gl, "GL_RGB", "GL_RGB", filt="GL_LINEAR")
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 1.0, 1.0, 0.0))
+    gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+    gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 8.0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, int(two_side))
+    if phong:
+        gl.glShadeModel(gl.PHONG)
+    perspective_floor(gl)
+
+
+@pytest.mark.parametrize("two_side", [False, True])
+def test_separate_specular_is_added_after_texturing(two_side):
+    assert_close(lambda gl: separate_specular_floor(gl, two_side))
+
+
+def test_phong_adds_the_specular_after_texturing_too():
+    """Mesa has no per-fragment lighting: the Phong variant's own secondary colour, which texturing
+    must leave out, is what makes its picture brighter than the texture-modulated primary alone."""
+    import app
+    from app.scene.window_coordinates import window_coordinates
+
+    pictures = []
+    for control in ("GL_SEPARATE_SPECULAR_COLOR", "GL_SINGLE_COLOR"):
+        with app.headless(SIZE) as gl:
+            window_coordinates(gl, *SIZE)
+            separate_specular_floor(gl, phong=True)
+            gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, getattr(gl, control))
+            perspective_floor(gl)
+            pictures.append(gl.read_image().astype(int))
+            assert gl.glGetError() == 0
+    separate, single = pictures
+    assert (separate[..., :3] >= single[..., :3] - 2).all()  # the specular is added, not modulated
+    assert (separate[..., :3] > single[..., :3] + 8).any()
