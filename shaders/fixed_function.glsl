@@ -17,7 +17,8 @@
 //   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL|BLEND|ADD>, TEXTURE_HAS_COLOR/ALPHA, TEXTURE_INTENSITY
 //   (the base format),
 //   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
-//   carry no coordinate: the current one), see app/gl/texturing.py.
+//   carry no coordinate: the current one), TEXGEN with TEXGEN_<S|T>_<OBJECT|EYE|SPHERE> (glTexGen),
+//   see app/gl/texturing.py.
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -283,6 +284,47 @@ in vec4 in_texcoord;
 #endif
 uniform mat4 u_texture_matrix;
 out vec4 v_texcoord;
+#if defined TEXGEN
+// glTexGen (GL 1.1 §2.10.4) replaces s and/or t: a plane through the object or eye position, or
+// the sphere map of the eye-space reflection vector, as Mesa's ffvertex_prog.c computes it.
+uniform vec4 u_texgen_object[2];
+uniform vec4 u_texgen_eye[2];  // as GL stores them: the planes through the inverse modelview
+uniform mat4 u_texgen_modelview;
+#if defined TEXGEN_SPHERE
+uniform mat3 u_texgen_normal_matrix;
+#endif
+vec4 generated_texcoord(vec4 tc) {
+    vec4 eye = u_texgen_modelview * in_position;
+#if defined TEXGEN_SPHERE
+    vec3 u = normalize(eye.xyz);
+    vec3 n = u_texgen_normal_matrix * in_normal;
+#if defined TEXGEN_NORMALIZE
+    n = normalize(n);
+#endif
+    vec3 r = u - 2.0 * n * dot(n, u);
+    float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+    vec2 sphere = r.xy / m + 0.5;
+#endif
+#if defined TEXGEN_S_OBJECT
+    tc.s = dot(u_texgen_object[0], in_position);
+#elif defined TEXGEN_S_EYE
+    tc.s = dot(u_texgen_eye[0], eye);
+#elif defined TEXGEN_S_SPHERE
+    tc.s = sphere.x;
+#endif
+#if defined TEXGEN_T_OBJECT
+    tc.t = dot(u_texgen_object[1], in_position);
+#elif defined TEXGEN_T_EYE
+    tc.t = dot(u_texgen_eye[1], eye);
+#elif defined TEXGEN_T_SPHERE
+    tc.t = sphere.y;
+#endif
+    return tc;
+}
+#define GENERATED(tc) generated_texcoord(tc)
+#else
+#define GENERATED(tc) (tc)
+#endif
 #endif
 uniform mat4 u_clip_from_object;
 uniform float u_point_size;
@@ -329,7 +371,7 @@ void main() {
     vs_edge_flag = in_edge_flag;
 #endif
 #if defined TEXTURE
-    v_texcoord = u_texture_matrix * VERTEX_TEXCOORD;
+    v_texcoord = u_texture_matrix * GENERATED(VERTEX_TEXCOORD);
 #endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre

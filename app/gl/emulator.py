@@ -50,6 +50,7 @@ from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
+from app.gl.texgen_calls import TexGenCalls
 from app.gl.texture_calls import TextureCalls
 
 
@@ -63,6 +64,7 @@ class EmulatedGL(
     GlutCalls,
     RasterCalls,
     TextureCalls,
+    TexGenCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int]):
         self.core = core

@@ -10,7 +10,14 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
 # Capabilities the emulation implements.
-CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], GL["GL_TEXTURE_2D"], *LIGHTING_CAPABILITIES}
+CAPABILITIES = {
+    GL["GL_DEPTH_TEST"],
+    GL["GL_CULL_FACE"],
+    GL["GL_TEXTURE_2D"],
+    GL["GL_TEXTURE_GEN_S"],
+    GL["GL_TEXTURE_GEN_T"],
+    *LIGHTING_CAPABILITIES,
+}
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
 DEPTH_FUNCS = {

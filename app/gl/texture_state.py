@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from app.enums import GL
+from app.gl.texgen_state import TexGen
 
 # Base internal formats by the internalformat argument (1–4 are GL 1.0's component counts).
 BASE_FORMATS = {
@@ -100,6 +101,7 @@ class TextureState:
     bound: int = 0
     env_mode: int = GL["GL_MODULATE"]
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)  # GL_TEXTURE_ENV_COLOR, GL_BLEND's constant
+    texgen: TexGen = field(default_factory=TexGen)
     next_name: int = 1
 
     @property

@@ -136,6 +136,16 @@ SHAPING = {
         triangle,
         "texture",
     ),
+    "glTexGen": (
+        textured_change(
+            lambda gl: (
+                gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP),
+                gl.glEnable(gl.GL_TEXTURE_GEN_S),
+            )
+        ),
+        triangle,
+        "texture",
+    ),
     "texturing a GLUT solid": (
         textured(),
         lambda gl: gl.glutSolidCube(0.5),
@@ -157,6 +167,7 @@ NOT_SHAPING = {
     "texture coordinate": lambda gl: gl.glTexCoord2f(0.3, 0.7),
     "texture matrix": lambda gl: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glRotatef(30.0, 0.0, 0.0, 1.0)),
     "a texture bound, texturing off": textured_change(lambda gl: gl.glDisable(gl.GL_TEXTURE_2D)),
+    "a texgen plane": lambda gl: gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (0.5, 0.0, 0.0, 0.0)),
 }
 
 

@@ -500,3 +500,53 @@ def test_phong_adds_the_specular_after_texturing_too():
     separate, single = pictures
     assert (separate[..., :3] >= single[..., :3] - 2).all()  # the specular is added, not modulated
     assert (separate[..., :3] > single[..., :3] + 8).any()
+
+
+def plain_quad(gl) -> None:
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0.0, 0.0, 1.0)
+    for x, y in CORNERS:
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("mode", ["GL_OBJECT_LINEAR", "GL_EYE_LINEAR"])
+def test_linear_texgen(mode):
+    plane = "GL_OBJECT_PLANE" if mode == "GL_OBJECT_LINEAR" else "GL_EYE_PLANE"
+
+    def program(gl):
+        load_texture(gl)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTranslatef(3.3, 1.7, 0.0)  # the eye plane is taken through this modelview's inverse
+        for coord, values in (("GL_S", (0.043, 0.011, 0.0, 0.1)), ("GL_T", (-0.007, 0.037, 0.0, 0.05))):
+            gl.glTexGeni(getattr(gl, coord), gl.GL_TEXTURE_GEN_MODE, getattr(gl, mode))
+            gl.glTexGenfv(getattr(gl, coord), getattr(gl, plane), values)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glEnable(gl.GL_TEXTURE_GEN_T)
+        gl.glLoadIdentity()
+        gl.glRotatef(4.0, 0.0, 0.0, 1.0)
+        plain_quad(gl)
+
+    assert_close(program)
+
+
+@pytest.mark.parametrize("normalize", [False, True])
+def test_sphere_map(normalize):
+    from tests.lighting_harness import camera, sphere
+
+    def program(gl):
+        load_texture(gl, filt="GL_LINEAR")
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+        gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glEnable(gl.GL_TEXTURE_GEN_T)
+        if normalize:
+            gl.glEnable(gl.GL_NORMALIZE)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        camera(gl)
+        gl.glRotatef(25.0, 1.0, 0.5, 0.0)
+        sphere(gl, 1.2)
+
+    assert_close(program)
