@@ -280,7 +280,7 @@ def test_display_lists_do_not_bake_the_texture_coordinate(sets):
     assert emulated.error == native.error == 0
 
 
-def test_errors_match_native():
+def test_errors_are_the_ones_gl_names():
     def program(gl):
         errors = []
         gl.glBindTexture(gl.GL_TEXTURE_ENV, 1)
@@ -297,9 +297,14 @@ def test_errors_match_native():
         errors.append(gl.glGetError())
         return errors
 
-    emulated, native = both(program, SIZE)
-    assert emulated.result == native.result
-    assert emulated.error == native.error == 0
+    import app
+
+    # PyOpenGL raises on the native pipeline's errors where its error checking is on (it is turned on
+    # by other tests of the session), so the codes are those GL 1.1 names (as Mesa gives them).
+    with app.headless(SIZE) as gl:
+        errors = program(gl)
+        assert gl.glGetError() == 0
+    assert errors == [0x0500, 0x0500, 0x0500, 0x0501, 0x0502]
 
 
 def test_unsupported_modes_name_the_function():
