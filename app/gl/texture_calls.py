@@ -75,8 +75,12 @@ class TextureCalls:
         textures.bound = name
 
     @command()
-    def glDeleteTextures(self, textures_) -> None:
+    def glDeleteTextures(self, *args) -> None:
+        """PyOpenGL's glDeleteTextures(names) and C's glDeleteTextures(n, names)."""
+        textures_ = args[-1]
         names = [int(textures_)] if np.isscalar(textures_) else [int(n) for n in np.ravel(textures_)]
+        if len(args) == 2:
+            names = names[: int(args[0])]
         textures = self.state.textures
         for name in names:
             texture = textures.objects.pop(name, None) if name else None
@@ -286,6 +290,13 @@ class TextureCalls:
 
     def glTexParameterf(self, target, pname, param) -> None:
         self.glTexParameteri(target, pname, int(param))
+
+    def glTexParameterfv(self, target, pname, params) -> None:
+        if pname == GL["GL_TEXTURE_BORDER_COLOR"]:
+            raise unsupported("glTexParameter", "GL_TEXTURE_BORDER_COLOR (the border stays (0, 0, 0, 0))")
+        self.glTexParameteri(target, pname, int(np.ravel(params)[0]))
+
+    glTexParameteriv = glTexParameterfv
 
     @command()
     def glTexEnvi(self, target, pname, param) -> None:

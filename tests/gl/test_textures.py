@@ -225,7 +225,7 @@ def test_objects_switch_delete_and_query():
         gl.glBindTexture(gl.GL_TEXTURE_2D, second)
         textured_quad(gl, corners=[(16.3, 1.1), (31.2, 1.7), (30.6, 15.4), (16.1, 14.8)])
         bound = int(gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D))
-        gl.glDeleteTextures([second])  # bound: texture 0 (no image, so no texturing) takes its place
+        gl.glDeleteTextures(1, [second])  # bound: texture 0 (no image, so no texturing) takes its place
         textured_quad(gl, corners=[(1.3, 16.1), (31.2, 16.7), (30.6, 31.4), (1.1, 30.8)])
         after = int(gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D))
         return before, bool(gl.glIsTexture(first)), bool(gl.glIsTexture(second)), bound - second, after
