@@ -1,5 +1,6 @@
-"""glGenTextures, glBindTexture, glDeleteTextures, glIsTexture, glTexImage2D, glTexParameter and
-glTexEnv (GL 1.1 §3.8), on the texture state of app/gl/texture_state.py.
+"""glGenTextures, glBindTexture, glDeleteTextures, glIsTexture, glTexImage2D (mipmap levels too),
+glTexSubImage2D, glCopyTexImage2D, glCopyTexSubImage2D, glTexParameter, glTexEnv (GL 1.1 §3.8) and
+gluBuild2DMipmaps (app/gl/mipmaps.py), on the texture state of app/gl/texture_state.py.
 
 glTexImage2D hands the caller's bytes to the driver with the GL_UNPACK_* state, as glDrawPixels
 does (app/gl/pixel_rectangles.py), so unpacking is Mesa's own. A core profile has no luminance or

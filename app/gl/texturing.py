@@ -3,7 +3,8 @@ of the `TEXTURE` block in shaders/fixed_function.glsl, and what a draw binds and
 
 The key reads, with GL_TEXTURE_2D on and the bound texture complete: the environment mode, the
 texture's base internal format (which components the environment takes from the texture, GL 1.1
-table 3.22), and per axis whether GL_CLAMP must be emulated in the shader. GL_CLAMP samples the
+table 3.22), per axis whether GL_CLAMP must be emulated in the shader, and glTexGen's modes for s
+and t (app/gl/texgen_state.py). GL_CLAMP samples the
 border colour half-way at the edge under GL_LINEAR, which no core wrap mode does: the coordinate
 is clamped to [0, 1] in the shader and the sampler clamps to the border. Under GL_NEAREST it picks
 the edge texel, as GL_CLAMP_TO_EDGE does, and needs nothing in the shader."""
