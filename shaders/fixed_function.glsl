@@ -13,7 +13,12 @@
 //   (glMaterial between glBegin and glEnd), COLOR_UNIFORM (meshes: the current colour is a uniform),
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/oracle/lighting_model.py),
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
-//   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges).
+//   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
+//   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL|BLEND|ADD>, TEXTURE_HAS_COLOR/ALPHA, TEXTURE_INTENSITY
+//   (the base format),
+//   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
+//   carry no coordinate: the current one), TEXGEN with TEXGEN_<S|T>_<OBJECT|EYE|SPHERE> (glTexGen),
+//   see app/gl/texturing.py.
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -249,6 +254,7 @@ vec4 shade(vec3 P, vec3 N, Material m SECONDARY_OUT) {
 #define v_back_specular vs_back_specular
 #define v_back_emission vs_back_emission
 #define v_shininess vs_shininess
+#define v_texcoord vs_texcoord
 in float in_edge_flag;  // 1 where the edge from this corner to the triangle's next is the polygon's
 out float vs_edge_flag;
 #endif
@@ -266,6 +272,59 @@ in vec4 in_color;
 in vec4 in_front_ambient, in_front_diffuse, in_front_specular, in_front_emission;
 in vec4 in_back_ambient, in_back_diffuse, in_back_specular, in_back_emission;
 in float in_front_shininess, in_back_shininess;
+#endif
+#if defined TEXTURE
+// The texture coordinate, through the texture matrix; interpolated with perspective as GL's is.
+#if defined TEXCOORD_UNIFORM
+uniform vec4 u_texcoord;  // the current one: a display list or GLUT solid whose vertices carry none
+#define VERTEX_TEXCOORD u_texcoord
+#else
+in vec4 in_texcoord;
+#define VERTEX_TEXCOORD in_texcoord
+#endif
+uniform mat4 u_texture_matrix;
+out vec4 v_texcoord;
+#if defined TEXGEN
+// glTexGen (GL 1.1 §2.10.4) replaces s and/or t: a plane through the object or eye position, or
+// the sphere map of the eye-space reflection vector, as Mesa's ffvertex_prog.c computes it.
+uniform vec4 u_texgen_object[2];
+uniform vec4 u_texgen_eye[2];  // as GL stores them: the planes through the inverse modelview
+uniform mat4 u_texgen_modelview;
+#if defined TEXGEN_SPHERE
+uniform mat3 u_texgen_normal_matrix;
+#endif
+vec4 generated_texcoord(vec4 tc) {
+    vec4 eye = u_texgen_modelview * in_position;
+#if defined TEXGEN_SPHERE
+    vec3 u = normalize(eye.xyz);
+    vec3 n = u_texgen_normal_matrix * in_normal;
+#if defined TEXGEN_NORMALIZE
+    n = normalize(n);
+#endif
+    vec3 r = u - 2.0 * n * dot(n, u);
+    float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+    vec2 sphere = r.xy / m + 0.5;
+#endif
+#if defined TEXGEN_S_OBJECT
+    tc.s = dot(u_texgen_object[0], in_position);
+#elif defined TEXGEN_S_EYE
+    tc.s = dot(u_texgen_eye[0], eye);
+#elif defined TEXGEN_S_SPHERE
+    tc.s = sphere.x;
+#endif
+#if defined TEXGEN_T_OBJECT
+    tc.t = dot(u_texgen_object[1], in_position);
+#elif defined TEXGEN_T_EYE
+    tc.t = dot(u_texgen_eye[1], eye);
+#elif defined TEXGEN_T_SPHERE
+    tc.t = sphere.y;
+#endif
+    return tc;
+}
+#define GENERATED(tc) generated_texcoord(tc)
+#else
+#define GENERATED(tc) (tc)
+#endif
 #endif
 uniform mat4 u_clip_from_object;
 uniform float u_point_size;
@@ -310,6 +369,9 @@ void main() {
     gl_PointSize = u_point_size;
 #if defined POLYGON_LINES
     vs_edge_flag = in_edge_flag;
+#endif
+#if defined TEXTURE
+    v_texcoord = u_texture_matrix * GENERATED(VERTEX_TEXCOORD);
 #endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre
@@ -377,6 +439,10 @@ uniform int u_line_faces;  // bit 0: front-facing triangles become lines, bit 1:
 uniform bool u_front_ccw;  // glFrontFace(GL_CCW)
 
 in float vs_edge_flag[];
+#if defined TEXTURE
+in vec4 vs_texcoord[];
+out vec4 v_texcoord;
+#endif
 #if !defined LIGHTING
 SHADE in vec4 vs_color[];
 SHADE out vec4 v_color;
@@ -418,6 +484,9 @@ SHADE out vec4 v_back_secondary;
 // chosen colour goes out in both slots.
 void corner(int at, int shaded, bool back) {
     gl_Position = gl_in[at].gl_Position;
+#if defined TEXTURE
+    v_texcoord = vs_texcoord[at];  // interpolated along the edge whatever the shade model
+#endif
 #if !defined LIGHTING
     v_color = vs_color[shaded];
 #elif defined PHONG_SHADING
@@ -477,6 +546,72 @@ void main() {
 
 out vec4 f_color;
 
+#if defined TEXTURE
+// The texture environment (GL 1.1 §3.8.9, table 3.22) on the fragment's colour f. The texture's
+// swizzle (app/gl/texture_calls.py) gives t its base format's components; TEXTURE_HAS_COLOR and
+// TEXTURE_HAS_ALPHA say which of them the format has, the others come from the fragment.
+uniform sampler2D u_texture;
+in vec4 v_texcoord;
+#if defined TEXTURE_BLEND
+uniform vec4 u_texture_env_color;  // GL_TEXTURE_ENV_COLOR
+#endif
+vec4 texture_environment(vec4 f) {
+    vec2 st = v_texcoord.xy / v_texcoord.w;
+#if defined TEXTURE_CLAMP_S
+    st.x = clamp(st.x, 0.0, 1.0);  // GL_CLAMP: the sampler then blends the border in at the edge
+#endif
+#if defined TEXTURE_CLAMP_T
+    st.y = clamp(st.y, 0.0, 1.0);
+#endif
+    vec4 t = texture(u_texture, st);
+    vec4 c = f;
+#if defined TEXTURE_REPLACE
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = t.rgb;
+#endif
+#if defined TEXTURE_HAS_ALPHA
+    c.a = t.a;
+#endif
+#elif defined TEXTURE_MODULATE
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = f.rgb * t.rgb;
+#endif
+#if defined TEXTURE_HAS_ALPHA
+    c.a = f.a * t.a;
+#endif
+#elif defined TEXTURE_DECAL
+#if defined TEXTURE_HAS_ALPHA
+    c.rgb = mix(f.rgb, t.rgb, t.a);
+#else
+    c.rgb = t.rgb;
+#endif
+#elif defined TEXTURE_ADD
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = min(f.rgb + t.rgb, 1.0);
+#endif
+#if defined TEXTURE_INTENSITY
+    c.a = min(f.a + t.a, 1.0);
+#elif defined TEXTURE_HAS_ALPHA
+    c.a = f.a * t.a;
+#endif
+#elif defined TEXTURE_BLEND
+#if defined TEXTURE_HAS_COLOR
+    c.rgb = mix(f.rgb, u_texture_env_color.rgb, t.rgb);
+#endif
+#if defined TEXTURE_INTENSITY
+    c.a = mix(f.a, u_texture_env_color.a, t.a);
+#elif defined TEXTURE_HAS_ALPHA
+    c.a = f.a * t.a;
+#endif
+#endif
+    return c;
+}
+// GL_SEPARATE_SPECULAR_COLOR: the texture applies to the primary colour, the specular is added after.
+#define TEXTURED(color) texture_environment(color)
+#else
+#define TEXTURED(color) (color)
+#endif
+
 #if !defined LIGHTING
 SHADE in vec4 v_color;
 #elif defined PHONG_SHADING
@@ -527,16 +662,16 @@ void main() {
 #if defined SEPARATE_SPECULAR
     vec4 secondary;
     vec4 primary = shade(v_eye_position, back_face ? -N : N, m, secondary);
-    f_color = clamp(primary + secondary, 0.0, 1.0);
+    f_color = clamp(TEXTURED(primary) + secondary, 0.0, 1.0);
 #else
     f_color = shade(v_eye_position, back_face ? -N : N, m);
 #endif
 #elif defined SEPARATE_SPECULAR
 #if defined TWO_SIDE
     // Facing is decided in window space by glFrontFace, as GL decides it.
-    f_color = gl_FrontFacing ? v_front_primary + v_front_secondary : v_back_primary + v_back_secondary;
+    f_color = gl_FrontFacing ? TEXTURED(v_front_primary) + v_front_secondary : TEXTURED(v_back_primary) + v_back_secondary;
 #else
-    f_color = v_front_primary + v_front_secondary;
+    f_color = TEXTURED(v_front_primary) + v_front_secondary;
 #endif
     f_color = clamp(f_color, 0.0, 1.0);
 #else
@@ -547,6 +682,9 @@ void main() {
 #else
     f_color = v_front_primary;
 #endif
+#endif
+#if defined TEXTURE && !defined SEPARATE_SPECULAR
+    f_color = texture_environment(f_color);
 #endif
 }
 

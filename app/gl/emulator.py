@@ -53,6 +53,8 @@ from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
+from app.gl.texgen_calls import TexGenCalls
+from app.gl.texture_calls import TextureCalls
 from app.gl.vertex_array_calls import VertexArrayCalls
 
 
@@ -68,6 +70,8 @@ class EmulatedGL(
     RasterCalls,
     VertexArrayCalls,
     BitmapCalls,
+    TextureCalls,
+    TexGenCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core
@@ -134,6 +138,7 @@ class EmulatedGL(
         self.meshes.release()
         self.lists.release()
         self.pixels.release()
+        self.state.textures.release()
         self.framebuffer.release()
         self.draw.release()  # the programs last
 

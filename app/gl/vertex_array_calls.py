@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT
+from app.gl.batch import LIT, TEXTURED
 from app.gl.client_arrays import (
     ARRAYS,
     COLOR_ARRAY,
@@ -151,6 +151,11 @@ class VertexArrayCalls:
         normal = self.client_arrays.active(NORMAL_ARRAY)
         if normal is not None:
             out[:, normal_at : normal_at + 3] = normal.normalised(indices, function)
+        texcoord = self.client_arrays.active(TEXTURE_COORD_ARRAY)
+        if texcoord is not None and self.assembly.layout in TEXTURED:  # s, t, r, q: the last four
+            at = out.shape[1] - 4
+            out[:, at:] = (0.0, 0.0, 0.0, 1.0)
+            out[:, at : at + texcoord.size] = texcoord.read(indices, function)
         return out
 
     def glDrawArrays(self, mode, first, count) -> None:

@@ -1,0 +1,349 @@
+"""glGenTextures, glBindTexture, glDeleteTextures, glIsTexture, glTexImage2D (mipmap levels too),
+glTexSubImage2D, glCopyTexImage2D, glCopyTexSubImage2D, glTexParameter, glTexEnv (GL 1.1 §3.8) and
+gluBuild2DMipmaps (app/gl/mipmaps.py), on the texture state of app/gl/texture_state.py.
+
+glTexImage2D hands the caller's bytes to the driver with the GL_UNPACK_* state, as glDrawPixels
+does (app/gl/pixel_rectangles.py), so unpacking is Mesa's own. A core profile has no luminance or
+alpha formats: the image is uploaded in the components its format has, and a texture swizzle
+makes what the shader samples the base internal format's (L, L, L, 1), (0, 0, 0, A), ... ."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.mipmaps import glu_levels, is_power_of_two, unpacked
+from app.gl.pixel_store import COMPONENTS, readable_pointer
+from app.gl.raster import UPLOAD
+from app.gl.texture_state import BASE_FORMATS, BASE_SWIZZLES, ENV_MODES, MIPMAP_FILTERS, TextureObject
+
+GL_TEXTURE_2D, GL_UNSIGNED_BYTE = GL["GL_TEXTURE_2D"], GL["GL_UNSIGNED_BYTE"]
+GL_NEAREST, GL_LINEAR, GL_CLAMP = GL["GL_NEAREST"], GL["GL_LINEAR"], GL["GL_CLAMP"]
+FILTERS = {GL_NEAREST, GL_LINEAR} | MIPMAP_FILTERS
+WRAPS = {GL["GL_REPEAT"], GL_CLAMP, GL["GL_CLAMP_TO_EDGE"], GL["GL_MIRRORED_REPEAT"]}
+OTHER_TARGETS = {GL["GL_TEXTURE_1D"], GL.get("GL_TEXTURE_3D", -1)}
+PNAMES = {
+    GL["GL_TEXTURE_MIN_FILTER"]: ("min_filter", FILTERS),
+    GL["GL_TEXTURE_MAG_FILTER"]: ("mag_filter", {GL_NEAREST, GL_LINEAR}),
+    GL["GL_TEXTURE_WRAP_S"]: ("wrap_s", WRAPS),
+    GL["GL_TEXTURE_WRAP_T"]: ("wrap_t", WRAPS),
+}
+PACKING = ("ALIGNMENT", "ROW_LENGTH", "SKIP_PIXELS", "SKIP_ROWS")
+GL_CLAMP_TO_BORDER, GL_CLAMP_TO_EDGE = GL["GL_CLAMP_TO_BORDER"], GL["GL_CLAMP_TO_EDGE"]
+# The sized core format of each upload format, for the mipmap levels the driver defines.
+SIZED = {
+    GL["GL_RED"]: GL["GL_R8"],
+    GL["GL_RG"]: GL["GL_RG8"],
+    GL["GL_RGB"]: GL["GL_RGB8"],
+    GL["GL_RGBA"]: GL["GL_RGBA8"],
+}
+
+
+def _combined_swizzle(upload: str, base: str) -> str:
+    """The swizzle giving the base format's components of an image uploaded with swizzle `upload`."""
+    return "".join(c if c in "01" else upload["RGBA".index(c)] for c in BASE_SWIZZLES[base])
+
+
+class TextureCalls:
+    def _check_target(self, function: str, target) -> bool:
+        if target == GL_TEXTURE_2D:
+            return True
+        if target in OTHER_TARGETS:
+            raise unsupported(function, f"target {target} (GL_TEXTURE_2D is)")
+        self.errors.record("GL_INVALID_ENUM", f"{function} target {target}")
+        return False
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glGenTextures(self, n):
+        if n < 0:
+            return self.errors.record("GL_INVALID_VALUE", f"glGenTextures({n})")
+        textures = self.state.textures
+        names = list(range(textures.next_name, textures.next_name + int(n)))
+        textures.next_name += int(n)
+        # PyOpenGL's glGenTextures(1) gives the one name; more come as an array.
+        return names[0] if n == 1 else np.array(names, dtype=np.uint32)
+
+    @command()
+    def glBindTexture(self, target, texture) -> None:
+        if not self._check_target("glBindTexture", target):
+            return
+        name = int(texture)
+        textures = self.state.textures
+        if name and name not in textures.objects:
+            textures.objects[name] = TextureObject()
+            textures.next_name = max(textures.next_name, name + 1)
+        textures.bound = name
+
+    @command()
+    def glDeleteTextures(self, *args) -> None:
+        """PyOpenGL's glDeleteTextures(names) and C's glDeleteTextures(n, names)."""
+        textures_ = args[-1]
+        names = [int(textures_)] if np.isscalar(textures_) else [int(n) for n in np.ravel(textures_)]
+        if len(args) == 2:
+            names = names[: int(args[0])]
+        textures = self.state.textures
+        for name in names:
+            texture = textures.objects.pop(name, None) if name else None
+            if texture is not None:
+                texture.release()
+            if name and textures.bound == name:
+                textures.bound = 0  # GL binds the default texture in its place
+
+    @command(flush=False, compiled=IMMEDIATE)
+    def glIsTexture(self, texture) -> bool:
+        return int(texture) in self.state.textures.objects
+
+    @command()
+    def glTexImage2D(self, target, level, internalformat, width, height, border, fmt, gl_type, pixels):
+        if not self._check_target("glTexImage2D", target):
+            return
+        base = BASE_FORMATS.get(int(internalformat))
+        if base is None:
+            return self.errors.record(
+                "GL_INVALID_VALUE",
+                f"glTexImage2D internalformat {internalformat} (1–4, GL_RGB, GL_RGBA, ...)",
+            )
+        if fmt not in UPLOAD or fmt not in COMPONENTS:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexImage2D format {fmt}")
+        if level < 0 or width < 0 or height < 0 or border not in (0, 1):
+            return self.errors.record(
+                "GL_INVALID_VALUE", f"glTexImage2D level {level}, size {width}x{height}, border {border}"
+            )
+        if border:
+            raise unsupported("glTexImage2D", "border 1 (border 0 is)")
+        if gl_type != GL_UNSIGNED_BYTE:
+            raise unsupported("glTexImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
+        if level > 0:
+            return self._define_level(int(level), base, int(width), int(height), fmt, pixels)
+        made = self._define_image(base, int(width), int(height), fmt)
+        if made is not None and pixels is not None:
+            self._upload(made, 0, 0, int(width), int(height), fmt, gl_type, pixels, "glTexImage2D")
+
+    def _define_image(self, base: str, width: int, height: int, fmt):
+        """A new level-0 image of the bound texture, in the components `fmt` has; None when empty."""
+        texture = self.state.textures.current
+        upload_format, upload_swizzle = UPLOAD[fmt]
+        same = (texture.width, texture.height, texture.upload_format) == (width, height, upload_format)
+        if texture.texture is not None and same and width and height:
+            # The same storage: the other mipmap levels stay, as GL keeps them.
+            texture.base = base
+            texture.texture.swizzle = _combined_swizzle(upload_swizzle, base)
+            self._apply_parameters(texture)
+            return texture.texture
+        texture.release()
+        texture.width, texture.height, texture.base = width, height, base
+        if width == 0 or height == 0:
+            return None  # an empty image: the texture is incomplete, as GL has it
+        components = {GL["GL_RED"]: 1, GL["GL_RG"]: 2, GL["GL_RGB"]: 3, GL["GL_RGBA"]: 4}[upload_format]
+        made = self.ctx.texture((width, height), components, dtype="f1")
+        made.swizzle = _combined_swizzle(upload_swizzle, base)
+        texture.texture, texture.upload_format = made, upload_format
+        self._apply_parameters(texture)
+        return made
+
+    def _define_level(self, level: int, base: str, width: int, height: int, fmt, pixels, store=None) -> None:
+        """Mipmap level `level` of the bound texture, in the storage level 0 has (`store`: the
+        GL_UNPACK_* items to unpack with, the state's by default)."""
+        texture = self.state.textures.current
+        upload_format = UPLOAD[fmt][0]
+        if texture.texture is None or upload_format != texture.upload_format:
+            raise unsupported(
+                "glTexImage2D", f"level {level} before level 0, or in another format than level 0's"
+            )
+        store = self.state.unpack.items() if store is None else store
+        holder = None
+        pointer = None
+        if pixels is not None:
+            needed = self.state.unpack.bytes_needed(width, height, fmt, GL_UNSIGNED_BYTE)
+            pointer, holder = readable_pointer(pixels, GL_UNSIGNED_BYTE, needed, "glTexImage2D")
+        self.pixels.bind_for_upload(texture.texture)
+        for pname, value in store:
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexImage2D(
+            GL_TEXTURE_2D,
+            level,
+            SIZED[upload_format],
+            width,
+            height,
+            0,
+            upload_format,
+            GL_UNSIGNED_BYTE,
+            pointer,
+        )
+        self.pixels.reset_client_store("UNPACK")
+        del holder
+        texture.levels[level] = (width, height, upload_format, base)
+        self._apply_parameters(texture)
+
+    def _upload(
+        self, made, x: int, y: int, width: int, height: int, fmt, gl_type, pixels, function: str
+    ) -> None:
+        """The caller's pixels into the rectangle at (x, y), unpacked by the driver (GL_UNPACK_*)."""
+        needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
+        pointer, _holder = readable_pointer(pixels, gl_type, needed, function)
+        pixels_stage = self.pixels
+        pixels_stage.bind_for_upload(made)
+        for pname, value in self.state.unpack.items():
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexSubImage2D(GL_TEXTURE_2D, 0, x, y, width, height, UPLOAD[fmt][0], gl_type, pointer)
+        pixels_stage.reset_client_store("UNPACK")
+
+    @command()
+    def glTexSubImage2D(self, target, level, xoffset, yoffset, width, height, fmt, gl_type, pixels):
+        if not self._check_target("glTexSubImage2D", target):
+            return
+        if fmt not in UPLOAD or fmt not in COMPONENTS:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexSubImage2D format {fmt}")
+        texture = self.state.textures.current
+        if texture.texture is None:
+            return self.errors.record("GL_INVALID_OPERATION", "glTexSubImage2D on a texture without an image")
+        x, y, width, height = int(xoffset), int(yoffset), int(width), int(height)
+        if level != 0 or x < 0 or y < 0 or width < 0 or height < 0:
+            if level > 0:
+                raise unsupported("glTexSubImage2D", f"level {level} (level 0 is)")
+            return self.errors.record(
+                "GL_INVALID_VALUE", f"glTexSubImage2D at {x}, {y} size {width}x{height}"
+            )
+        if x + width > texture.width or y + height > texture.height:
+            return self.errors.record("GL_INVALID_VALUE", "glTexSubImage2D: the rectangle leaves the texture")
+        if gl_type != GL_UNSIGNED_BYTE:
+            raise unsupported("glTexSubImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
+        if UPLOAD[fmt][0] != texture.upload_format:
+            raise unsupported(
+                "glTexSubImage2D", f"format {fmt} on an image given in another format (the image's own is)"
+            )
+        if width and height:
+            self._upload(texture.texture, x, y, width, height, fmt, gl_type, pixels, "glTexSubImage2D")
+
+    @command()
+    def glCopyTexImage2D(self, target, level, internalformat, x, y, width, height, border) -> None:
+        if not self._check_target("glCopyTexImage2D", target):
+            return
+        base = BASE_FORMATS.get(int(internalformat))
+        if base is None or level < 0 or width < 0 or height < 0 or border not in (0, 1):
+            return self.errors.record("GL_INVALID_VALUE", "glCopyTexImage2D arguments")
+        if level != 0 or border:
+            raise unsupported("glCopyTexImage2D", f"level {level}, border {border} (level 0, border 0 are)")
+        made = self._define_image(base, int(width), int(height), GL["GL_RGBA"])
+        if made is not None:
+            self.pixels.copy_into(made, int(x), int(y), int(width), int(height))
+
+    @command()
+    def glCopyTexSubImage2D(self, target, level, xoffset, yoffset, x, y, width, height) -> None:
+        if not self._check_target("glCopyTexSubImage2D", target):
+            return
+        texture = self.state.textures.current
+        if texture.texture is None:
+            return self.errors.record(
+                "GL_INVALID_OPERATION", "glCopyTexSubImage2D on a texture without an image"
+            )
+        if level != 0:
+            raise unsupported("glCopyTexSubImage2D", f"level {level} (level 0 is)")
+        xo, yo, width, height = int(xoffset), int(yoffset), int(width), int(height)
+        if (
+            xo < 0
+            or yo < 0
+            or width < 0
+            or height < 0
+            or xo + width > texture.width
+            or yo + height > texture.height
+        ):
+            return self.errors.record(
+                "GL_INVALID_VALUE", "glCopyTexSubImage2D: the rectangle leaves the texture"
+            )
+        if width and height:
+            self.framebuffer.fbo.use()
+            self.pixels.bind_for_upload(texture.texture)
+            self.driver.glCopyTexSubImage2D(GL_TEXTURE_2D, 0, xo, yo, int(x), int(y), width, height)
+
+    def _apply_parameters(self, texture: TextureObject) -> None:
+        """The sampler state of the GL texture, from GL 1.x's parameters (texturing.py explains GL_CLAMP)."""
+        if texture.texture is None:
+            return
+        driver = self.driver
+        self.pixels.bind_for_upload(texture.texture)
+        mipmapped = texture.min_filter in MIPMAP_FILTERS and texture.complete()
+        minify = texture.min_filter if texture.min_filter not in MIPMAP_FILTERS or mipmapped else GL_NEAREST
+        driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MIN_FILTER"], minify)
+        top = texture.mipmap_top() if mipmapped else 0
+        driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MAX_LEVEL"], top)
+        driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MAG_FILTER"], texture.mag_filter)
+        linear = texture.mag_filter == GL_LINEAR
+        clamp = GL_CLAMP_TO_BORDER if linear else GL_CLAMP_TO_EDGE
+        for pname, wrap in (("GL_TEXTURE_WRAP_S", texture.wrap_s), ("GL_TEXTURE_WRAP_T", texture.wrap_t)):
+            driver.glTexParameteri(GL_TEXTURE_2D, GL[pname], clamp if wrap == GL_CLAMP else wrap)
+
+    @command()
+    def glTexParameteri(self, target, pname, param) -> None:
+        if not self._check_target("glTexParameter", target):
+            return
+        if pname not in PNAMES:
+            if pname in GL.values():
+                raise unsupported("glTexParameter", f"pname {pname}")
+            return self.errors.record("GL_INVALID_ENUM", f"glTexParameter pname {pname}")
+        field, accepted = PNAMES[pname]
+        if int(param) not in accepted:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexParameter({pname}, {param})")
+        texture = self.state.textures.current
+        setattr(texture, field, int(param))
+        self._apply_parameters(texture)
+
+    def glTexParameterf(self, target, pname, param) -> None:
+        self.glTexParameteri(target, pname, int(param))
+
+    def glTexParameterfv(self, target, pname, params) -> None:
+        if pname == GL["GL_TEXTURE_BORDER_COLOR"]:
+            raise unsupported("glTexParameter", "GL_TEXTURE_BORDER_COLOR (the border stays (0, 0, 0, 0))")
+        self.glTexParameteri(target, pname, int(np.ravel(params)[0]))
+
+    glTexParameteriv = glTexParameterfv
+
+    @command()
+    def glTexEnvi(self, target, pname, param) -> None:
+        if target != GL["GL_TEXTURE_ENV"] or pname != GL["GL_TEXTURE_ENV_MODE"]:
+            if target == GL["GL_TEXTURE_ENV"] and pname in GL.values():
+                raise unsupported(
+                    "glTexEnv", f"pname {pname} (GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR are)"
+                )
+            return self.errors.record("GL_INVALID_ENUM", f"glTexEnv({target}, {pname})")
+        if int(param) not in ENV_MODES:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexEnv mode {param}")
+        self.state.textures.env_mode = int(param)
+
+    @command()
+    def glTexEnvfv(self, target, pname, params) -> None:
+        if target == GL["GL_TEXTURE_ENV"] and pname == GL["GL_TEXTURE_ENV_COLOR"]:
+            values = tuple(float(v) for v in np.ravel(params)[:4])
+            if len(values) != 4:
+                raise ValueError(f"glTexEnvfv: GL_TEXTURE_ENV_COLOR takes 4 values, not {len(values)}")
+            self.state.textures.env_color = tuple(min(max(v, 0.0), 1.0) for v in values)
+            return
+        self.glTexEnvi(target, pname, int(np.ravel(params)[0]))
+
+    def glTexEnvf(self, target, pname, param) -> None:
+        self.glTexEnvi(target, pname, int(param))
+
+    @command()
+    def gluBuild2DMipmaps(self, target, internalformat, width, height, fmt, gl_type, data) -> int:
+        """Level 0 from the caller's data, then every level down to 1×1 as libGLU halves them
+        (app/gl/mipmaps.py); 0, as GLU returns on success."""
+        if not self._check_target("gluBuild2DMipmaps", target):
+            return GL["GL_INVALID_ENUM"]
+        width, height = int(width), int(height)
+        if not (is_power_of_two(width) and is_power_of_two(height)):
+            raise unsupported(
+                "gluBuild2DMipmaps", f"a {width}x{height} image (sides that are powers of two are)"
+            )
+        if gl_type != GL_UNSIGNED_BYTE or fmt not in UPLOAD or fmt not in COMPONENTS:
+            raise unsupported("gluBuild2DMipmaps", f"format {fmt}, type {gl_type} (GL_UNSIGNED_BYTE is)")
+        base = BASE_FORMATS.get(int(internalformat))
+        if base is None:
+            return GL["GL_INVALID_VALUE"]
+        made = self._define_image(base, width, height, fmt)
+        self._upload(made, 0, 0, width, height, fmt, gl_type, data, "gluBuild2DMipmaps")
+        image = unpacked(data, width, height, COMPONENTS[fmt], self.state.unpack)
+        packed = [(GL[f"GL_UNPACK_{name}"], 1 if name == "ALIGNMENT" else 0) for name in PACKING]
+        for level, pixels in enumerate(glu_levels(image), start=1):
+            self._define_level(level, base, pixels.shape[1], pixels.shape[0], fmt, pixels, packed)
+        return 0
