@@ -13,7 +13,8 @@
 //   (glMaterial between glBegin and glEnd), COLOR_UNIFORM (meshes: the current colour is a uniform),
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/oracle/lighting_model.py),
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
-//   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges).
+//   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
+//   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment).
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -253,6 +254,18 @@ in float in_edge_flag;  // 1 where the edge from this corner to the triangle's n
 out float vs_edge_flag;
 #endif
 
+#if defined FOG
+// The fog coordinate: the vertex's |eye z|, as Mesa's ffvertex_prog.c makes it (FDM_EYE_PLANE_ABS),
+// interpolated like any varying; the factor is computed per fragment from it, as Mesa does.
+#if defined POLYGON_LINES
+#define v_fog vs_fog
+#endif
+#if !defined LIGHTING
+uniform mat4 u_eye_from_object;
+#endif
+out float v_fog;
+#endif
+
 in vec4 in_position;
 in vec3 in_normal;
 #if defined COLOR_UNIFORM
@@ -310,6 +323,9 @@ void main() {
     gl_PointSize = u_point_size;
 #if defined POLYGON_LINES
     vs_edge_flag = in_edge_flag;
+#endif
+#if defined FOG
+    v_fog = abs((u_eye_from_object * in_position).z);
 #endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre
@@ -377,6 +393,10 @@ uniform int u_line_faces;  // bit 0: front-facing triangles become lines, bit 1:
 uniform bool u_front_ccw;  // glFrontFace(GL_CCW)
 
 in float vs_edge_flag[];
+#if defined FOG
+in float vs_fog[];
+out float v_fog;  // each corner's own: fog follows the position, not the shading
+#endif
 #if !defined LIGHTING
 SHADE in vec4 vs_color[];
 SHADE out vec4 v_color;
@@ -418,6 +438,9 @@ SHADE out vec4 v_back_secondary;
 // chosen colour goes out in both slots.
 void corner(int at, int shaded, bool back) {
     gl_Position = gl_in[at].gl_Position;
+#if defined FOG
+    v_fog = vs_fog[at];
+#endif
 #if !defined LIGHTING
     v_color = vs_color[shaded];
 #elif defined PHONG_SHADING
@@ -477,6 +500,12 @@ void main() {
 
 out vec4 f_color;
 
+#if defined FOG
+in float v_fog;
+// (linear scale, linear offset, exp scale, exp2 scale), then the fog colour: app/gl/fog_state.py.
+uniform vec4 u_fog[2];
+#endif
+
 #if !defined LIGHTING
 SHADE in vec4 v_color;
 #elif defined PHONG_SHADING
@@ -527,7 +556,10 @@ void main() {
 #if defined SEPARATE_SPECULAR
     vec4 secondary;
     vec4 primary = shade(v_eye_position, back_face ? -N : N, m, secondary);
-    f_color = clamp(primary + secondary, 0.0, 1.0);
+    f_color = primary + secondary;
+#if !defined FOG  // Mesa fogs the unclamped sum (measured); the colour buffer clamps the result
+    f_color = clamp(f_color, 0.0, 1.0);
+#endif
 #else
     f_color = shade(v_eye_position, back_face ? -N : N, m);
 #endif
@@ -538,7 +570,9 @@ void main() {
 #else
     f_color = v_front_primary + v_front_secondary;
 #endif
+#if !defined FOG  // Mesa fogs the unclamped sum (measured); the colour buffer clamps the result
     f_color = clamp(f_color, 0.0, 1.0);
+#endif
 #else
     // One colour, clamped per vertex already; interpolation keeps it in [0, 1] (as Mesa's own
     // fixed-function fragment program, nothing is done to it here).
@@ -547,6 +581,19 @@ void main() {
 #else
     f_color = v_front_primary;
 #endif
+#endif
+#if defined FOG
+    // GL 2.1 §3.10 with Mesa's constants and operations (st_nir_lower_fog.c): the factor
+    // clamped to [0, 1], then C = f C + (1 - f) fog colour on red, green and blue; alpha keeps.
+#if defined FOG_LINEAR
+    float fog = clamp(v_fog * u_fog[0].x + u_fog[0].y, 0.0, 1.0);
+#elif defined FOG_EXP
+    float fog = clamp(exp2(-(v_fog * u_fog[0].z)), 0.0, 1.0);
+#else
+    float fog_z = v_fog * u_fog[0].w;
+    float fog = clamp(exp2(-(fog_z * fog_z)), 0.0, 1.0);
+#endif
+    f_color.rgb = mix(u_fog[1].rgb, f_color.rgb, fog);
 #endif
 }
 

@@ -37,6 +37,7 @@ from app.gl.drawing import Draw
 from app.gl.driver import Driver
 from app.gl.entry_points import install_on_class, install_on_namespace
 from app.gl.errors import ErrorFlag
+from app.gl.fog_calls import FogCalls
 from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
 from app.gl.glut_calls import GlutCalls
@@ -55,6 +56,7 @@ from app.gl.state_calls import StateCalls
 class EmulatedGL(
     StateCalls,
     LightingCalls,
+    FogCalls,
     MatrixCalls,
     DisplayListCalls,
     ImmediateCalls,

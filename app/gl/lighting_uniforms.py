@@ -87,6 +87,7 @@ UNIFORM_NAMES = (
     "u_scene_ambient",
     "u_material",
     "u_light",
+    "u_fog",
 )
 
 
@@ -183,8 +184,8 @@ class UniformCache:
         if stamps.get("matrices") is not self._matrices:
             stamps["matrices"] = self._matrices
             uniforms.write("u_clip_from_object", clip)
+            uniforms.write("u_eye_from_object", eye)  # lighting's, or fog's eye z (absent otherwise)
             if lit:
-                uniforms.write("u_eye_from_object", eye)
                 uniforms.write("u_normal_matrix", normals)
                 uniforms.write("u_normal_scale", scale)
         slots = uniforms.slots
@@ -194,6 +195,8 @@ class UniformCache:
             uniforms.write("u_viewport", _f32(*state.viewport))
         if color is not None and "u_color" in slots:
             uniforms.write("u_color", _f32(*color))
+        if "u_fog" in slots:
+            uniforms.write("u_fog", state.fog.packed())
         if lit:
             ambient, lights = self._light_bytes(state)
             material = self._material_bytes(state.lighting)

@@ -129,6 +129,8 @@ class RasterCalls:
     def glDrawPixels(self, width, height, fmt, gl_type, data) -> None:
         if not self._check_pixel_args("glDrawPixels", width, height, fmt, gl_type, UPLOAD):
             return
+        if GL["GL_FOG"] in self.state.enabled:  # GL fogs the rectangle by the raster position's distance
+            raise unsupported("glDrawPixels", "GL_FOG enabled")
         needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
         pointer, keep_alive = readable_pointer(data, gl_type, needed, "glDrawPixels")
         if not self.state.raster.valid or width == 0 or height == 0:
@@ -173,6 +175,8 @@ class RasterCalls:
         if width < 0 or height < 0:
             return self.errors.record("GL_INVALID_VALUE", "glCopyPixels with a negative size")
         s = self.state
+        if GL["GL_FOG"] in s.enabled:  # GL fogs the rectangle by the raster position's distance
+            raise unsupported("glCopyPixels", "GL_FOG enabled")
         if not s.raster.valid or width == 0 or height == 0:
             return
         if s.zoom == (1.0, 1.0) and GL["GL_DEPTH_TEST"] not in s.enabled:

@@ -24,6 +24,7 @@ Key fields (`ShaderKey`):
   point_snap        points, placed as GL 1.x places non-sprite points (a size-1 point on a pixel
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
+  fog               GL_FOG's mode, "linear" | "exp" | "exp2", or "" with fog off (app/gl/fog_state.py)
 """
 
 from __future__ import annotations
@@ -33,12 +34,13 @@ from functools import lru_cache
 from typing import NamedTuple
 
 from app.enums import GL, extensions
+from app.gl.fog_state import FOG_MODES
 from app.gl.lighting import KINDS, lighting_inputs
 from app.gl.primitives import POINTS
 from app.gl.programs import Variant
 
 PROGRAM_FILE = "fixed_function.glsl"
-GL_LIGHTING, GL_FLAT = GL["GL_LIGHTING"], GL["GL_FLAT"]
+GL_LIGHTING, GL_FLAT, GL_FOG = GL["GL_LIGHTING"], GL["GL_FLAT"], GL["GL_FOG"]
 
 
 class DrawShape(NamedTuple):
@@ -66,6 +68,7 @@ class ShaderKey:
     shininess_zero_quirk: bool = False
     point_snap: bool = False
     polygon_lines: bool = False
+    fog: str = ""
 
     def defines(self) -> tuple[tuple[str, str], ...]:
         """Only what is on: an absent feature is an absent #define and so no code."""
@@ -78,6 +81,8 @@ class ShaderKey:
             out.append(("POINT_SNAP", "1"))
         if self.polygon_lines:
             out.append(("POLYGON_LINES", "1"))
+        if self.fog:
+            out += [("FOG", "1"), (f"FOG_{self.fog.upper()}", "1")]
         if not self.lighting:
             return tuple(out)
         out.append(("LIGHTING", "1"))
@@ -109,25 +114,28 @@ class ShaderKey:
 
 def key_inputs(state, shape: DrawShape, lighting_part=None) -> tuple:
     """Everything the key is made of, read from the state: (shape, shade model, lighting part or None,
-    front and back shininess is 0). `lighting_part` is `lighting_inputs(state)` where the caller
-    keeps it (it is computed here otherwise)."""
+    front and back shininess is 0, fog mode or 0). `lighting_part` is `lighting_inputs(state)` where
+    the caller keeps it (it is computed here otherwise)."""
+    fog = state.fog.mode if GL_FOG in state.enabled else 0
     if GL_LIGHTING not in state.enabled:
-        return (shape, state.shade_model, None, False, False)
+        return (shape, state.shade_model, None, False, False, fog)
     lit = state.lighting
     if lighting_part is None:
         lighting_part = lighting_inputs(state)
-    return (shape, state.shade_model, lighting_part, lit.front.shininess == 0.0, lit.back.shininess == 0.0)
+    shininess_zero = (lit.front.shininess == 0.0, lit.back.shininess == 0.0)
+    return (shape, state.shade_model, lighting_part, *shininess_zero, fog)
 
 
 @lru_cache(maxsize=1024)
 def key_from_inputs(inputs: tuple) -> ShaderKey:
     """The key from `key_inputs`' tuple and nothing else."""
-    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero = inputs
+    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, fog = inputs
     shading = "flat" if shade_model == GL_FLAT else "phong" if shade_model == extensions.PHONG else "smooth"
     common = {
         "color_uniform": shape.color_uniform,
         "point_snap": shape.kind == POINTS,
         "polygon_lines": shape.polygon_lines,
+        "fog": FOG_MODES.get(fog, ""),
     }
     if lighting_part is None:
         return ShaderKey(shading="smooth" if shading == "phong" else shading, **common)

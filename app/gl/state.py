@@ -8,6 +8,7 @@ import numpy as np
 
 from app.enums import GL
 from app.gl.current import CurrentAttributes
+from app.gl.fog_state import Fog
 from app.gl.lighting_state import Lighting
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
@@ -49,6 +50,8 @@ class State:
     zoom: tuple[float, float] = (1.0, 1.0)
     raster: RasterPosition = field(default_factory=RasterPosition)
     lighting: Lighting = field(default_factory=Lighting)
+    fog: Fog = field(default_factory=Fog)
+    hints: dict[int, int] = field(default_factory=dict)  # glHint: target -> mode (GL_DONT_CARE if absent)
 
     def __post_init__(self) -> None:
         if self.viewport == (0, 0, 0, 0):

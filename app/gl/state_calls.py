@@ -10,7 +10,7 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
 # Capabilities the emulation implements.
-CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], *LIGHTING_CAPABILITIES}
+CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], GL["GL_FOG"], *LIGHTING_CAPABILITIES}
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
 DEPTH_FUNCS = {
@@ -56,7 +56,22 @@ QUERIES = {
     GL["GL_COLOR_MATERIAL_FACE"]: lambda s: s.lighting.color_material_face,
     GL["GL_COLOR_MATERIAL_PARAMETER"]: lambda s: s.lighting.color_material_mode,
     GL["GL_MAX_LIGHTS"]: lambda s: 8,
+    GL["GL_FOG_MODE"]: lambda s: s.fog.mode,
+    GL["GL_FOG_DENSITY"]: lambda s: s.fog.density,
+    GL["GL_FOG_START"]: lambda s: s.fog.start,
+    GL["GL_FOG_END"]: lambda s: s.fog.end,
+    GL["GL_FOG_INDEX"]: lambda s: s.fog.index,
+    GL["GL_FOG_COLOR"]: lambda s: np.array(s.fog.color),
+    GL["GL_FOG_COORD_SRC"]: lambda s: GL["GL_FRAGMENT_DEPTH"],
 }
+QUERIES.update(
+    {
+        GL[f"GL_{name}_HINT"]: (lambda target: lambda s: s.hints.get(target, GL["GL_DONT_CARE"]))(
+            GL[f"GL_{name}_HINT"]
+        )
+        for name in ("PERSPECTIVE_CORRECTION", "POINT_SMOOTH", "LINE_SMOOTH", "POLYGON_SMOOTH", "FOG")
+    }
+)
 
 
 def _pixel_store_query(direction: str, name: str):

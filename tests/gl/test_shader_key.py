@@ -97,6 +97,8 @@ SHAPING = {
         quad,
         "polygon_lines",
     ),
+    "fog": (lambda gl: gl.glEnable(gl.GL_FOG), None, "fog"),
+    "fog mode": (lambda gl: (gl.glEnable(gl.GL_FOG), gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)), None, "fog"),
 }
 # States that are values, not code: the program stays.
 NOT_SHAPING = {
@@ -110,6 +112,12 @@ NOT_SHAPING = {
     "culling": lambda gl: gl.glEnable(gl.GL_CULL_FACE),
     "point size": lambda gl: gl.glPointSize(3.0),
     "model ambient": lambda gl: gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.1, 0.1, 1.0)),
+    "fog values": lambda gl: (
+        gl.glFogf(gl.GL_FOG_DENSITY, 0.5),
+        gl.glFogf(gl.GL_FOG_END, 9.0),
+        gl.glFogfv(gl.GL_FOG_COLOR, (1.0, 0.0, 0.0, 1.0)),
+        gl.glHint(gl.GL_FOG_HINT, gl.GL_NICEST),
+    ),
 }
 
 
