@@ -14,7 +14,8 @@
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/oracle/lighting_model.py),
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
-//   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment).
+//   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
+//   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded).
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -506,6 +507,10 @@ in float v_fog;
 uniform vec4 u_fog[2];
 #endif
 
+#if defined ALPHA_TEST
+uniform float u_alpha_ref;  // glAlphaFunc's reference, clamped to [0, 1]
+#endif
+
 #if !defined LIGHTING
 SHADE in vec4 v_color;
 #elif defined PHONG_SHADING
@@ -594,6 +599,26 @@ void main() {
     float fog = clamp(exp2(-(fog_z * fog_z)), 0.0, 1.0);
 #endif
     f_color.rgb = mix(u_fog[1].rgb, f_color.rgb, fog);
+#endif
+#if defined ALPHA_TEST
+    // After fog, as GL orders them; the alpha the colour buffer would get is compared.
+    float alpha = clamp(f_color.a, 0.0, 1.0);
+#if defined ALPHA_NEVER
+    bool passes = false;
+#elif defined ALPHA_LESS
+    bool passes = alpha < u_alpha_ref;
+#elif defined ALPHA_EQUAL
+    bool passes = alpha == u_alpha_ref;
+#elif defined ALPHA_LEQUAL
+    bool passes = alpha <= u_alpha_ref;
+#elif defined ALPHA_GREATER
+    bool passes = alpha > u_alpha_ref;
+#elif defined ALPHA_NOTEQUAL
+    bool passes = alpha != u_alpha_ref;
+#else
+    bool passes = alpha >= u_alpha_ref;
+#endif
+    if (!passes) discard;
 #endif
 }
 

@@ -15,6 +15,7 @@ import moderngl
 
 from app.enums import GL
 from app.gl.batch import MODES, vertex_array
+from app.gl.fragment_ops import FragmentOpsDriver
 from app.gl.lighting_uniforms import UniformCache
 from app.gl.primitives import TRIANGLES
 from app.gl.program_selection import ProgramSelection
@@ -58,6 +59,7 @@ class Draw:
         self.state = state
         self.selection = selection
         self.uniforms = UniformCache()
+        self.fragment_ops = FragmentOpsDriver(ctx, driver)
 
     def program(self, shape: DrawShape) -> moderngl.Program:
         """The program for `shape` in the current state, its uniforms brought up to date."""
@@ -128,8 +130,8 @@ class Draw:
             drawn.vao.render(moderngl.TRIANGLES, vertices=drawn.count)
 
     def fragment_state(self, polygons: bool) -> None:
-        """Depth test, culling and facing for geometry (`polygons`), or for a pixel rectangle
-        (the whole window, fill mode, no culling)."""
+        """Depth test, culling, facing and the per-fragment operations for geometry (`polygons`),
+        or for a pixel rectangle (the whole window, fill mode, no culling, no polygon offset)."""
         s, ctx = self.state, self.ctx
         ctx.viewport = s.viewport if polygons else (0, 0, s.width, s.height)
         flags = moderngl.PROGRAM_POINT_SIZE
@@ -141,7 +143,8 @@ class Draw:
             ctx.cull_face = CULL_FACES[s.cull_face]
         # Facing also picks two-sided lighting's colour (gl_FrontFacing), so it is always set.
         ctx.front_face = "ccw" if s.front_face == GL["GL_CCW"] else "cw"
-        ctx.enable_only(flags)
+        ctx.enable_only(flags | self.fragment_ops.flags(s))
+        self.fragment_ops.apply(s, polygons)
         if polygons:
             self.driver.glLineWidth(s.line_width)
         else:

@@ -23,6 +23,13 @@ SIGNATURES = {
     "glPolygonMode": (None, [_u, _u]),
     "glDepthFunc": (None, [_u]),
     "glLineWidth": (None, [_f]),
+    "glEnable": (None, [_u]),
+    "glDisable": (None, [_u]),
+    "glPolygonOffset": (None, [_f, _f]),
+    "glBlendColor": (None, [_f, _f, _f, _f]),
+    "glScissor": (None, [_i, _i, _i, _i]),
+    "glColorMask": (None, [_u, _u, _u, _u]),
+    "glDepthMask": (None, [_u]),
 }
 
 

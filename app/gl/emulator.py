@@ -38,6 +38,7 @@ from app.gl.driver import Driver
 from app.gl.entry_points import install_on_class, install_on_namespace
 from app.gl.errors import ErrorFlag
 from app.gl.fog_calls import FogCalls
+from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
 from app.gl.glut_calls import GlutCalls
@@ -57,6 +58,7 @@ class EmulatedGL(
     StateCalls,
     LightingCalls,
     FogCalls,
+    FragmentOpsCalls,
     MatrixCalls,
     DisplayListCalls,
     ImmediateCalls,

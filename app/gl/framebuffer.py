@@ -23,12 +23,14 @@ class Framebuffer:
         self.fbo.use()
         self.fbo.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
 
-    def clear(self, color: bool, depth: bool, clear_color: tuple, clear_depth: float) -> None:
-        """glClear of the colour buffer, the depth buffer or both."""
+    def clear(self, color_mask: tuple[bool, ...], depth: bool, state, scissor=None) -> None:
+        """glClear of the colour channels `color_mask` lets through and the depth buffer (`depth`),
+        to the state's clear values, inside the `scissor` box (x, y, w, h) if one is given."""
         fbo = self.fbo
-        fbo.color_mask = (color,) * 4
+        fbo.color_mask = color_mask
         fbo.depth_mask = depth
-        fbo.clear(*clear_color, depth=clear_depth)
+        fbo.scissor = None
+        fbo.clear(*state.clear_color, depth=state.clear_depth, viewport=scissor)
         fbo.color_mask = (True,) * 4
         fbo.depth_mask = True
         # moderngl's clear leaves the driver's glColorMask/glDepthMask at the masks used for the

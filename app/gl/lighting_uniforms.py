@@ -88,6 +88,7 @@ UNIFORM_NAMES = (
     "u_material",
     "u_light",
     "u_fog",
+    "u_alpha_ref",
 )
 
 
@@ -197,6 +198,8 @@ class UniformCache:
             uniforms.write("u_color", _f32(*color))
         if "u_fog" in slots:
             uniforms.write("u_fog", state.fog.packed())
+        if "u_alpha_ref" in slots:
+            uniforms.write("u_alpha_ref", _f32(state.fragment.alpha_ref))
         if lit:
             ambient, lights = self._light_bytes(state)
             material = self._material_bytes(state.lighting)

@@ -108,6 +108,8 @@ class PixelRectangles:
         x0, y0 = math.floor(rx + 0.5), math.floor(ry + 0.5)
         blit = self.driver.glBlitFramebuffer
         bind = self.driver.glBindFramebuffer
+        self.framebuffer.fbo.scissor = None  # blits are scissored; this path runs with the test off
+        self.driver.glDisable(GL["GL_SCISSOR_TEST"])
         bind(GL["GL_READ_FRAMEBUFFER"], self.framebuffer.fbo.glo)
         bind(GL["GL_DRAW_FRAMEBUFFER"], scratch.fbo.glo)
         blit(x, y, x + width, y + height, 0, 0, width, height, GL["GL_COLOR_BUFFER_BIT"], GL["GL_NEAREST"])

@@ -15,6 +15,7 @@ import numpy as np
 
 from app.enums import GL
 from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.fragment_ops import changes_fragments
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
 from app.gl.state import RasterPosition
 
@@ -129,8 +130,7 @@ class RasterCalls:
     def glDrawPixels(self, width, height, fmt, gl_type, data) -> None:
         if not self._check_pixel_args("glDrawPixels", width, height, fmt, gl_type, UPLOAD):
             return
-        if GL["GL_FOG"] in self.state.enabled:  # GL fogs the rectangle by the raster position's distance
-            raise unsupported("glDrawPixels", "GL_FOG enabled")
+        self._refuse_shaded_rectangles("glDrawPixels")
         needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
         pointer, keep_alive = readable_pointer(data, gl_type, needed, "glDrawPixels")
         if not self.state.raster.valid or width == 0 or height == 0:
@@ -151,6 +151,13 @@ class RasterCalls:
         texture.swizzle = swizzle
         self.pixels.draw_rectangle(texture, width, height)
 
+    def _refuse_shaded_rectangles(self, function: str) -> None:
+        """GL fogs a pixel rectangle by the raster position's distance and alpha-tests it; the
+        pixel-rectangle program does neither, so those states are refused rather than ignored."""
+        for cap in ("GL_FOG", "GL_ALPHA_TEST"):
+            if GL[cap] in self.state.enabled:
+                raise unsupported(function, f"{cap} enabled")
+
     def _draws_pixels_directly(self, fmt, gl_type) -> bool:
         """Whether the image can go straight into the colour buffer: unzoomed, each pixel lands on
         one window pixel; without the depth test no fragment operation applies; and RGB or RGBA
@@ -161,6 +168,7 @@ class RasterCalls:
         return (
             self.state.zoom == (1.0, 1.0)
             and GL["GL_DEPTH_TEST"] not in self.state.enabled
+            and not changes_fragments(self.state)
             and gl_type in (GL["GL_UNSIGNED_BYTE"], GL["GL_BYTE"])
             and fmt in (GL["GL_RGBA"], GL["GL_RGB"])
         )
@@ -175,11 +183,10 @@ class RasterCalls:
         if width < 0 or height < 0:
             return self.errors.record("GL_INVALID_VALUE", "glCopyPixels with a negative size")
         s = self.state
-        if GL["GL_FOG"] in s.enabled:  # GL fogs the rectangle by the raster position's distance
-            raise unsupported("glCopyPixels", "GL_FOG enabled")
+        self._refuse_shaded_rectangles("glCopyPixels")
         if not s.raster.valid or width == 0 or height == 0:
             return
-        if s.zoom == (1.0, 1.0) and GL["GL_DEPTH_TEST"] not in s.enabled:
+        if s.zoom == (1.0, 1.0) and GL["GL_DEPTH_TEST"] not in s.enabled and not changes_fragments(s):
             return self.pixels.copy_by_blits(int(x), int(y), width, height)
         # Reading the whole source first is what makes overlapping copies behave.
         texture = self.pixels.texture("unorm8", width, height)

@@ -24,6 +24,7 @@ Key fields (`ShaderKey`):
   point_snap        points, placed as GL 1.x places non-sprite points (a size-1 point on a pixel
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
+  alpha_test        GL_ALPHA_TEST's comparison ("less", ...; "" when off or GL_ALWAYS)
   fog               GL_FOG's mode, "linear" | "exp" | "exp2", or "" with fog off (app/gl/fog_state.py)
 """
 
@@ -41,6 +42,10 @@ from app.gl.programs import Variant
 
 PROGRAM_FILE = "fixed_function.glsl"
 GL_LIGHTING, GL_FLAT, GL_FOG = GL["GL_LIGHTING"], GL["GL_FLAT"], GL["GL_FOG"]
+GL_ALPHA_TEST, GL_ALWAYS = GL["GL_ALPHA_TEST"], GL["GL_ALWAYS"]
+ALPHA_TESTS = {
+    GL[f"GL_{n}"]: n.lower() for n in ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL")
+}
 
 
 class DrawShape(NamedTuple):
@@ -69,6 +74,7 @@ class ShaderKey:
     point_snap: bool = False
     polygon_lines: bool = False
     fog: str = ""
+    alpha_test: str = ""
 
     def defines(self) -> tuple[tuple[str, str], ...]:
         """Only what is on: an absent feature is an absent #define and so no code."""
@@ -83,6 +89,8 @@ class ShaderKey:
             out.append(("POLYGON_LINES", "1"))
         if self.fog:
             out += [("FOG", "1"), (f"FOG_{self.fog.upper()}", "1")]
+        if self.alpha_test:
+            out += [("ALPHA_TEST", "1"), (f"ALPHA_{self.alpha_test.upper()}", "1")]
         if not self.lighting:
             return tuple(out)
         out.append(("LIGHTING", "1"))
@@ -114,28 +122,30 @@ class ShaderKey:
 
 def key_inputs(state, shape: DrawShape, lighting_part=None) -> tuple:
     """Everything the key is made of, read from the state: (shape, shade model, lighting part or None,
-    front and back shininess is 0, fog mode or 0). `lighting_part` is `lighting_inputs(state)` where
+    front and back shininess is 0, fog mode or 0, alpha test function or GL_ALWAYS). `lighting_part` is `lighting_inputs(state)` where
     the caller keeps it (it is computed here otherwise)."""
     fog = state.fog.mode if GL_FOG in state.enabled else 0
+    alpha = state.fragment.alpha_func if GL_ALPHA_TEST in state.enabled else GL_ALWAYS
     if GL_LIGHTING not in state.enabled:
-        return (shape, state.shade_model, None, False, False, fog)
+        return (shape, state.shade_model, None, False, False, fog, alpha)
     lit = state.lighting
     if lighting_part is None:
         lighting_part = lighting_inputs(state)
     shininess_zero = (lit.front.shininess == 0.0, lit.back.shininess == 0.0)
-    return (shape, state.shade_model, lighting_part, *shininess_zero, fog)
+    return (shape, state.shade_model, lighting_part, *shininess_zero, fog, alpha)
 
 
 @lru_cache(maxsize=1024)
 def key_from_inputs(inputs: tuple) -> ShaderKey:
     """The key from `key_inputs`' tuple and nothing else."""
-    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, fog = inputs
+    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, fog, alpha = inputs
     shading = "flat" if shade_model == GL_FLAT else "phong" if shade_model == extensions.PHONG else "smooth"
     common = {
         "color_uniform": shape.color_uniform,
         "point_snap": shape.kind == POINTS,
         "polygon_lines": shape.polygon_lines,
         "fog": FOG_MODES.get(fog, ""),
+        "alpha_test": ALPHA_TESTS.get(alpha, ""),
     }
     if lighting_part is None:
         return ShaderKey(shading="smooth" if shading == "phong" else shading, **common)

@@ -9,6 +9,7 @@ import numpy as np
 from app.enums import GL
 from app.gl.current import CurrentAttributes
 from app.gl.fog_state import Fog
+from app.gl.fragment_ops_state import FragmentOps
 from app.gl.lighting_state import Lighting
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
@@ -51,6 +52,7 @@ class State:
     raster: RasterPosition = field(default_factory=RasterPosition)
     lighting: Lighting = field(default_factory=Lighting)
     fog: Fog = field(default_factory=Fog)
+    fragment: FragmentOps = field(default_factory=FragmentOps)
     hints: dict[int, int] = field(default_factory=dict)  # glHint: target -> mode (GL_DONT_CARE if absent)
 
     def __post_init__(self) -> None:

@@ -7,10 +7,11 @@ import numpy as np
 from app.enums import GL, extensions
 from app.gl import transforms
 from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
 # Capabilities the emulation implements.
-CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], GL["GL_FOG"], *LIGHTING_CAPABILITIES}
+CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], GL["GL_FOG"], *FRAGMENT_CAPS, *LIGHTING_CAPABILITIES}
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
 DEPTH_FUNCS = {
@@ -63,6 +64,22 @@ QUERIES = {
     GL["GL_FOG_INDEX"]: lambda s: s.fog.index,
     GL["GL_FOG_COLOR"]: lambda s: np.array(s.fog.color),
     GL["GL_FOG_COORD_SRC"]: lambda s: GL["GL_FRAGMENT_DEPTH"],
+    GL["GL_ALPHA_TEST_FUNC"]: lambda s: s.fragment.alpha_func,
+    GL["GL_ALPHA_TEST_REF"]: lambda s: s.fragment.alpha_ref,
+    GL["GL_BLEND_SRC_RGB"]: lambda s: s.fragment.blend_src[0],
+    GL["GL_BLEND_SRC_ALPHA"]: lambda s: s.fragment.blend_src[1],
+    GL["GL_BLEND_DST_RGB"]: lambda s: s.fragment.blend_dst[0],
+    GL["GL_BLEND_DST_ALPHA"]: lambda s: s.fragment.blend_dst[1],
+    GL["GL_BLEND_EQUATION_RGB"]: lambda s: s.fragment.blend_equation[0],
+    GL["GL_BLEND_EQUATION_ALPHA"]: lambda s: s.fragment.blend_equation[1],
+    GL["GL_BLEND_COLOR"]: lambda s: np.array(s.fragment.blend_color),
+    GL["GL_SCISSOR_BOX"]: lambda s: np.array(
+        s.fragment.scissor or (0, 0, s.width, s.height), dtype=np.float64
+    ),
+    GL["GL_COLOR_WRITEMASK"]: lambda s: np.array(s.fragment.color_mask, dtype=np.float64),
+    GL["GL_DEPTH_WRITEMASK"]: lambda s: float(s.fragment.depth_mask),
+    GL["GL_POLYGON_OFFSET_FACTOR"]: lambda s: s.fragment.polygon_offset[0],
+    GL["GL_POLYGON_OFFSET_UNITS"]: lambda s: s.fragment.polygon_offset[1],
 }
 QUERIES.update(
     {
@@ -107,7 +124,12 @@ class StateCalls:
         if mask & ~(GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"]):
             return self.errors.record("GL_INVALID_VALUE", f"glClear mask {mask:#x}")
         if color or depth:
-            self.framebuffer.clear(color, depth, self.state.clear_color, self.state.clear_depth)
+            ops = self.state.fragment
+            scissor = (
+                (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
+            )
+            color_mask = ops.color_mask if color else (False,) * 4
+            self.framebuffer.clear(color_mask, depth and ops.depth_mask, self.state, scissor)
 
     @command()
     def glEnable(self, cap) -> None:

@@ -37,6 +37,7 @@ class Compositor:
         self.size = tw, th = tuple(size or target.size)
         sw, sh = source.size
         if zoom == 1 and (sw, sh) == (tw, th):
+            self.ctx.scissor = None  # a blit is scissored too: the scene's glScissor must not crop it
             self.ctx.copy_framebuffer(target, source)
             return 0, 0, tw, th
         target.use()

@@ -98,6 +98,11 @@ SHAPING = {
         "polygon_lines",
     ),
     "fog": (lambda gl: gl.glEnable(gl.GL_FOG), None, "fog"),
+    "alpha test": (
+        lambda gl: (gl.glEnable(gl.GL_ALPHA_TEST), gl.glAlphaFunc(gl.GL_LESS, 0.5)),
+        None,
+        "alpha_test",
+    ),
     "fog mode": (lambda gl: (gl.glEnable(gl.GL_FOG), gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)), None, "fog"),
 }
 # States that are values, not code: the program stays.
@@ -112,6 +117,14 @@ NOT_SHAPING = {
     "culling": lambda gl: gl.glEnable(gl.GL_CULL_FACE),
     "point size": lambda gl: gl.glPointSize(3.0),
     "model ambient": lambda gl: gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.1, 0.1, 1.0)),
+    "blending and masks": lambda gl: (
+        gl.glEnable(gl.GL_BLEND),
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE),
+        gl.glColorMask(1, 0, 1, 1),
+        gl.glEnable(gl.GL_SCISSOR_TEST),
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL),
+    ),
+    "alpha reference": lambda gl: gl.glAlphaFunc(gl.GL_ALWAYS, 0.3),
     "fog values": lambda gl: (
         gl.glFogf(gl.GL_FOG_DENSITY, 0.5),
         gl.glFogf(gl.GL_FOG_END, 9.0),

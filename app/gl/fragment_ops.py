@@ -1,0 +1,72 @@
+"""The per-fragment operations of app/gl/fragment_ops_state.py handed to the driver before a draw.
+Blending goes through moderngl's enable flags; the scissor box and the write masks are kept on the
+moderngl framebuffer (which the window's compositor does not share) and given to the driver per
+draw; polygon offset and the blend colour, which moderngl does not model as GL 1.x has them (one
+offset switch per polygon mode), are raw calls, made only when their values change."""
+
+from __future__ import annotations
+
+import moderngl
+
+from app.enums import GL
+
+GL_BLEND, GL_SCISSOR_TEST = GL["GL_BLEND"], GL["GL_SCISSOR_TEST"]
+OFFSET_CAPS = (GL["GL_POLYGON_OFFSET_FILL"], GL["GL_POLYGON_OFFSET_LINE"], GL["GL_POLYGON_OFFSET_POINT"])
+FRAGMENT_CAPS = {GL_BLEND, GL_SCISSOR_TEST, GL["GL_ALPHA_TEST"], *OFFSET_CAPS}
+
+
+def changes_fragments(state) -> bool:
+    """Whether a per-fragment operation here could change what a pixel rectangle writes (so it
+    cannot be copied straight into the colour buffer)."""
+    enabled = state.enabled
+    return (
+        GL_BLEND in enabled
+        or GL_SCISSOR_TEST in enabled
+        or GL["GL_ALPHA_TEST"] in enabled
+        or not all(state.fragment.color_mask)
+    )
+
+
+class FragmentOpsDriver:
+    def __init__(self, ctx: moderngl.Context, driver) -> None:
+        self.ctx = ctx
+        self.driver = driver
+        self._raw: tuple | None = None  # the offset and blend colour last given to the driver
+
+    def flags(self, state) -> int:
+        """The moderngl enable flag the state adds (blending)."""
+        return moderngl.BLEND if GL_BLEND in state.enabled else 0
+
+    def apply(self, state, polygons: bool) -> None:
+        """After `enable_only`: the blend functions, scissor, masks and (for `polygons`) offset."""
+        ops, ctx, enabled = state.fragment, self.ctx, state.enabled
+        if GL_BLEND in enabled:
+            (src_rgb, src_alpha), (dst_rgb, dst_alpha) = ops.blend_src, ops.blend_dst
+            ctx.blend_func = (src_rgb, dst_rgb, src_alpha, dst_alpha)
+            ctx.blend_equation = ops.blend_equation
+        # moderngl applies a framebuffer's scissor and masks when it is bound (`use`), not when
+        # they are set: they are set for its later binds and given to the driver for this draw.
+        fbo, driver = ctx.fbo, self.driver
+        scissor = (ops.scissor or (0, 0, state.width, state.height)) if GL_SCISSOR_TEST in enabled else None
+        fbo.scissor = scissor
+        fbo.color_mask = ops.color_mask
+        fbo.depth_mask = ops.depth_mask
+        if scissor is None:
+            driver.glDisable(GL_SCISSOR_TEST)
+        else:
+            driver.glEnable(GL_SCISSOR_TEST)
+            driver.glScissor(*scissor)
+        driver.glColorMask(*ops.color_mask)
+        driver.glDepthMask(ops.depth_mask)
+        offsets = tuple(polygons and cap in enabled for cap in OFFSET_CAPS)
+        raw = (offsets, ops.polygon_offset if any(offsets) else None, ops.blend_color)
+        if raw != self._raw:
+            for cap, on in zip(OFFSET_CAPS, offsets, strict=True):
+                (self.driver.glEnable if on else self.driver.glDisable)(cap)
+            if any(offsets):
+                self.driver.glPolygonOffset(*ops.polygon_offset)
+            self.driver.glBlendColor(*ops.blend_color)
+            self._raw = raw
+
+    def forget(self) -> None:
+        self._raw = None

@@ -1,0 +1,23 @@
+"""The per-fragment operations' state (GL 2.1 §4.1): alpha test, scissor, blending, the write masks
+and polygon offset. The draw stage hands it to the driver (app/gl/fragment_ops.py), where a core
+profile has each natively; only the alpha test is code, a discard in the fragment shader."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from app.enums import GL
+
+
+@dataclass
+class FragmentOps:
+    alpha_func: int = GL["GL_ALWAYS"]
+    alpha_ref: float = 0.0
+    scissor: tuple[int, int, int, int] | None = None  # None: the window, until glScissor is called
+    blend_src: tuple[int, int] = (GL["GL_ONE"], GL["GL_ONE"])  # (rgb, alpha)
+    blend_dst: tuple[int, int] = (GL["GL_ZERO"], GL["GL_ZERO"])
+    blend_equation: tuple[int, int] = (GL["GL_FUNC_ADD"], GL["GL_FUNC_ADD"])
+    blend_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
+    depth_mask: bool = True
+    polygon_offset: tuple[float, float] = (0.0, 0.0)  # (factor, units)
