@@ -15,7 +15,8 @@
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
-//   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded).
+//   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded),
+//   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position).
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -267,6 +268,15 @@ uniform mat4 u_eye_from_object;
 out float v_fog;
 #endif
 
+#if defined CLIP_PLANES
+// The enabled planes in eye space (app/gl/clip_planes.py), in plane order.
+#if !defined LIGHTING && !defined FOG
+uniform mat4 u_eye_from_object;
+#endif
+uniform vec4 u_clip_plane[CLIP_PLANES];
+out float gl_ClipDistance[CLIP_PLANES];
+#endif
+
 in vec4 in_position;
 in vec3 in_normal;
 #if defined COLOR_UNIFORM
@@ -327,6 +337,10 @@ void main() {
 #endif
 #if defined FOG
     v_fog = abs((u_eye_from_object * in_position).z);
+#endif
+#if defined CLIP_PLANES
+    vec4 clip_eye = u_eye_from_object * in_position;
+    for (int i = 0; i < CLIP_PLANES; ++i) gl_ClipDistance[i] = dot(u_clip_plane[i], clip_eye);
 #endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre
@@ -398,6 +412,14 @@ in float vs_edge_flag[];
 in float vs_fog[];
 out float v_fog;  // each corner's own: fog follows the position, not the shading
 #endif
+#if defined CLIP_PLANES
+in gl_PerVertex {
+    vec4 gl_Position;
+    float gl_PointSize;
+    float gl_ClipDistance[CLIP_PLANES];
+} gl_in[];
+out float gl_ClipDistance[CLIP_PLANES];
+#endif
 #if !defined LIGHTING
 SHADE in vec4 vs_color[];
 SHADE out vec4 v_color;
@@ -441,6 +463,9 @@ void corner(int at, int shaded, bool back) {
     gl_Position = gl_in[at].gl_Position;
 #if defined FOG
     v_fog = vs_fog[at];
+#endif
+#if defined CLIP_PLANES
+    for (int i = 0; i < CLIP_PLANES; ++i) gl_ClipDistance[i] = gl_in[at].gl_ClipDistance[i];
 #endif
 #if !defined LIGHTING
     v_color = vs_color[shaded];

@@ -15,6 +15,8 @@ import moderngl
 
 from app.enums import GL
 from app.gl.batch import MODES, vertex_array
+from app.gl.clip_planes import CLIP_PLANE_CAPS
+from app.gl.commands import unsupported
 from app.gl.fragment_ops import FragmentOpsDriver
 from app.gl.lighting_uniforms import UniformCache
 from app.gl.primitives import TRIANGLES
@@ -72,6 +74,10 @@ class Draw:
         """What draws line-mode polygons as their outlines: the geometry-stage program and a vertex
         array over `corners` (a buffer made for this draw, three vertices a triangle) with the edge
         flags (one float a corner) beside them."""
+        if any(cap in self.state.enabled for cap in CLIP_PLANE_CAPS):
+            # GL draws the edges clipping adds to a polygon in line mode; the geometry stage sees
+            # only the polygon's own edges, before clipping.
+            raise unsupported("glPolygonMode", "GL_LINE on quads or polygons with a clip plane enabled")
         program = self.program(shape._replace(kind=TRIANGLES, polygon_lines=True))
         flag_buffer = self.ctx.buffer(flags)
         vao = vertex_array(self.ctx, program, corners, layout, extra=[(flag_buffer, "1f", "in_edge_flag")])

@@ -30,6 +30,7 @@ import numpy as np
 from app.context import CoreContext
 from app.enums import GL, extensions
 from app.gl.assembly import PrimitiveAssembly
+from app.gl.clip_plane_calls import ClipPlaneCalls
 from app.gl.display_list_calls import DisplayListCalls
 from app.gl.display_lists import DisplayLists
 from app.gl.draw_batch import DrawBatch
@@ -59,6 +60,7 @@ class EmulatedGL(
     LightingCalls,
     FogCalls,
     FragmentOpsCalls,
+    ClipPlaneCalls,
     MatrixCalls,
     DisplayListCalls,
     ImmediateCalls,

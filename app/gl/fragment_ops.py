@@ -9,6 +9,7 @@ from __future__ import annotations
 import moderngl
 
 from app.enums import GL
+from app.gl.clip_planes import CLIP_PLANE_CAPS
 
 GL_BLEND, GL_SCISSOR_TEST = GL["GL_BLEND"], GL["GL_SCISSOR_TEST"]
 OFFSET_CAPS = (GL["GL_POLYGON_OFFSET_FILL"], GL["GL_POLYGON_OFFSET_LINE"], GL["GL_POLYGON_OFFSET_POINT"])
@@ -59,8 +60,12 @@ class FragmentOpsDriver:
         driver.glColorMask(*ops.color_mask)
         driver.glDepthMask(ops.depth_mask)
         offsets = tuple(polygons and cap in enabled for cap in OFFSET_CAPS)
-        raw = (offsets, ops.polygon_offset if any(offsets) else None, ops.blend_color)
+        # The geometry program writes one clip distance per enabled plane; a pixel rectangle none.
+        planes = sum(cap in enabled for cap in CLIP_PLANE_CAPS) if polygons else 0
+        raw = (offsets, ops.polygon_offset if any(offsets) else None, ops.blend_color, planes)
         if raw != self._raw:
+            for i, cap in enumerate(CLIP_PLANE_CAPS):  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
+                (self.driver.glEnable if i < planes else self.driver.glDisable)(cap)
             for cap, on in zip(OFFSET_CAPS, offsets, strict=True):
                 (self.driver.glEnable if on else self.driver.glDisable)(cap)
             if any(offsets):

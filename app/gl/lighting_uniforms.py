@@ -17,6 +17,7 @@ import struct
 import moderngl
 import numpy as np
 
+from app.gl.clip_planes import plane_block
 from app.gl.lighting import enabled_lights
 from app.gl.lighting_state import MATERIAL_PROPERTIES
 
@@ -89,6 +90,7 @@ UNIFORM_NAMES = (
     "u_light",
     "u_fog",
     "u_alpha_ref",
+    "u_clip_plane",
 )
 
 
@@ -198,6 +200,8 @@ class UniformCache:
             uniforms.write("u_color", _f32(*color))
         if "u_fog" in slots:
             uniforms.write("u_fog", state.fog.packed())
+        if "u_clip_plane" in slots:
+            uniforms.write("u_clip_plane", plane_block(state))
         if "u_alpha_ref" in slots:
             uniforms.write("u_alpha_ref", _f32(state.fragment.alpha_ref))
         if lit:

@@ -14,6 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from app.enums import GL
+from app.gl import clip_planes
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import changes_fragments
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
@@ -59,6 +60,9 @@ class RasterCalls:
         eye = s.modelview.top.astype(f4) @ np.array([x, y, z, w], dtype=f4)
         clip = s.projection.top.astype(f4) @ eye
         cw = clip[3]
+        if not clip_planes.inside(s, eye):  # the user's planes clip the raster position too
+            s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)
+            return
         # Mesa's clip test: -w <= x, y, z <= w (so w = 0 with x = y = z = 0 is inside).
         if not bool(np.all(np.abs(clip[:3]) <= cw)):
             s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)

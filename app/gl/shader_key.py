@@ -25,6 +25,7 @@ Key fields (`ShaderKey`):
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
   alpha_test        GL_ALPHA_TEST's comparison ("less", ...; "" when off or GL_ALWAYS)
+  clip_planes       how many GL_CLIP_PLANEi are enabled (their planes are uploaded in plane order)
   fog               GL_FOG's mode, "linear" | "exp" | "exp2", or "" with fog off (app/gl/fog_state.py)
 """
 
@@ -35,6 +36,7 @@ from functools import lru_cache
 from typing import NamedTuple
 
 from app.enums import GL, extensions
+from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.fog_state import FOG_MODES
 from app.gl.lighting import KINDS, lighting_inputs
 from app.gl.primitives import POINTS
@@ -75,6 +77,7 @@ class ShaderKey:
     polygon_lines: bool = False
     fog: str = ""
     alpha_test: str = ""
+    clip_planes: int = 0
 
     def defines(self) -> tuple[tuple[str, str], ...]:
         """Only what is on: an absent feature is an absent #define and so no code."""
@@ -89,6 +92,8 @@ class ShaderKey:
             out.append(("POLYGON_LINES", "1"))
         if self.fog:
             out += [("FOG", "1"), (f"FOG_{self.fog.upper()}", "1")]
+        if self.clip_planes:
+            out.append(("CLIP_PLANES", str(self.clip_planes)))
         if self.alpha_test:
             out += [("ALPHA_TEST", "1"), (f"ALPHA_{self.alpha_test.upper()}", "1")]
         if not self.lighting:
@@ -122,23 +127,26 @@ class ShaderKey:
 
 def key_inputs(state, shape: DrawShape, lighting_part=None) -> tuple:
     """Everything the key is made of, read from the state: (shape, shade model, lighting part or None,
-    front and back shininess is 0, fog mode or 0, alpha test function or GL_ALWAYS). `lighting_part` is `lighting_inputs(state)` where
+    front and back shininess is 0, fog mode or 0, alpha test function or GL_ALWAYS, the number of
+    enabled clip planes). `lighting_part` is `lighting_inputs(state)` where
     the caller keeps it (it is computed here otherwise)."""
     fog = state.fog.mode if GL_FOG in state.enabled else 0
-    alpha = state.fragment.alpha_func if GL_ALPHA_TEST in state.enabled else GL_ALWAYS
-    if GL_LIGHTING not in state.enabled:
-        return (shape, state.shade_model, None, False, False, fog, alpha)
+    enabled = state.enabled
+    alpha = state.fragment.alpha_func if GL_ALPHA_TEST in enabled else GL_ALWAYS
+    fragment = (fog, alpha, sum(cap in enabled for cap in CLIP_PLANE_CAPS))
+    if GL_LIGHTING not in enabled:
+        return (shape, state.shade_model, None, False, False, *fragment)
     lit = state.lighting
     if lighting_part is None:
         lighting_part = lighting_inputs(state)
     shininess_zero = (lit.front.shininess == 0.0, lit.back.shininess == 0.0)
-    return (shape, state.shade_model, lighting_part, *shininess_zero, fog, alpha)
+    return (shape, state.shade_model, lighting_part, *shininess_zero, *fragment)
 
 
 @lru_cache(maxsize=1024)
 def key_from_inputs(inputs: tuple) -> ShaderKey:
     """The key from `key_inputs`' tuple and nothing else."""
-    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, fog, alpha = inputs
+    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, fog, alpha, planes = inputs
     shading = "flat" if shade_model == GL_FLAT else "phong" if shade_model == extensions.PHONG else "smooth"
     common = {
         "color_uniform": shape.color_uniform,
@@ -146,6 +154,7 @@ def key_from_inputs(inputs: tuple) -> ShaderKey:
         "polygon_lines": shape.polygon_lines,
         "fog": FOG_MODES.get(fog, ""),
         "alpha_test": ALPHA_TESTS.get(alpha, ""),
+        "clip_planes": planes,
     }
     if lighting_part is None:
         return ShaderKey(shading="smooth" if shading == "phong" else shading, **common)

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.enums import GL
+from app.gl.clip_planes import ClipPlanes
 from app.gl.current import CurrentAttributes
 from app.gl.fog_state import Fog
 from app.gl.fragment_ops_state import FragmentOps
@@ -53,6 +54,7 @@ class State:
     lighting: Lighting = field(default_factory=Lighting)
     fog: Fog = field(default_factory=Fog)
     fragment: FragmentOps = field(default_factory=FragmentOps)
+    clip_planes: ClipPlanes = field(default_factory=ClipPlanes)
     hints: dict[int, int] = field(default_factory=dict)  # glHint: target -> mode (GL_DONT_CARE if absent)
 
     def __post_init__(self) -> None:

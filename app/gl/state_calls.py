@@ -6,12 +6,20 @@ import numpy as np
 
 from app.enums import GL, extensions
 from app.gl import transforms
+from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
 # Capabilities the emulation implements.
-CAPABILITIES = {GL["GL_DEPTH_TEST"], GL["GL_CULL_FACE"], GL["GL_FOG"], *FRAGMENT_CAPS, *LIGHTING_CAPABILITIES}
+CAPABILITIES = {
+    GL["GL_DEPTH_TEST"],
+    GL["GL_CULL_FACE"],
+    GL["GL_FOG"],
+    *FRAGMENT_CAPS,
+    *CLIP_PLANE_CAPS,
+    *LIGHTING_CAPABILITIES,
+}
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
 DEPTH_FUNCS = {
@@ -64,6 +72,9 @@ QUERIES = {
     GL["GL_FOG_INDEX"]: lambda s: s.fog.index,
     GL["GL_FOG_COLOR"]: lambda s: np.array(s.fog.color),
     GL["GL_FOG_COORD_SRC"]: lambda s: GL["GL_FRAGMENT_DEPTH"],
+    GL["GL_MAX_CLIP_PLANES"]: lambda s: MAX_CLIP_PLANES,
+    GL["GL_BLEND_SRC"]: lambda s: s.fragment.blend_src[0],
+    GL["GL_BLEND_DST"]: lambda s: s.fragment.blend_dst[0],
     GL["GL_ALPHA_TEST_FUNC"]: lambda s: s.fragment.alpha_func,
     GL["GL_ALPHA_TEST_REF"]: lambda s: s.fragment.alpha_ref,
     GL["GL_BLEND_SRC_RGB"]: lambda s: s.fragment.blend_src[0],

@@ -103,6 +103,7 @@ SHAPING = {
         None,
         "alpha_test",
     ),
+    "a clip plane": (lambda gl: gl.glEnable(gl.GL_CLIP_PLANE3), None, "clip_planes"),
     "fog mode": (lambda gl: (gl.glEnable(gl.GL_FOG), gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)), None, "fog"),
 }
 # States that are values, not code: the program stays.
@@ -124,6 +125,7 @@ NOT_SHAPING = {
         gl.glEnable(gl.GL_SCISSOR_TEST),
         gl.glEnable(gl.GL_POLYGON_OFFSET_FILL),
     ),
+    "clip plane equation": lambda gl: gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 2.0, 3.0, 4.0)),
     "alpha reference": lambda gl: gl.glAlphaFunc(gl.GL_ALWAYS, 0.3),
     "fog values": lambda gl: (
         gl.glFogf(gl.GL_FOG_DENSITY, 0.5),
