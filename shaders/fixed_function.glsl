@@ -16,7 +16,8 @@
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
 //   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded),
-//   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position).
+//   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position),
+//   POLYGON_STIPPLE (filled polygons: a fragment whose pattern bit is 0 is discarded).
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -532,6 +533,10 @@ in float v_fog;
 uniform vec4 u_fog[2];
 #endif
 
+#if defined POLYGON_STIPPLE
+uniform uint u_stipple[32];  // row y % 32 from the bottom; bit 31 is column x % 32 = 0
+#endif
+
 #if defined ALPHA_TEST
 uniform float u_alpha_ref;  // glAlphaFunc's reference, clamped to [0, 1]
 #endif
@@ -564,6 +569,11 @@ SHADE in vec4 v_back_secondary;
 #endif
 
 void main() {
+#if defined POLYGON_STIPPLE
+    // In window coordinates, as GL 2.1 §3.6.2 places the pattern.
+    uvec2 stipple_at = uvec2(gl_FragCoord.xy) % 32u;
+    if (((u_stipple[stipple_at.y] >> (31u - stipple_at.x)) & 1u) == 0u) discard;
+#endif
 #if !defined LIGHTING
     f_color = v_color;
 #elif defined PHONG_SHADING

@@ -16,6 +16,7 @@ import numpy as np
 
 from app.enums import GL
 from app.gl.batch import BASIC, LIT, WITH_MATERIAL, Batch
+from app.gl.clip_planes import enabled_planes
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
@@ -29,7 +30,7 @@ SHAPES = {
     for layout in (BASIC, LIT, WITH_MATERIAL)
 }
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
-GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
+GL_FILL, GL_LINE, GL_POLYGON_STIPPLE = GL["GL_FILL"], GL["GL_LINE"], GL["GL_POLYGON_STIPPLE"]
 
 
 class DrawBatch:
@@ -95,9 +96,12 @@ class DrawBatch:
 
 def takes_pipeline(vertices: np.ndarray, state) -> bool:
     """Whether Mesa sends the draw through its draw pipeline, which splits quads its own way:
-    a face in line or point mode (its unfilled stage), or a vertex to clip."""
+    a face in line or point mode (its unfilled stage), the polygon stipple (its stipple stage,
+    measured), or a vertex to clip."""
     front, back = state.polygon_mode
-    return front != GL_FILL or back != GL_FILL or takes_clipping(vertices, state)
+    if front != GL_FILL or back != GL_FILL or GL_POLYGON_STIPPLE in state.enabled:
+        return True
+    return takes_clipping(vertices, state)
 
 
 def takes_clipping(vertices: np.ndarray, state) -> bool:
@@ -105,4 +109,10 @@ def takes_clipping(vertices: np.ndarray, state) -> bool:
     clipping pipeline (-w <= x, y, z <= w in clip coordinates; positions are each layout's first 4)."""
     clip = vertices[:, :4].astype(np.float64) @ state.clip_from_object().T
     w = clip[:, 3:4]
-    return bool(np.any(np.abs(clip[:, :3]) > w) or np.any(w <= 0))
+    if np.any(np.abs(clip[:, :3]) > w) or np.any(w <= 0):
+        return True
+    planes = enabled_planes(state.enabled)  # the user's clip planes clip in the same pipeline
+    if not planes:
+        return False
+    eye = vertices[:, :4].astype(np.float64) @ state.modelview.top.T
+    return bool(np.any(eye @ np.array([state.clip_planes.eye[i] for i in planes]).T < 0.0))

@@ -37,6 +37,7 @@ DEPTH_FUNC_BY_ENUM = {GL[f"GL_{name}"]: symbol for name, symbol in DEPTH_FUNCS.i
 CULL_FACES = {GL["GL_FRONT"]: "front", GL["GL_BACK"]: "back", GL["GL_FRONT_AND_BACK"]: "front_and_back"}
 GL_FRONT, GL_BACK, GL_LINE, GL_FILL = GL["GL_FRONT"], GL["GL_BACK"], GL["GL_LINE"], GL["GL_FILL"]
 GL_FRONT_AND_BACK, GL_CULL_FACE = GL["GL_FRONT_AND_BACK"], GL["GL_CULL_FACE"]
+GL_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
 
 @dataclass
@@ -89,6 +90,14 @@ class Draw:
         s = self.state
         front, back = s.polygon_mode
         culling = GL_CULL_FACE in s.enabled
+        if (
+            kind == TRIANGLES
+            and front != back
+            and GL_FILL in (front, back)
+            and GL_POLYGON_STIPPLE in s.enabled
+        ):
+            # One program draws both passes; it would stipple the outlines or points too.
+            raise unsupported("glPolygonMode", "front and back in different modes with GL_POLYGON_STIPPLE")
         if kind == TRIANGLES and outlines is not None and GL_LINE in (front, back):
             drawn = outlines()
             try:

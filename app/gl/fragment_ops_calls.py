@@ -3,8 +3,12 @@ glColorMask, glDepthMask and glPolygonOffset: the state of app/gl/fragment_ops_s
 
 from __future__ import annotations
 
+import struct
+
+import numpy as np
+
 from app.enums import GL
-from app.gl.commands import command
+from app.gl.commands import command, unsupported
 
 COMPARISONS = {
     GL[f"GL_{n}"] for n in ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS")
@@ -90,6 +94,23 @@ class FragmentOpsCalls:
     @command()
     def glDepthMask(self, flag) -> None:
         self.state.fragment.depth_mask = bool(flag)
+
+    @command()
+    def glPolygonStipple(self, mask) -> None:
+        """The 32×32 pattern, 4 bytes a row from the bottom, the first byte's high bit leftmost
+        (GL_UNPACK_LSB_FIRST false); rows are 4 bytes, so every GL_UNPACK_ALIGNMENT reads alike."""
+        unpack = self.state.unpack
+        if unpack.row_length or unpack.skip_pixels or unpack.skip_rows:
+            raise unsupported(
+                "glPolygonStipple", "GL_UNPACK_ROW_LENGTH / SKIP_PIXELS / SKIP_ROWS other than 0"
+            )
+        data = bytes(np.asarray(mask, dtype=np.uint8).reshape(-1)) if not isinstance(mask, bytes) else mask
+        if len(data) < 128:
+            raise ValueError(
+                f"glPolygonStipple: the mask needs 128 bytes (32 rows of 32 bits), got {len(data)}"
+            )
+        rows = [int.from_bytes(data[4 * i : 4 * i + 4], "big") for i in range(32)]
+        self.state.fragment.polygon_stipple = struct.pack("32I", *rows)
 
     @command()
     def glPolygonOffset(self, factor, units) -> None:

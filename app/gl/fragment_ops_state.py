@@ -4,6 +4,7 @@ profile has each natively; only the alpha test is code, a discard in the fragmen
 
 from __future__ import annotations
 
+import struct
 from dataclasses import dataclass
 
 from app.enums import GL
@@ -21,3 +22,6 @@ class FragmentOps:
     color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
     depth_mask: bool = True
     polygon_offset: tuple[float, float] = (0.0, 0.0)  # (factor, units)
+    # glPolygonStipple's 32 rows, bottom row first, each a 32-bit word whose most significant bit
+    # is the leftmost pixel (as `u_stipple` in fixed_function.glsl reads it); all set by default.
+    polygon_stipple: bytes = struct.pack("32I", *([0xFFFFFFFF] * 32))

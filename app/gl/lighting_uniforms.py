@@ -91,6 +91,7 @@ UNIFORM_NAMES = (
     "u_fog",
     "u_alpha_ref",
     "u_clip_plane",
+    "u_stipple",
 )
 
 
@@ -202,6 +203,8 @@ class UniformCache:
             uniforms.write("u_fog", state.fog.packed())
         if "u_clip_plane" in slots:
             uniforms.write("u_clip_plane", plane_block(state))
+        if "u_stipple" in slots:
+            uniforms.write("u_stipple", state.fragment.polygon_stipple)
         if "u_alpha_ref" in slots:
             uniforms.write("u_alpha_ref", _f32(state.fragment.alpha_ref))
         if lit:

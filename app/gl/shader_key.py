@@ -25,6 +25,7 @@ Key fields (`ShaderKey`):
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
   alpha_test        GL_ALPHA_TEST's comparison ("less", ...; "" when off or GL_ALWAYS)
+  polygon_stipple   GL_POLYGON_STIPPLE on filled polygons: a discard where the pattern's bit is 0
   clip_planes       how many GL_CLIP_PLANEi are enabled (their planes are uploaded in plane order)
   fog               GL_FOG's mode, "linear" | "exp" | "exp2", or "" with fog off (app/gl/fog_state.py)
 """
@@ -39,12 +40,13 @@ from app.enums import GL, extensions
 from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.fog_state import FOG_MODES
 from app.gl.lighting import KINDS, lighting_inputs
-from app.gl.primitives import POINTS
+from app.gl.primitives import POINTS, TRIANGLES
 from app.gl.programs import Variant
 
 PROGRAM_FILE = "fixed_function.glsl"
 GL_LIGHTING, GL_FLAT, GL_FOG = GL["GL_LIGHTING"], GL["GL_FLAT"], GL["GL_FOG"]
 GL_ALPHA_TEST, GL_ALWAYS = GL["GL_ALPHA_TEST"], GL["GL_ALWAYS"]
+GL_POLYGON_STIPPLE, FILLED = GL["GL_POLYGON_STIPPLE"], (GL["GL_FILL"], GL["GL_FILL"])
 ALPHA_TESTS = {
     GL[f"GL_{n}"]: n.lower() for n in ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL")
 }
@@ -78,6 +80,7 @@ class ShaderKey:
     fog: str = ""
     alpha_test: str = ""
     clip_planes: int = 0
+    polygon_stipple: bool = False
 
     def defines(self) -> tuple[tuple[str, str], ...]:
         """Only what is on: an absent feature is an absent #define and so no code."""
@@ -92,6 +95,8 @@ class ShaderKey:
             out.append(("POLYGON_LINES", "1"))
         if self.fog:
             out += [("FOG", "1"), (f"FOG_{self.fog.upper()}", "1")]
+        if self.polygon_stipple:
+            out.append(("POLYGON_STIPPLE", "1"))
         if self.clip_planes:
             out.append(("CLIP_PLANES", str(self.clip_planes)))
         if self.alpha_test:
@@ -128,12 +133,18 @@ class ShaderKey:
 def key_inputs(state, shape: DrawShape, lighting_part=None) -> tuple:
     """Everything the key is made of, read from the state: (shape, shade model, lighting part or None,
     front and back shininess is 0, fog mode or 0, alpha test function or GL_ALWAYS, the number of
-    enabled clip planes). `lighting_part` is `lighting_inputs(state)` where
+    enabled clip planes, polygon stipple on filled polygons). `lighting_part` is `lighting_inputs(state)` where
     the caller keeps it (it is computed here otherwise)."""
     fog = state.fog.mode if GL_FOG in state.enabled else 0
     enabled = state.enabled
     alpha = state.fragment.alpha_func if GL_ALPHA_TEST in enabled else GL_ALWAYS
-    fragment = (fog, alpha, sum(cap in enabled for cap in CLIP_PLANE_CAPS))
+    stipple = (
+        GL_POLYGON_STIPPLE in enabled
+        and shape.kind == TRIANGLES
+        and not shape.polygon_lines
+        and state.polygon_mode == FILLED
+    )
+    fragment = (fog, alpha, sum(cap in enabled for cap in CLIP_PLANE_CAPS), stipple)
     if GL_LIGHTING not in enabled:
         return (shape, state.shade_model, None, False, False, *fragment)
     lit = state.lighting
@@ -146,7 +157,8 @@ def key_inputs(state, shape: DrawShape, lighting_part=None) -> tuple:
 @lru_cache(maxsize=1024)
 def key_from_inputs(inputs: tuple) -> ShaderKey:
     """The key from `key_inputs`' tuple and nothing else."""
-    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, fog, alpha, planes = inputs
+    shape, shade_model, lighting_part, front_shininess_zero, back_shininess_zero, *fragment = inputs
+    fog, alpha, planes, stipple = fragment
     shading = "flat" if shade_model == GL_FLAT else "phong" if shade_model == extensions.PHONG else "smooth"
     common = {
         "color_uniform": shape.color_uniform,
@@ -155,6 +167,7 @@ def key_from_inputs(inputs: tuple) -> ShaderKey:
         "fog": FOG_MODES.get(fog, ""),
         "alpha_test": ALPHA_TESTS.get(alpha, ""),
         "clip_planes": planes,
+        "polygon_stipple": stipple,
     }
     if lighting_part is None:
         return ShaderKey(shading="smooth" if shading == "phong" else shading, **common)

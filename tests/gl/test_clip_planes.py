@@ -106,3 +106,23 @@ def test_the_raster_position_is_clipped_and_the_plane_queried():
         assert gl.glGetError() == 0
         gl.glClipPlane(gl.GL_CLIP_PLANE0 + 6, (1, 0, 0, 0))
         assert gl.glGetError() == gl.GL_INVALID_ENUM
+
+
+@pytest.mark.parametrize("cut", [True, False])
+def test_smooth_quads_split_as_mesa_splits_them_under_a_plane(cut):
+    """A plane that cuts a vertex off sends Mesa's draw through its clipping stage, which splits
+    quads along the other diagonal; a plane that keeps every vertex does not."""
+
+    def program(gl):
+        scene(gl)
+        gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 0.2, 0.0, 0.8 if cut else 5.0))
+        gl.glEnable(gl.GL_CLIP_PLANE0)
+        gl.glBegin(gl.GL_QUADS)
+        for (x, y), color in zip(
+            ((-1, -1), (1, -1), (1, 1), (-1, 1)), ((1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1))
+        ):
+            gl.glColor3f(*color)
+            gl.glVertex3f(1.3 * x, 1.3 * y, 0.0)
+        gl.glEnd()
+
+    assert_matches(program, (32, 32))

@@ -248,3 +248,47 @@ def test_copy_pixels_after_a_scissored_draw():
         gl.glCopyPixels(0, 0, 16, 16, gl.GL_COLOR)
 
     assert_identical(program)
+
+
+def checker_rows(seed: int) -> bytes:
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, 256, 128, dtype=np.uint8).tobytes()
+
+
+def test_polygon_stipple_on_polygons_only():
+    """Filled polygons are stippled in window coordinates; lines and points drawn with the stipple
+    enabled are not."""
+
+    def program(gl):
+        background(gl)
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glPolygonStipple(checker_rows(7))
+        overlay(gl)
+        gl.glColor3f(1.0, 1.0, 1.0)
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(-0.9, 0.8)
+        gl.glVertex2f(0.9, 0.85)
+        gl.glEnd()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        quad(gl, -0.5, -0.5, 0.5, 0.5, ((0, 1, 1, 1),) * 4)
+
+    assert_identical(program, (48, 40))
+
+
+def test_polygon_stipple_refusals_and_default():
+    def program(gl):
+        background(gl)
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)  # the default pattern is solid
+        overlay(gl)
+
+    assert_identical(program)
+    with app.headless((8, 8)) as gl:
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+        quad(gl, -0.5, -0.5, 0.5, 0.5, ((0, 1, 1, 1),) * 4)
+        with pytest.raises(NotImplementedError, match="GL_POLYGON_STIPPLE"):
+            gl.finish()
+        gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 1)
+        with pytest.raises(NotImplementedError, match="glPolygonStipple"):
+            gl.glPolygonStipple(bytes(128))
+        assert gl.glGetError() == 0

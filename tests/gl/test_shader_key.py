@@ -104,6 +104,7 @@ SHAPING = {
         "alpha_test",
     ),
     "a clip plane": (lambda gl: gl.glEnable(gl.GL_CLIP_PLANE3), None, "clip_planes"),
+    "polygon stipple": (lambda gl: gl.glEnable(gl.GL_POLYGON_STIPPLE), None, "polygon_stipple"),
     "fog mode": (lambda gl: (gl.glEnable(gl.GL_FOG), gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)), None, "fog"),
 }
 # States that are values, not code: the program stays.
@@ -126,6 +127,7 @@ NOT_SHAPING = {
         gl.glEnable(gl.GL_POLYGON_OFFSET_FILL),
     ),
     "clip plane equation": lambda gl: gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 2.0, 3.0, 4.0)),
+    "stipple pattern": lambda gl: gl.glPolygonStipple(bytes(range(128))),
     "alpha reference": lambda gl: gl.glAlphaFunc(gl.GL_ALWAYS, 0.3),
     "fog values": lambda gl: (
         gl.glFogf(gl.GL_FOG_DENSITY, 0.5),
