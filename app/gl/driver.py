@@ -30,6 +30,7 @@ SIGNATURES = {
     "glScissor": (None, [_i, _i, _i, _i]),
     "glColorMask": (None, [_u, _u, _u, _u]),
     "glDepthMask": (None, [_u]),
+    "glLogicOp": (None, [_u]),
 }
 
 

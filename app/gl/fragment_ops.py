@@ -13,7 +13,15 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS
 
 GL_BLEND, GL_SCISSOR_TEST = GL["GL_BLEND"], GL["GL_SCISSOR_TEST"]
 OFFSET_CAPS = (GL["GL_POLYGON_OFFSET_FILL"], GL["GL_POLYGON_OFFSET_LINE"], GL["GL_POLYGON_OFFSET_POINT"])
-FRAGMENT_CAPS = {GL_BLEND, GL_SCISSOR_TEST, GL["GL_ALPHA_TEST"], GL["GL_POLYGON_STIPPLE"], *OFFSET_CAPS}
+GL_COLOR_LOGIC_OP = GL["GL_COLOR_LOGIC_OP"]
+FRAGMENT_CAPS = {
+    GL_BLEND,
+    GL_SCISSOR_TEST,
+    GL["GL_ALPHA_TEST"],
+    GL["GL_POLYGON_STIPPLE"],
+    GL_COLOR_LOGIC_OP,
+    *OFFSET_CAPS,
+}
 
 
 def changes_fragments(state) -> bool:
@@ -24,6 +32,7 @@ def changes_fragments(state) -> bool:
         GL_BLEND in enabled
         or GL_SCISSOR_TEST in enabled
         or GL["GL_ALPHA_TEST"] in enabled
+        or GL_COLOR_LOGIC_OP in enabled
         or not all(state.fragment.color_mask)
     )
 
@@ -62,8 +71,14 @@ class FragmentOpsDriver:
         offsets = tuple(polygons and cap in enabled for cap in OFFSET_CAPS)
         # The geometry program writes one clip distance per enabled plane; a pixel rectangle none.
         planes = sum(cap in enabled for cap in CLIP_PLANE_CAPS) if polygons else 0
-        raw = (offsets, ops.polygon_offset if any(offsets) else None, ops.blend_color, planes)
+        logic = ops.logic_op if GL_COLOR_LOGIC_OP in enabled else None  # it replaces blending
+        raw = (offsets, ops.polygon_offset if any(offsets) else None, ops.blend_color, planes, logic)
         if raw != self._raw:
+            if logic is None:
+                self.driver.glDisable(GL_COLOR_LOGIC_OP)
+            else:
+                self.driver.glEnable(GL_COLOR_LOGIC_OP)
+                self.driver.glLogicOp(logic)
             for i, cap in enumerate(CLIP_PLANE_CAPS):  # GL_CLIP_DISTANCEi has GL_CLIP_PLANEi's value
                 (self.driver.glEnable if i < planes else self.driver.glDisable)(cap)
             for cap, on in zip(OFFSET_CAPS, offsets, strict=True):

@@ -33,6 +33,7 @@ BLEND_FACTORS = {
         "SRC_ALPHA_SATURATE",
     )
 }
+LOGIC_OPS = {GL["GL_CLEAR"] + i for i in range(16)}  # GL_CLEAR ... GL_SET, consecutive
 BLEND_EQUATIONS = {
     GL[f"GL_{n}"] for n in ("FUNC_ADD", "FUNC_SUBTRACT", "FUNC_REVERSE_SUBTRACT", "MIN", "MAX")
 }
@@ -111,6 +112,12 @@ class FragmentOpsCalls:
             )
         rows = [int.from_bytes(data[4 * i : 4 * i + 4], "big") for i in range(32)]
         self.state.fragment.polygon_stipple = struct.pack("32I", *rows)
+
+    @command()
+    def glLogicOp(self, opcode) -> None:
+        if opcode not in LOGIC_OPS:
+            return self.errors.record("GL_INVALID_ENUM", f"glLogicOp({opcode})")
+        self.state.fragment.logic_op = int(opcode)
 
     @command()
     def glPolygonOffset(self, factor, units) -> None:

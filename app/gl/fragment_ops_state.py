@@ -22,6 +22,7 @@ class FragmentOps:
     color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
     depth_mask: bool = True
     polygon_offset: tuple[float, float] = (0.0, 0.0)  # (factor, units)
+    logic_op: int = GL["GL_COPY"]
     # glPolygonStipple's 32 rows, bottom row first, each a 32-bit word whose most significant bit
     # is the leftmost pixel (as `u_stipple` in fixed_function.glsl reads it); all set by default.
     polygon_stipple: bytes = struct.pack("32I", *([0xFFFFFFFF] * 32))

@@ -89,6 +89,7 @@ QUERIES = {
     ),
     GL["GL_COLOR_WRITEMASK"]: lambda s: np.array(s.fragment.color_mask, dtype=np.float64),
     GL["GL_DEPTH_WRITEMASK"]: lambda s: float(s.fragment.depth_mask),
+    GL["GL_LOGIC_OP_MODE"]: lambda s: s.fragment.logic_op,
     GL["GL_POLYGON_OFFSET_FACTOR"]: lambda s: s.fragment.polygon_offset[0],
     GL["GL_POLYGON_OFFSET_UNITS"]: lambda s: s.fragment.polygon_offset[1],
 }

@@ -119,7 +119,7 @@ def test_smooth_quads_split_as_mesa_splits_them_under_a_plane(cut):
         gl.glEnable(gl.GL_CLIP_PLANE0)
         gl.glBegin(gl.GL_QUADS)
         for (x, y), color in zip(
-            ((-1, -1), (1, -1), (1, 1), (-1, 1)), ((1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1))
+            ((-1, -1), (1, -1), (1, 1), (-1, 1)), ((1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 1)), strict=True
         ):
             gl.glColor3f(*color)
             gl.glVertex3f(1.3 * x, 1.3 * y, 0.0)

@@ -292,3 +292,27 @@ def test_polygon_stipple_refusals_and_default():
         with pytest.raises(NotImplementedError, match="glPolygonStipple"):
             gl.glPolygonStipple(bytes(128))
         assert gl.glGetError() == 0
+
+
+LOGIC_OPS = ("CLEAR", "AND", "AND_REVERSE", "COPY", "AND_INVERTED", "NOOP", "XOR", "OR", "NOR", "EQUIV")
+LOGIC_OPS += ("INVERT", "OR_REVERSE", "COPY_INVERTED", "OR_INVERTED", "NAND", "SET")
+
+
+@pytest.mark.parametrize("op", LOGIC_OPS)
+def test_every_logic_op_and_that_it_replaces_blending(op):
+    """Flat colours: a logic op turns a one-step difference of an interpolated colour into any
+    other, so the operands are kept exact."""
+
+    def program(gl):
+        gl.glClearColor(0.2, 0.3, 0.4, 0.5)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        quad(gl, -0.9, -0.9, 0.5, 0.5, ((0.6, 0.25, 0.9, 0.7),) * 4)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE)
+        gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+        gl.glLogicOp(getattr(gl, f"GL_{op}"))
+        quad(gl, -0.5, -0.5, 0.9, 0.9, ((0.35, 0.8, 0.55, 0.4),) * 4)
+        gl.glDisable(gl.GL_COLOR_LOGIC_OP)
+        quad(gl, -0.2, -0.2, 0.3, 0.3, ((0.3, 0.2, 0.1, 0.5),) * 4)  # blended again
+
+    assert_identical(program)
