@@ -18,6 +18,7 @@ FAMILIES = (
     "app.stability.arcball",  # 12
     "app.stability.raytrace",  # 13
     "app.stability.hidden_faces",  # 14
+    "app.stability.fragment_ops",  # 20–22
 )
 
 
