@@ -31,6 +31,16 @@ SIGNATURES = {
     "glColorMask": (None, [_u, _u, _u, _u]),
     "glDepthMask": (None, [_u]),
     "glLogicOp": (None, [_u]),
+    "glGenRenderbuffers": (None, [_i, _p]),
+    "glDeleteRenderbuffers": (None, [_i, _p]),
+    "glBindRenderbuffer": (None, [_u, _u]),
+    "glRenderbufferStorage": (None, [_u, _u, _i, _i]),
+    "glFramebufferRenderbuffer": (None, [_u, _u, _u, _u]),
+    "glStencilMask": (None, [_u]),
+    "glClearStencil": (None, [_i]),
+    "glClear": (None, [_u]),
+    "glStencilFunc": (None, [_u, _i, _u]),
+    "glStencilOp": (None, [_u, _u, _u]),
 }
 
 

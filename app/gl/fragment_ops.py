@@ -13,8 +13,9 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS
 
 GL_BLEND, GL_SCISSOR_TEST = GL["GL_BLEND"], GL["GL_SCISSOR_TEST"]
 OFFSET_CAPS = (GL["GL_POLYGON_OFFSET_FILL"], GL["GL_POLYGON_OFFSET_LINE"], GL["GL_POLYGON_OFFSET_POINT"])
-GL_COLOR_LOGIC_OP = GL["GL_COLOR_LOGIC_OP"]
+GL_COLOR_LOGIC_OP, GL_STENCIL_TEST = GL["GL_COLOR_LOGIC_OP"], GL["GL_STENCIL_TEST"]
 FRAGMENT_CAPS = {
+    GL_STENCIL_TEST,
     GL_BLEND,
     GL_SCISSOR_TEST,
     GL["GL_ALPHA_TEST"],
@@ -33,6 +34,7 @@ def changes_fragments(state) -> bool:
         or GL_SCISSOR_TEST in enabled
         or GL["GL_ALPHA_TEST"] in enabled
         or GL_COLOR_LOGIC_OP in enabled
+        or GL_STENCIL_TEST in enabled
         or not all(state.fragment.color_mask)
     )
 
@@ -72,8 +74,20 @@ class FragmentOpsDriver:
         # The geometry program writes one clip distance per enabled plane; a pixel rectangle none.
         planes = sum(cap in enabled for cap in CLIP_PLANE_CAPS) if polygons else 0
         logic = ops.logic_op if GL_COLOR_LOGIC_OP in enabled else None  # it replaces blending
-        raw = (offsets, ops.polygon_offset if any(offsets) else None, ops.blend_color, planes, logic)
+        stencil = (
+            (ops.stencil_func, ops.stencil_ops, ops.stencil_write_mask)
+            if GL_STENCIL_TEST in enabled
+            else None
+        )
+        raw = (offsets, ops.polygon_offset if any(offsets) else None, ops.blend_color, planes, logic, stencil)
         if raw != self._raw:
+            if stencil is None:
+                self.driver.glDisable(GL_STENCIL_TEST)
+            else:
+                self.driver.glEnable(GL_STENCIL_TEST)
+                self.driver.glStencilFunc(*ops.stencil_func)
+                self.driver.glStencilOp(*ops.stencil_ops)
+                self.driver.glStencilMask(ops.stencil_write_mask)
             if logic is None:
                 self.driver.glDisable(GL_COLOR_LOGIC_OP)
             else:

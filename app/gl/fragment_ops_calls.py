@@ -33,6 +33,9 @@ BLEND_FACTORS = {
         "SRC_ALPHA_SATURATE",
     )
 }
+STENCIL_OPS = {
+    GL[f"GL_{n}"] for n in ("KEEP", "ZERO", "REPLACE", "INCR", "DECR", "INVERT", "INCR_WRAP", "DECR_WRAP")
+}
 LOGIC_OPS = {GL["GL_CLEAR"] + i for i in range(16)}  # GL_CLEAR ... GL_SET, consecutive
 BLEND_EQUATIONS = {
     GL[f"GL_{n}"] for n in ("FUNC_ADD", "FUNC_SUBTRACT", "FUNC_REVERSE_SUBTRACT", "MIN", "MAX")
@@ -112,6 +115,26 @@ class FragmentOpsCalls:
             )
         rows = [int.from_bytes(data[4 * i : 4 * i + 4], "big") for i in range(32)]
         self.state.fragment.polygon_stipple = struct.pack("32I", *rows)
+
+    @command()
+    def glStencilFunc(self, func, ref, mask) -> None:
+        if func not in COMPARISONS:
+            return self.errors.record("GL_INVALID_ENUM", f"glStencilFunc({func})")
+        self.state.fragment.stencil_func = (int(func), int(ref), int(mask) & 0xFFFFFFFF)
+
+    @command()
+    def glStencilOp(self, sfail, dpfail, dppass) -> None:
+        if any(op not in STENCIL_OPS for op in (sfail, dpfail, dppass)):
+            return self.errors.record("GL_INVALID_ENUM", f"glStencilOp({sfail}, {dpfail}, {dppass})")
+        self.state.fragment.stencil_ops = (int(sfail), int(dpfail), int(dppass))
+
+    @command()
+    def glStencilMask(self, mask) -> None:
+        self.state.fragment.stencil_write_mask = int(mask) & 0xFFFFFFFF
+
+    @command()
+    def glClearStencil(self, s) -> None:
+        self.state.fragment.clear_stencil = int(s)
 
     @command()
     def glLogicOp(self, opcode) -> None:

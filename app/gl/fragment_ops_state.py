@@ -23,6 +23,10 @@ class FragmentOps:
     depth_mask: bool = True
     polygon_offset: tuple[float, float] = (0.0, 0.0)  # (factor, units)
     logic_op: int = GL["GL_COPY"]
+    stencil_func: tuple[int, int, int] = (GL["GL_ALWAYS"], 0, 0xFFFFFFFF)  # (func, ref, value mask)
+    stencil_ops: tuple[int, int, int] = (GL["GL_KEEP"],) * 3  # (sfail, dpfail, dppass)
+    stencil_write_mask: int = 0xFFFFFFFF
+    clear_stencil: int = 0
     # glPolygonStipple's 32 rows, bottom row first, each a 32-bit word whose most significant bit
     # is the leftmost pixel (as `u_stipple` in fixed_function.glsl reads it); all set by default.
     polygon_stipple: bytes = struct.pack("32I", *([0xFFFFFFFF] * 32))

@@ -90,6 +90,13 @@ QUERIES = {
     GL["GL_COLOR_WRITEMASK"]: lambda s: np.array(s.fragment.color_mask, dtype=np.float64),
     GL["GL_DEPTH_WRITEMASK"]: lambda s: float(s.fragment.depth_mask),
     GL["GL_LOGIC_OP_MODE"]: lambda s: s.fragment.logic_op,
+    GL["GL_STENCIL_FUNC"]: lambda s: s.fragment.stencil_func[0],
+    GL["GL_STENCIL_REF"]: lambda s: s.fragment.stencil_func[1],
+    GL["GL_STENCIL_FAIL"]: lambda s: s.fragment.stencil_ops[0],
+    GL["GL_STENCIL_PASS_DEPTH_FAIL"]: lambda s: s.fragment.stencil_ops[1],
+    GL["GL_STENCIL_PASS_DEPTH_PASS"]: lambda s: s.fragment.stencil_ops[2],
+    GL["GL_STENCIL_CLEAR_VALUE"]: lambda s: s.fragment.clear_stencil,
+    GL["GL_STENCIL_BITS"]: lambda s: 8,
     GL["GL_POLYGON_OFFSET_FACTOR"]: lambda s: s.fragment.polygon_offset[0],
     GL["GL_POLYGON_OFFSET_UNITS"]: lambda s: s.fragment.polygon_offset[1],
 }
@@ -135,8 +142,14 @@ class StateCalls:
         color, depth = bool(mask & GL["GL_COLOR_BUFFER_BIT"]), bool(mask & GL["GL_DEPTH_BUFFER_BIT"])
         if mask & ~(GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"]):
             return self.errors.record("GL_INVALID_VALUE", f"glClear mask {mask:#x}")
+        ops = self.state.fragment
+        if mask & GL["GL_STENCIL_BUFFER_BIT"]:
+            scissor = (
+                (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
+            )
+            self.framebuffer.clear_stencil(ops.clear_stencil, ops.stencil_write_mask, scissor)
+            self.draw.fragment_ops.forget()  # the driver's stencil write mask was the clear's
         if color or depth:
-            ops = self.state.fragment
             scissor = (
                 (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
             )

@@ -29,6 +29,7 @@ class NativeGL:
         self._osmesa = osmesa
         self.width, self.height = size
         attrs = [osmesa.OSMESA_FORMAT, osmesa.OSMESA_RGBA, osmesa.OSMESA_DEPTH_BITS, 24]
+        attrs += [osmesa.OSMESA_STENCIL_BITS, 8]  # as the emulation's framebuffer has
         attrs += [osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0]
         self._handle = osmesa.OSMesaCreateContextAttribs(attrs, None)
         if not self._handle:
