@@ -42,7 +42,9 @@ def masked(gl, op: str, func: str = "EQUAL", ref: int = 1) -> None:
 @pytest.mark.parametrize("op", OPS)
 def test_every_stencil_op(op):
     for ref in (0, 1, 2, 3, 4, 5):
-        assert_matches(lambda gl, ref=ref: masked(gl, op, "EQUAL", ref), (32, 32), at_least=1.0, lit_pixels=False)
+        assert_matches(
+            lambda gl, ref=ref: masked(gl, op, "EQUAL", ref), (32, 32), at_least=1.0, lit_pixels=False
+        )
 
 
 @pytest.mark.parametrize("func", ["NEVER", "LESS", "LEQUAL", "GREATER", "GEQUAL", "NOTEQUAL", "ALWAYS"])
