@@ -181,6 +181,32 @@ def every_face(frame):
     return drawn
 
 
+def fogged(frame):
+    """The frame under GL_EXP2 fog (a per-fragment factor and blend)."""
+
+    def drawn(gl) -> None:
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)
+        gl.glFogf(gl.GL_FOG_DENSITY, 0.15)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.5, 0.5, 0.55, 1.0))
+        frame(gl)
+        gl.glDisable(gl.GL_FOG)
+
+    return drawn
+
+
+def blended(frame):
+    """The frame blended over itself (SRC_ALPHA, ONE_MINUS_SRC_ALPHA)."""
+
+    def drawn(gl) -> None:
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        frame(gl)
+        gl.glDisable(gl.GL_BLEND)
+
+    return drawn
+
+
 def small_radius(size, pixels: float = 64.0) -> float:
     """The radius whose sphere is about `pixels` across at the origin in `setup_view`'s camera (eye
     6 away, 40° vertical field): the view is 2·6·tan 20° high there, spread over the height."""
@@ -205,6 +231,8 @@ def scenes(size) -> list[tuple[str, int, object]]:
         ("3 lights, 9 spheres", 3, grid_frame),
         ("8 lights, 9 spheres", 8, grid_frame),
         ("1 light, 9 spheres, every face drawn", 1, every_face(grid_frame)),
+        ("1 light, 9 fogged spheres (GL_EXP2)", 1, fogged(grid_frame)),
+        ("1 light, 9 blended spheres", 1, blended(grid_frame)),
     ]
 
 

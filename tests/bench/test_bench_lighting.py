@@ -21,6 +21,8 @@ def test_rows_follow_the_schema(xvfb):
         "3 lights, 9 spheres",
         "8 lights, 9 spheres",
         "1 light, 9 spheres, every face drawn",
+        "1 light, 9 fogged spheres (GL_EXP2)",
+        "1 light, 9 blended spheres",
     ]
     for r in scene_rows:
         assert r["reference"] == "native"
