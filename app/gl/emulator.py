@@ -116,7 +116,9 @@ class EmulatedGL(
         return self.framebuffer.read()
 
     def finish(self) -> None:
+        """Everything drawn, and the driver left as other drawing on the context expects it."""
         self.batch.flush()
+        self.draw.fragment_ops.leave(self.framebuffer.fbo)
         self.ctx.finish()
 
     def release(self) -> None:

@@ -104,3 +104,19 @@ class FragmentOpsDriver:
 
     def forget(self) -> None:
         self._raw = None
+
+    def leave(self, fbo) -> None:
+        """The driver's state back to what other drawing on the context expects (the window's
+        compositor blits and draws after `finish`): no scissor, full masks, and none of the
+        switches moderngl does not know about. The next draw sets everything again."""
+        d = self.driver
+        fbo.scissor = None
+        fbo.color_mask = (True,) * 4
+        fbo.depth_mask = True
+        d.glDisable(GL_SCISSOR_TEST)
+        d.glColorMask(1, 1, 1, 1)
+        d.glDepthMask(1)
+        d.glStencilMask(0xFFFFFFFF)
+        for cap in (*OFFSET_CAPS, *CLIP_PLANE_CAPS, GL_COLOR_LOGIC_OP, GL_STENCIL_TEST):
+            d.glDisable(cap)
+        self._raw = None

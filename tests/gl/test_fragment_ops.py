@@ -316,3 +316,29 @@ def test_every_logic_op_and_that_it_replaces_blending(op):
         quad(gl, -0.2, -0.2, 0.3, 0.3, ((0.3, 0.2, 0.1, 0.5),) * 4)  # blended again
 
     assert_identical(program)
+
+
+def test_finish_leaves_the_driver_clean_and_drawing_goes_on():
+    """After `finish` (the window composes then) no scissor, mask, logic op, stencil or clip
+    distance is left on in the driver; the next draw sets them again."""
+
+    def program(gl):
+        gl.glClearColor(0.2, 0.3, 0.4, 0.5)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(2, 2, 20, 20)
+        gl.glEnable(gl.GL_COLOR_LOGIC_OP)
+        gl.glLogicOp(gl.GL_XOR)
+        gl.glColorMask(True, False, True, True)
+        quad(gl, -0.5, -0.5, 0.9, 0.9, ((0.35, 0.8, 0.55, 0.4),) * 4)
+        if hasattr(gl, "draw"):
+            import ctypes
+
+            gl.finish()
+            is_enabled = ctypes.CFUNCTYPE(ctypes.c_ubyte, ctypes.c_uint)(
+                gl.core.get_proc_address("glIsEnabled")
+            )
+            assert not is_enabled(gl.GL_SCISSOR_TEST) and not is_enabled(gl.GL_COLOR_LOGIC_OP)
+        quad(gl, -0.9, -0.9, 0.0, 0.0, ((0.6, 0.25, 0.9, 0.7),) * 4)
+
+    assert_identical(program)
