@@ -19,6 +19,10 @@
 //   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
 //   carry no coordinate: the current one), TEXGEN with TEXGEN_<S|T>_<OBJECT|EYE|SPHERE> (glTexGen),
 //   see app/gl/texturing.py.
+//   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
+//   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded),
+//   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position),
+//   POLYGON_STIPPLE (filled polygons: a fragment whose pattern bit is 0 is discarded).
 //
 // As in ffvertex_prog.c, a vertex computes only what its state reads: a secondary colour (and its
 // varying) only with SEPARATE_SPECULAR, a back colour only with TWO_SIDE, spot and attenuation
@@ -259,6 +263,27 @@ in float in_edge_flag;  // 1 where the edge from this corner to the triangle's n
 out float vs_edge_flag;
 #endif
 
+#if defined FOG
+// The fog coordinate: the vertex's |eye z|, as Mesa's ffvertex_prog.c makes it (FDM_EYE_PLANE_ABS),
+// interpolated like any varying; the factor is computed per fragment from it, as Mesa does.
+#if defined POLYGON_LINES
+#define v_fog vs_fog
+#endif
+#if !defined LIGHTING
+uniform mat4 u_eye_from_object;
+#endif
+out float v_fog;
+#endif
+
+#if defined CLIP_PLANES
+// The enabled planes in eye space (app/gl/clip_planes.py), in plane order.
+#if !defined LIGHTING && !defined FOG
+uniform mat4 u_eye_from_object;
+#endif
+uniform vec4 u_clip_plane[CLIP_PLANES];
+out float gl_ClipDistance[CLIP_PLANES];
+#endif
+
 in vec4 in_position;
 in vec3 in_normal;
 #if defined COLOR_UNIFORM
@@ -373,6 +398,13 @@ void main() {
 #if defined TEXTURE
     v_texcoord = u_texture_matrix * GENERATED(VERTEX_TEXCOORD);
 #endif
+#if defined FOG
+    v_fog = abs((u_eye_from_object * in_position).z);
+#endif
+#if defined CLIP_PLANES
+    vec4 clip_eye = u_eye_from_object * in_position;
+    for (int i = 0; i < CLIP_PLANES; ++i) gl_ClipDistance[i] = dot(u_clip_plane[i], clip_eye);
+#endif
 #if defined POINT_SNAP
     // A core profile rasterises points as sprites around the exact centre; GL 1.x puts the centre
     // of an odd-sized point at a pixel centre and of an even-sized one at a pixel corner. The
@@ -443,6 +475,18 @@ in float vs_edge_flag[];
 in vec4 vs_texcoord[];
 out vec4 v_texcoord;
 #endif
+#if defined FOG
+in float vs_fog[];
+out float v_fog;  // each corner's own: fog follows the position, not the shading
+#endif
+#if defined CLIP_PLANES
+in gl_PerVertex {
+    vec4 gl_Position;
+    float gl_PointSize;
+    float gl_ClipDistance[CLIP_PLANES];
+} gl_in[];
+out float gl_ClipDistance[CLIP_PLANES];
+#endif
 #if !defined LIGHTING
 SHADE in vec4 vs_color[];
 SHADE out vec4 v_color;
@@ -486,6 +530,12 @@ void corner(int at, int shaded, bool back) {
     gl_Position = gl_in[at].gl_Position;
 #if defined TEXTURE
     v_texcoord = vs_texcoord[at];  // interpolated along the edge whatever the shade model
+#endif
+#if defined FOG
+    v_fog = vs_fog[at];
+#endif
+#if defined CLIP_PLANES
+    for (int i = 0; i < CLIP_PLANES; ++i) gl_ClipDistance[i] = gl_in[at].gl_ClipDistance[i];
 #endif
 #if !defined LIGHTING
     v_color = vs_color[shaded];
@@ -612,6 +662,20 @@ vec4 texture_environment(vec4 f) {
 #define TEXTURED(color) (color)
 #endif
 
+#if defined FOG
+in float v_fog;
+// (linear scale, linear offset, exp scale, exp2 scale), then the fog colour: app/gl/fog_state.py.
+uniform vec4 u_fog[2];
+#endif
+
+#if defined POLYGON_STIPPLE
+uniform uint u_stipple[32];  // row y % 32 from the bottom; bit 31 is column x % 32 = 0
+#endif
+
+#if defined ALPHA_TEST
+uniform float u_alpha_ref;  // glAlphaFunc's reference, clamped to [0, 1]
+#endif
+
 #if !defined LIGHTING
 SHADE in vec4 v_color;
 #elif defined PHONG_SHADING
@@ -640,6 +704,11 @@ SHADE in vec4 v_back_secondary;
 #endif
 
 void main() {
+#if defined POLYGON_STIPPLE
+    // In window coordinates, as GL 2.1 §3.6.2 places the pattern.
+    uvec2 stipple_at = uvec2(gl_FragCoord.xy) % 32u;
+    if (((u_stipple[stipple_at.y] >> (31u - stipple_at.x)) & 1u) == 0u) discard;
+#endif
 #if !defined LIGHTING
     f_color = v_color;
 #elif defined PHONG_SHADING
@@ -662,7 +731,10 @@ void main() {
 #if defined SEPARATE_SPECULAR
     vec4 secondary;
     vec4 primary = shade(v_eye_position, back_face ? -N : N, m, secondary);
-    f_color = clamp(TEXTURED(primary) + secondary, 0.0, 1.0);
+    f_color = TEXTURED(primary) + secondary;
+#if !defined FOG  // Mesa fogs the unclamped sum (measured); the colour buffer clamps the result
+    f_color = clamp(f_color, 0.0, 1.0);
+#endif
 #else
     f_color = shade(v_eye_position, back_face ? -N : N, m);
 #endif
@@ -673,7 +745,9 @@ void main() {
 #else
     f_color = TEXTURED(v_front_primary) + v_front_secondary;
 #endif
+#if !defined FOG  // Mesa fogs the unclamped sum (measured); the colour buffer clamps the result
     f_color = clamp(f_color, 0.0, 1.0);
+#endif
 #else
     // One colour, clamped per vertex already; interpolation keeps it in [0, 1] (as Mesa's own
     // fixed-function fragment program, nothing is done to it here).
@@ -685,6 +759,39 @@ void main() {
 #endif
 #if defined TEXTURE && !defined SEPARATE_SPECULAR
     f_color = texture_environment(f_color);
+#endif
+#if defined FOG
+    // GL 2.1 §3.10 with Mesa's constants and operations (st_nir_lower_fog.c): the factor
+    // clamped to [0, 1], then C = f C + (1 - f) fog colour on red, green and blue; alpha keeps.
+#if defined FOG_LINEAR
+    float fog = clamp(v_fog * u_fog[0].x + u_fog[0].y, 0.0, 1.0);
+#elif defined FOG_EXP
+    float fog = clamp(exp2(-(v_fog * u_fog[0].z)), 0.0, 1.0);
+#else
+    float fog_z = v_fog * u_fog[0].w;
+    float fog = clamp(exp2(-(fog_z * fog_z)), 0.0, 1.0);
+#endif
+    f_color.rgb = mix(u_fog[1].rgb, f_color.rgb, fog);
+#endif
+#if defined ALPHA_TEST
+    // After fog, as GL orders them; the alpha the colour buffer would get is compared.
+    float alpha = clamp(f_color.a, 0.0, 1.0);
+#if defined ALPHA_NEVER
+    bool passes = false;
+#elif defined ALPHA_LESS
+    bool passes = alpha < u_alpha_ref;
+#elif defined ALPHA_EQUAL
+    bool passes = alpha == u_alpha_ref;
+#elif defined ALPHA_LEQUAL
+    bool passes = alpha <= u_alpha_ref;
+#elif defined ALPHA_GREATER
+    bool passes = alpha > u_alpha_ref;
+#elif defined ALPHA_NOTEQUAL
+    bool passes = alpha != u_alpha_ref;
+#else
+    bool passes = alpha >= u_alpha_ref;
+#endif
+    if (!passes) discard;
 #endif
 }
 

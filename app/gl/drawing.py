@@ -15,6 +15,9 @@ import moderngl
 
 from app.enums import GL
 from app.gl.batch import MODES, vertex_array
+from app.gl.clip_planes import CLIP_PLANE_CAPS
+from app.gl.commands import unsupported
+from app.gl.fragment_ops import FragmentOpsDriver
 from app.gl.lighting_uniforms import UniformCache
 from app.gl.primitives import TRIANGLES
 from app.gl.program_selection import ProgramSelection
@@ -35,6 +38,7 @@ DEPTH_FUNC_BY_ENUM = {GL[f"GL_{name}"]: symbol for name, symbol in DEPTH_FUNCS.i
 CULL_FACES = {GL["GL_FRONT"]: "front", GL["GL_BACK"]: "back", GL["GL_FRONT_AND_BACK"]: "front_and_back"}
 GL_FRONT, GL_BACK, GL_LINE, GL_FILL = GL["GL_FRONT"], GL["GL_BACK"], GL["GL_LINE"], GL["GL_FILL"]
 GL_FRONT_AND_BACK, GL_CULL_FACE = GL["GL_FRONT_AND_BACK"], GL["GL_CULL_FACE"]
+GL_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
 
 @dataclass
@@ -59,6 +63,7 @@ class Draw:
         self.state = state
         self.selection = selection
         self.uniforms = UniformCache()
+        self.fragment_ops = FragmentOpsDriver(ctx, driver)
 
     def program(self, shape: DrawShape) -> moderngl.Program:
         """The program for `shape` in the current state, its uniforms brought up to date."""
@@ -72,6 +77,10 @@ class Draw:
         """What draws line-mode polygons as their outlines: the geometry-stage program and a vertex
         array over `corners` (a buffer made for this draw, three vertices a triangle) with the edge
         flags (one float a corner) beside them."""
+        if any(cap in self.state.enabled for cap in CLIP_PLANE_CAPS):
+            # GL draws the edges clipping adds to a polygon in line mode; the geometry stage sees
+            # only the polygon's own edges, before clipping.
+            raise unsupported("glPolygonMode", "GL_LINE on quads or polygons with a clip plane enabled")
         program = self.program(shape._replace(kind=TRIANGLES, polygon_lines=True))
         flag_buffer = self.ctx.buffer(flags)
         vao = vertex_array(self.ctx, program, corners, layout, extra=[(flag_buffer, "1f", "in_edge_flag")])
@@ -83,6 +92,14 @@ class Draw:
         s = self.state
         front, back = s.polygon_mode
         culling = GL_CULL_FACE in s.enabled
+        if (
+            kind == TRIANGLES
+            and front != back
+            and GL_FILL in (front, back)
+            and GL_POLYGON_STIPPLE in s.enabled
+        ):
+            # One program draws both passes; it would stipple the outlines or points too.
+            raise unsupported("glPolygonMode", "front and back in different modes with GL_POLYGON_STIPPLE")
         if kind == TRIANGLES and outlines is not None and GL_LINE in (front, back):
             drawn = outlines()
             try:
@@ -130,8 +147,8 @@ class Draw:
             drawn.vao.render(moderngl.TRIANGLES, vertices=drawn.count)
 
     def fragment_state(self, polygons: bool) -> None:
-        """Depth test, culling and facing for geometry (`polygons`), or for a pixel rectangle
-        (the whole window, fill mode, no culling)."""
+        """Depth test, culling, facing and the per-fragment operations for geometry (`polygons`),
+        or for a pixel rectangle (the whole window, fill mode, no culling, no polygon offset)."""
         s, ctx = self.state, self.ctx
         ctx.viewport = s.viewport if polygons else (0, 0, s.width, s.height)
         flags = moderngl.PROGRAM_POINT_SIZE
@@ -143,7 +160,8 @@ class Draw:
             ctx.cull_face = CULL_FACES[s.cull_face]
         # Facing also picks two-sided lighting's colour (gl_FrontFacing), so it is always set.
         ctx.front_face = "ccw" if s.front_face == GL["GL_CCW"] else "cw"
-        ctx.enable_only(flags)
+        ctx.enable_only(flags | self.fragment_ops.flags(s))
+        self.fragment_ops.apply(s, polygons)
         if polygons:
             self.driver.glLineWidth(s.line_width)
         else:

@@ -32,6 +32,7 @@ from app.enums import GL, extensions
 from app.gl.assembly import PrimitiveAssembly
 from app.gl.bitmap_calls import BitmapCalls
 from app.gl.client_arrays import ClientArrays
+from app.gl.clip_plane_calls import ClipPlaneCalls
 from app.gl.display_list_calls import DisplayListCalls
 from app.gl.display_lists import DisplayLists
 from app.gl.draw_batch import DrawBatch
@@ -39,6 +40,8 @@ from app.gl.drawing import Draw
 from app.gl.driver import Driver
 from app.gl.entry_points import install_on_class, install_on_namespace
 from app.gl.errors import ErrorFlag
+from app.gl.fog_calls import FogCalls
+from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
@@ -61,6 +64,9 @@ from app.gl.vertex_array_calls import VertexArrayCalls
 class EmulatedGL(
     StateCalls,
     LightingCalls,
+    FogCalls,
+    FragmentOpsCalls,
+    ClipPlaneCalls,
     MatrixCalls,
     DisplayListCalls,
     ImmediateCalls,
@@ -90,7 +96,7 @@ class EmulatedGL(
         self.assembly.sink = self.batch  # display lists take its place while they compile
         self.lists = DisplayLists(self.ctx, self.state, self.assembly, self.batch, self.draw)
         self.meshes = MeshCache(self.ctx, self.state, self.draw)
-        self.framebuffer = Framebuffer(self.ctx, size)
+        self.framebuffer = Framebuffer(self.ctx, size, self.driver)
         self.pixels = PixelRectangles(
             self.ctx, self.driver, self.state, self.programs, self.draw, self.framebuffer
         )
@@ -123,7 +129,9 @@ class EmulatedGL(
         return self.framebuffer.read()
 
     def finish(self) -> None:
+        """Everything drawn, and the driver left as other drawing on the context expects it."""
         self.batch.flush()
+        self.draw.fragment_ops.leave(self.framebuffer.fbo)
         self.ctx.finish()
 
     def release(self) -> None:

@@ -17,6 +17,7 @@ import struct
 import moderngl
 import numpy as np
 
+from app.gl.clip_planes import plane_block
 from app.gl.lighting import enabled_lights
 from app.gl.lighting_state import MATERIAL_PROPERTIES
 
@@ -87,6 +88,10 @@ UNIFORM_NAMES = (
     "u_scene_ambient",
     "u_material",
     "u_light",
+    "u_fog",
+    "u_alpha_ref",
+    "u_clip_plane",
+    "u_stipple",
 )
 
 
@@ -183,8 +188,8 @@ class UniformCache:
         if stamps.get("matrices") is not self._matrices:
             stamps["matrices"] = self._matrices
             uniforms.write("u_clip_from_object", clip)
+            uniforms.write("u_eye_from_object", eye)  # lighting's, or fog's eye z (absent otherwise)
             if lit:
-                uniforms.write("u_eye_from_object", eye)
                 uniforms.write("u_normal_matrix", normals)
                 uniforms.write("u_normal_scale", scale)
         slots = uniforms.slots
@@ -194,6 +199,14 @@ class UniformCache:
             uniforms.write("u_viewport", _f32(*state.viewport))
         if color is not None and "u_color" in slots:
             uniforms.write("u_color", _f32(*color))
+        if "u_fog" in slots:
+            uniforms.write("u_fog", state.fog.packed())
+        if "u_clip_plane" in slots:
+            uniforms.write("u_clip_plane", plane_block(state))
+        if "u_stipple" in slots:
+            uniforms.write("u_stipple", state.fragment.polygon_stipple)
+        if "u_alpha_ref" in slots:
+            uniforms.write("u_alpha_ref", _f32(state.fragment.alpha_ref))
         if lit:
             ambient, lights = self._light_bytes(state)
             material = self._material_bytes(state.lighting)

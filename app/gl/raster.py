@@ -14,7 +14,9 @@ from dataclasses import replace
 import numpy as np
 
 from app.enums import GL
+from app.gl import clip_planes
 from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.fragment_ops import changes_fragments
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
 from app.gl.state import RasterPosition
 
@@ -58,6 +60,9 @@ class RasterCalls:
         eye = s.modelview.top.astype(f4) @ np.array([x, y, z, w], dtype=f4)
         clip = s.projection.top.astype(f4) @ eye
         cw = clip[3]
+        if not clip_planes.inside(s, eye):  # the user's planes clip the raster position too
+            s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)
+            return
         # Mesa's clip test: -w <= x, y, z <= w (so w = 0 with x = y = z = 0 is inside).
         if not bool(np.all(np.abs(clip[:3]) <= cw)):
             s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)
@@ -130,6 +135,7 @@ class RasterCalls:
     def glDrawPixels(self, width, height, fmt, gl_type, data) -> None:
         if not self._check_pixel_args("glDrawPixels", width, height, fmt, gl_type, UPLOAD):
             return
+        self._refuse_shaded_rectangles("glDrawPixels")
         needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
         pointer, keep_alive = readable_pointer(data, gl_type, needed, "glDrawPixels")
         if not self.state.raster.valid or width == 0 or height == 0:
@@ -150,6 +156,13 @@ class RasterCalls:
         texture.swizzle = swizzle
         self.pixels.draw_rectangle(texture, width, height)
 
+    def _refuse_shaded_rectangles(self, function: str) -> None:
+        """GL fogs a pixel rectangle by the raster position's distance and alpha-tests it; the
+        pixel-rectangle program does neither, so those states are refused rather than ignored."""
+        for cap in ("GL_FOG", "GL_ALPHA_TEST"):
+            if GL[cap] in self.state.enabled:
+                raise unsupported(function, f"{cap} enabled")
+
     def _draws_pixels_directly(self, fmt, gl_type) -> bool:
         """Whether the image can go straight into the colour buffer: unzoomed, each pixel lands on
         one window pixel; without the depth test no fragment operation applies; and RGB or RGBA
@@ -160,6 +173,7 @@ class RasterCalls:
         return (
             self.state.zoom == (1.0, 1.0)
             and GL["GL_DEPTH_TEST"] not in self.state.enabled
+            and not changes_fragments(self.state)
             and gl_type in (GL["GL_UNSIGNED_BYTE"], GL["GL_BYTE"])
             and fmt in (GL["GL_RGBA"], GL["GL_RGB"])
         )
@@ -174,9 +188,10 @@ class RasterCalls:
         if width < 0 or height < 0:
             return self.errors.record("GL_INVALID_VALUE", "glCopyPixels with a negative size")
         s = self.state
+        self._refuse_shaded_rectangles("glCopyPixels")
         if not s.raster.valid or width == 0 or height == 0:
             return
-        if s.zoom == (1.0, 1.0) and GL["GL_DEPTH_TEST"] not in s.enabled:
+        if s.zoom == (1.0, 1.0) and GL["GL_DEPTH_TEST"] not in s.enabled and not changes_fragments(s):
             return self.pixels.copy_by_blits(int(x), int(y), width, height)
         # Reading the whole source first is what makes overlapping copies behave.
         texture = self.pixels.texture("unorm8", width, height)

@@ -7,7 +7,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.enums import GL
+from app.gl.clip_planes import ClipPlanes
 from app.gl.current import CurrentAttributes
+from app.gl.fog_state import Fog
+from app.gl.fragment_ops_state import FragmentOps
 from app.gl.lighting_state import Lighting
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
@@ -54,6 +57,10 @@ class State:
     raster: RasterPosition = field(default_factory=RasterPosition)
     lighting: Lighting = field(default_factory=Lighting)
     textures: TextureState = field(default_factory=TextureState)
+    fog: Fog = field(default_factory=Fog)
+    fragment: FragmentOps = field(default_factory=FragmentOps)
+    clip_planes: ClipPlanes = field(default_factory=ClipPlanes)
+    hints: dict[int, int] = field(default_factory=dict)  # glHint: target -> mode (GL_DONT_CARE if absent)
 
     def __post_init__(self) -> None:
         if self.viewport == (0, 0, 0, 0):

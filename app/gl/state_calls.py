@@ -7,7 +7,9 @@ import numpy as np
 from app.enums import GL, extensions
 from app.gl import transforms
 from app.gl.client_arrays import ARRAYS as CLIENT_ARRAYS
+from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
 # Capabilities the emulation implements.
@@ -17,6 +19,9 @@ CAPABILITIES = {
     GL["GL_TEXTURE_2D"],
     GL["GL_TEXTURE_GEN_S"],
     GL["GL_TEXTURE_GEN_T"],
+    GL["GL_FOG"],
+    *FRAGMENT_CAPS,
+    *CLIP_PLANE_CAPS,
     *LIGHTING_CAPABILITIES,
 }
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
@@ -65,7 +70,49 @@ QUERIES = {
     GL["GL_COLOR_MATERIAL_FACE"]: lambda s: s.lighting.color_material_face,
     GL["GL_COLOR_MATERIAL_PARAMETER"]: lambda s: s.lighting.color_material_mode,
     GL["GL_MAX_LIGHTS"]: lambda s: 8,
+    GL["GL_FOG_MODE"]: lambda s: s.fog.mode,
+    GL["GL_FOG_DENSITY"]: lambda s: s.fog.density,
+    GL["GL_FOG_START"]: lambda s: s.fog.start,
+    GL["GL_FOG_END"]: lambda s: s.fog.end,
+    GL["GL_FOG_INDEX"]: lambda s: s.fog.index,
+    GL["GL_FOG_COLOR"]: lambda s: np.array(s.fog.color),
+    GL["GL_FOG_COORD_SRC"]: lambda s: GL["GL_FRAGMENT_DEPTH"],
+    GL["GL_MAX_CLIP_PLANES"]: lambda s: MAX_CLIP_PLANES,
+    GL["GL_BLEND_SRC"]: lambda s: s.fragment.blend_src[0],
+    GL["GL_BLEND_DST"]: lambda s: s.fragment.blend_dst[0],
+    GL["GL_ALPHA_TEST_FUNC"]: lambda s: s.fragment.alpha_func,
+    GL["GL_ALPHA_TEST_REF"]: lambda s: s.fragment.alpha_ref,
+    GL["GL_BLEND_SRC_RGB"]: lambda s: s.fragment.blend_src[0],
+    GL["GL_BLEND_SRC_ALPHA"]: lambda s: s.fragment.blend_src[1],
+    GL["GL_BLEND_DST_RGB"]: lambda s: s.fragment.blend_dst[0],
+    GL["GL_BLEND_DST_ALPHA"]: lambda s: s.fragment.blend_dst[1],
+    GL["GL_BLEND_EQUATION_RGB"]: lambda s: s.fragment.blend_equation[0],
+    GL["GL_BLEND_EQUATION_ALPHA"]: lambda s: s.fragment.blend_equation[1],
+    GL["GL_BLEND_COLOR"]: lambda s: np.array(s.fragment.blend_color),
+    GL["GL_SCISSOR_BOX"]: lambda s: np.array(
+        s.fragment.scissor or (0, 0, s.width, s.height), dtype=np.float64
+    ),
+    GL["GL_COLOR_WRITEMASK"]: lambda s: np.array(s.fragment.color_mask, dtype=np.float64),
+    GL["GL_DEPTH_WRITEMASK"]: lambda s: float(s.fragment.depth_mask),
+    GL["GL_LOGIC_OP_MODE"]: lambda s: s.fragment.logic_op,
+    GL["GL_STENCIL_FUNC"]: lambda s: s.fragment.stencil_func[0],
+    GL["GL_STENCIL_REF"]: lambda s: s.fragment.stencil_func[1],
+    GL["GL_STENCIL_FAIL"]: lambda s: s.fragment.stencil_ops[0],
+    GL["GL_STENCIL_PASS_DEPTH_FAIL"]: lambda s: s.fragment.stencil_ops[1],
+    GL["GL_STENCIL_PASS_DEPTH_PASS"]: lambda s: s.fragment.stencil_ops[2],
+    GL["GL_STENCIL_CLEAR_VALUE"]: lambda s: s.fragment.clear_stencil,
+    GL["GL_STENCIL_BITS"]: lambda s: 8,
+    GL["GL_POLYGON_OFFSET_FACTOR"]: lambda s: s.fragment.polygon_offset[0],
+    GL["GL_POLYGON_OFFSET_UNITS"]: lambda s: s.fragment.polygon_offset[1],
 }
+QUERIES.update(
+    {
+        GL[f"GL_{name}_HINT"]: (lambda target: lambda s: s.hints.get(target, GL["GL_DONT_CARE"]))(
+            GL[f"GL_{name}_HINT"]
+        )
+        for name in ("PERSPECTIVE_CORRECTION", "POINT_SMOOTH", "LINE_SMOOTH", "POLYGON_SMOOTH", "FOG")
+    }
+)
 
 
 def _pixel_store_query(direction: str, name: str):
@@ -100,8 +147,19 @@ class StateCalls:
         color, depth = bool(mask & GL["GL_COLOR_BUFFER_BIT"]), bool(mask & GL["GL_DEPTH_BUFFER_BIT"])
         if mask & ~(GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"]):
             return self.errors.record("GL_INVALID_VALUE", f"glClear mask {mask:#x}")
+        ops = self.state.fragment
+        if mask & GL["GL_STENCIL_BUFFER_BIT"]:
+            scissor = (
+                (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
+            )
+            self.framebuffer.clear_stencil(ops.clear_stencil, ops.stencil_write_mask, scissor)
+            self.draw.fragment_ops.forget()  # the driver's stencil write mask was the clear's
         if color or depth:
-            self.framebuffer.clear(color, depth, self.state.clear_color, self.state.clear_depth)
+            scissor = (
+                (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
+            )
+            color_mask = ops.color_mask if color else (False,) * 4
+            self.framebuffer.clear(color_mask, depth and ops.depth_mask, self.state, scissor)
 
     @command()
     def glEnable(self, cap) -> None:

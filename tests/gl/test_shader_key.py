@@ -151,6 +151,15 @@ SHAPING = {
         lambda gl: gl.glutSolidCube(0.5),
         "texture",
     ),
+    "fog": (lambda gl: gl.glEnable(gl.GL_FOG), None, "fog"),
+    "alpha test": (
+        lambda gl: (gl.glEnable(gl.GL_ALPHA_TEST), gl.glAlphaFunc(gl.GL_LESS, 0.5)),
+        None,
+        "alpha_test",
+    ),
+    "a clip plane": (lambda gl: gl.glEnable(gl.GL_CLIP_PLANE3), None, "clip_planes"),
+    "polygon stipple": (lambda gl: gl.glEnable(gl.GL_POLYGON_STIPPLE), None, "polygon_stipple"),
+    "fog mode": (lambda gl: (gl.glEnable(gl.GL_FOG), gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP2)), None, "fog"),
 }
 # States that are values, not code: the program stays.
 NOT_SHAPING = {
@@ -168,6 +177,22 @@ NOT_SHAPING = {
     "texture matrix": lambda gl: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glRotatef(30.0, 0.0, 0.0, 1.0)),
     "a texture bound, texturing off": textured_change(lambda gl: gl.glDisable(gl.GL_TEXTURE_2D)),
     "a texgen plane": lambda gl: gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (0.5, 0.0, 0.0, 0.0)),
+    "blending and masks": lambda gl: (
+        gl.glEnable(gl.GL_BLEND),
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE),
+        gl.glColorMask(1, 0, 1, 1),
+        gl.glEnable(gl.GL_SCISSOR_TEST),
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL),
+    ),
+    "clip plane equation": lambda gl: gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 2.0, 3.0, 4.0)),
+    "stipple pattern": lambda gl: gl.glPolygonStipple(bytes(range(128))),
+    "alpha reference": lambda gl: gl.glAlphaFunc(gl.GL_ALWAYS, 0.3),
+    "fog values": lambda gl: (
+        gl.glFogf(gl.GL_FOG_DENSITY, 0.5),
+        gl.glFogf(gl.GL_FOG_END, 9.0),
+        gl.glFogfv(gl.GL_FOG_COLOR, (1.0, 0.0, 0.0, 1.0)),
+        gl.glHint(gl.GL_FOG_HINT, gl.GL_NICEST),
+    ),
 }
 
 
