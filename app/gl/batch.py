@@ -47,7 +47,6 @@ LAYOUTS[BASIC_TEX] = [*LAYOUTS[BASIC], ("in_texcoord", 4)]
 LAYOUTS[LIT_TEX] = [*LAYOUTS[LIT], ("in_texcoord", 4)]
 LAYOUTS[MATERIAL_TEX] = [*LAYOUTS[WITH_MATERIAL], ("in_texcoord", 4)]
 FLOATS = {name: sum(n for _, n in attributes) for name, attributes in LAYOUTS.items()}
-_LAYOUT_OF_WIDTH = {FLOATS[name]: attributes for name, attributes in LAYOUTS.items()}
 
 
 def index_dtype(vertex_count: int) -> type:
@@ -74,18 +73,19 @@ def vertex_array(
     return ctx.vertex_array(program, content, index_buffer=index_buffer, index_element_size=index_size)
 
 
-def to_array(vertex_lists: list[list[float]], width: int) -> np.ndarray:
-    """(n, width) float32 from flat lists of floats (`width` a vertex), in one pass. struct.pack
+def to_array(vertex_lists: list[list[float]], layout: str) -> np.ndarray:
+    """(n, floats of `layout`) float32 from flat lists of floats, in one pass. struct.pack
     converts a flat argument list to float32 about twice as fast as np.fromiter or np.array
     (measured: 0.25 against 0.47–0.58 ms for 2112 vertices), and every glBegin/glEnd vertex goes
     through here; one list unpacks fastest (0.09 ms for 2112 lit vertices, against 0.14 through
     a chain of 32 and 0.19 from per-vertex tuples), hence the batch's single list."""
     values = vertex_lists[0] if len(vertex_lists) == 1 else list(chain.from_iterable(vertex_lists))
+    width = FLOATS[layout]
     count = len(values) // width
     try:
         packed = struct.pack(f"{count * width}f", *values)
     except struct.error:  # a glVertex3f("a"): named here, not checked per call (argument_types.py)
-        raise vertex_type_error(values, _LAYOUT_OF_WIDTH[width]) from None
+        raise vertex_type_error(values, LAYOUTS[layout]) from None  # widths alone are ambiguous
     return np.frombuffer(packed, dtype=np.float32).reshape(count, width)
 
 
@@ -150,7 +150,7 @@ class Batch:
             vertices = self.arrays[0] if len(self.arrays) == 1 else np.concatenate(self.arrays)
         else:
             try:
-                vertices = to_array([self.values], FLOATS[key[1]])
+                vertices = to_array([self.values], key[1])
             except TypeError:
                 self._empty()  # the refused vertices are dropped, so later draws and the close work
                 raise

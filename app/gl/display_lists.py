@@ -38,7 +38,6 @@ import numpy as np
 
 from app.gl.batch import (
     BASIC_TEX,
-    FLOATS,
     MATERIAL_TEX,
     TEXTURED,
     WITH_MATERIAL,
@@ -266,7 +265,7 @@ class DisplayLists:
         # Smooth quads take the 1–3 diagonal, as Mesa's compiled lists have them whether or not the
         # draw is clipped (measured: immediate mode's 0–2 split differs inside the view).
         chosen = indices if clipped is None else clipped
-        rows = vertices if isinstance(vertices, np.ndarray) else to_array([vertices], FLOATS[layout])
+        rows = vertices if isinstance(vertices, np.ndarray) else to_array([vertices], layout)
         compiling.geometry.append((rows, chosen, indices))
         flags = None if edges is None else edges[0 if clipped is None else 1]
         unclipped_flags = None if edges is None else edges[0]
