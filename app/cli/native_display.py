@@ -11,14 +11,12 @@ from app.cli.args import CliError
 
 @contextmanager
 def native_display(fixed_function: str):
-    if fixed_function != "native":
-        yield
-        return
-    from app.oracle.virtual_display import virtual_display
+    """app/programs/running.py's display for the native pipeline, with its failure as one CliError."""
+    from app.programs.running import native_display as display
 
     with ExitStack() as stack:
         try:
-            stack.enter_context(virtual_display())
+            stack.enter_context(display(fixed_function))
         except RuntimeError as exc:  # no DISPLAY and no Xvfb to make one
             raise CliError(f"--fixed-function native needs an X display for freeglut: {exc}") from None
         yield

@@ -64,7 +64,8 @@ def check_frame_arguments(args) -> None:
 
 def run_frames(args, scene, size, drags, events=None) -> int:
     """`events`: scripted input (--keys) per frame; with them, or for a GLUT program, the frames are
-    turns of the program's main loop (app/programs/frames.py), else a scene on its clock."""
+    turns of the program's main loop (app/programs/frames.py), else a scene on its clock. Each frame
+    is written as it is drawn, so a long run holds one frame in memory, not all of them."""
     from app.pictures.files import save_png
     from app.raytrace.progress import Progress
     from app.raytrace.scene_file import SceneFileError
@@ -72,27 +73,41 @@ def run_frames(args, scene, size, drags, events=None) -> int:
 
     check_frame_arguments(args)
     frames, fps = args.frames, clock_fps(args)
-    animation = Animation(args.output, fps) if is_animation(args) else None
-    if args.frames_dir is not None:
-        os.makedirs(args.frames_dir, exist_ok=True)
+    # Absolute: a program draws from its own folder (app/programs/running.py's user_code).
+    output = os.path.abspath(args.output)
+    frames_dir = os.path.abspath(args.frames_dir) if args.frames_dir is not None else None
+    animation = Animation(output, fps) if is_animation(args) else None
+    if frames_dir is not None:
+        os.makedirs(frames_dir, exist_ok=True)
     bar = Progress(frames, f"rendering {scene.name}")
-    if events or getattr(scene, "is_program", False):
-        frames_iter = program_frames(args, scene, size, drags, events)
-    else:
-        from app.scene.frames import render_frames
+    written = {"count": 0, "last": None}
 
-        frames_iter = render_frames(
-            scene, size, frames, fps, args.backend, args.fixed_function, args.time or 0.0, drags
-        )
+    def take(image) -> None:
+        written["count"] += 1
+        if frames_dir is not None:
+            save_png(image, os.path.join(frames_dir, f"frame-{written['count']:04d}.png"))
+        if animation is not None:
+            animation.add(image)
+        written["last"] = image
+        bar.update(written["count"])
+
     try:
-        last = write_frames(args, frames_iter, animation, bar)
+        if events or getattr(scene, "is_program", False):
+            program_frames(args, scene, size, drags, events, take)
+        else:
+            from app.scene.frames import render_frames
+
+            for image in render_frames(
+                scene, size, frames, fps, args.backend, args.fixed_function, args.time or 0.0, drags
+            ):
+                take(image)
     except SceneFileError as exc:  # the ray tracer's scene file, read at the first frame
         raise CliError(str(exc)) from None
     bar.close()
     if animation is not None:
         animation.close()
     else:
-        save_png(last, args.output)
+        save_png(written["last"], output)
     where = f", each in {args.frames_dir}/" if args.frames_dir else ""
     what = "the last of" if animation is None else "all"
     print(
@@ -102,29 +117,13 @@ def run_frames(args, scene, size, drags, events=None) -> int:
     return 0
 
 
-def write_frames(args, frames_iter, animation, bar):
-    """Each frame to --frames-dir and the animation as it comes; returns the last one."""
-    from app.pictures.files import save_png
-
-    last = None
-    for index, image in enumerate(frames_iter):
-        if args.frames_dir is not None:
-            save_png(image, os.path.join(args.frames_dir, f"frame-{index + 1:04d}.png"))
-        if animation is not None:
-            animation.add(image)
-        last = image
-        bar.update(index + 1)
-    return last
-
-
-def program_frames(args, scene, size, drags, events):
-    """Each turn of a program's main loop (or a scene's 1/60 s step) with its scripted input, as the
-    frames come: the frame renderer hands each to a queue this generator drains."""
+def program_frames(args, scene, size, drags, events, take) -> None:
+    """Each turn of a program's main loop (or a scene's 1/60 s step) with its scripted input, handed
+    to `take` as it is drawn."""
     from app.cli.native_display import native_display
     from app.programs.frames import render_frames
     from app.programs.running import user_code
 
-    images: list = []
     with native_display(args.fixed_function), user_code(scene):
         render_frames(
             scene,
@@ -135,6 +134,5 @@ def program_frames(args, scene, size, drags, events):
             events=events,
             drags=drags,
             time=args.time,
-            on_frame=lambda _n, image: images.append(image),
+            on_frame=lambda _n, image: take(image),
         )
-    yield from images
