@@ -40,6 +40,7 @@ from app.gl.drawing import Draw
 from app.gl.driver import Driver
 from app.gl.entry_points import install_on_class, install_on_namespace
 from app.gl.errors import ErrorFlag
+from app.gl.evaluator_calls import EvaluatorCalls
 from app.gl.fog_calls import FogCalls
 from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
@@ -78,6 +79,7 @@ class EmulatedGL(
     BitmapCalls,
     TextureCalls,
     TexGenCalls,
+    EvaluatorCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core

@@ -9,6 +9,7 @@ import numpy as np
 from app.enums import GL
 from app.gl.clip_planes import ClipPlanes
 from app.gl.current import CurrentAttributes
+from app.gl.evaluator_state import Evaluators
 from app.gl.fog_state import Fog
 from app.gl.fragment_ops_state import FragmentOps
 from app.gl.lighting_state import Lighting
@@ -60,6 +61,7 @@ class State:
     fog: Fog = field(default_factory=Fog)
     fragment: FragmentOps = field(default_factory=FragmentOps)
     clip_planes: ClipPlanes = field(default_factory=ClipPlanes)
+    evaluators: Evaluators = field(default_factory=Evaluators)  # glMap, glMapGrid (§5.1)
     hints: dict[int, int] = field(default_factory=dict)  # glHint: target -> mode (GL_DONT_CARE if absent)
 
     def __post_init__(self) -> None:

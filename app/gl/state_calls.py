@@ -9,6 +9,7 @@ from app.gl import transforms
 from app.gl.client_arrays import ARRAYS as CLIENT_ARRAYS
 from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.evaluator_state import EVALUATOR_CAPS, EVALUATOR_QUERIES
 from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
@@ -23,6 +24,7 @@ CAPABILITIES = {
     *FRAGMENT_CAPS,
     *CLIP_PLANE_CAPS,
     *LIGHTING_CAPABILITIES,
+    *EVALUATOR_CAPS,
 }
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
@@ -113,6 +115,7 @@ QUERIES.update(
         for name in ("PERSPECTIVE_CORRECTION", "POINT_SMOOTH", "LINE_SMOOTH", "POLYGON_SMOOTH", "FOG")
     }
 )
+QUERIES.update(EVALUATOR_QUERIES)
 
 
 def _pixel_store_query(direction: str, name: str):
