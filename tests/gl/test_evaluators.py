@@ -356,3 +356,17 @@ def _errors(fixed_function: str):
 
 def test_errors_match_mesa():
     assert _errors("emulated") == _errors("native")
+
+
+def test_glut_teapot_under_auto_normal(xvfb):
+    """freeglut's teapot (as redbook/teapots.py draws it, GL_AUTO_NORMAL on) computes its own
+    normals and issues no evaluator, so GL_AUTO_NORMAL changes nothing there, on Mesa as here."""
+
+    def program(gl):
+        scene(gl, rotate=20.0)
+        gl.glFrontFace(gl.GL_CW)
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        gl.glEnable(gl.GL_NORMALIZE)
+        gl.glutSolidTeapot(1.2)
+
+    assert_matches(program, (40, 40))
