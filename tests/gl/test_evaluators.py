@@ -122,11 +122,11 @@ def test_bezsurf_unlit(mode):
     "orders", [(4, 4), (2, 2), (2, 4), (4, 2), (3, 3), (3, 5), (5, 3), (6, 6), (2, 6), (6, 2)]
 )
 def test_bezmesh_lit_with_auto_normal_every_de_casteljau_branch(orders):
-    assert_matches(lambda gl: bezsurf(gl, orders=orders), (40, 40))
+    assert_matches(lambda gl: bezsurf(gl, orders=orders), (40, 40), at_least=1.0)
 
 
 def test_a_rational_surface_with_auto_normal():
-    assert_matches(lambda gl: bezsurf(gl, dim=4, orders=(3, 4)), (40, 40))
+    assert_matches(lambda gl: bezsurf(gl, dim=4, orders=(3, 4)), (40, 40), at_least=1.0)
 
 
 def test_a_degenerate_edge_leaves_a_zero_normal():
