@@ -140,7 +140,7 @@ class EvaluatorCalls:
             return self.errors.record("GL_INVALID_ENUM", f"glEvalMesh1({mode})")
         ev = self.state.evaluators
         for primitive, evaluated in evaluate_mesh1(ev, self.state.enabled, int(mode), int(i1), int(i2)):
-            self._draw_evaluated(primitive, evaluated)
+            self.draw_evaluated(primitive, evaluated)
 
     @command()
     def glEvalMesh2(self, mode, i1, i2, j1, j2) -> None:
@@ -149,9 +149,9 @@ class EvaluatorCalls:
         ev = self.state.evaluators
         args = (int(mode), int(i1), int(i2), int(j1), int(j2))
         for primitive, evaluated in evaluate_mesh2(ev, self.state.enabled, *args):
-            self._draw_evaluated(primitive, evaluated)
+            self.draw_evaluated(primitive, evaluated)
 
-    def _draw_evaluated(self, mode: int, evaluated: Evaluated) -> None:
+    def draw_evaluated(self, mode: int, evaluated: Evaluated) -> None:
         """One primitive of evaluated vertices, handed to assembly as one array in the layout
         glBegin chose (the vertex-array path): the current values where no map gave one."""
         assembly = self.assembly

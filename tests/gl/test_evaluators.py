@@ -370,3 +370,25 @@ def test_glut_teapot_under_auto_normal(xvfb):
         gl.glutSolidTeapot(1.2)
 
     assert_matches(program, (40, 40))
+
+
+@pytest.mark.parametrize("shade", ["GL_FLAT", "GL_SMOOTH"])
+def test_compile_and_execute_flat_shading_and_polygon_outlines(shade):
+    """GL_COMPILE_AND_EXECUTE draws the mesh as it records it; the strips' provoking vertices (flat
+    shading) and their edges in GL_LINE polygon mode are GL_TRIANGLE_STRIP's, as Mesa issues them."""
+
+    def program(gl):
+        scene(gl)
+        gl.glShadeModel(getattr(gl, shade))
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, patch())
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        gl.glMapGrid2f(4, 0.0, 1.0, 4, 0.0, 1.0)
+        gl.glEvalMesh2(gl.GL_FILL, 0, 4, 0, 4)
+        gl.glEndList()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glTranslatef(0.0, 0.0, 0.5)
+        gl.glCallList(1)
+
+    assert_matches(program, (40, 40))

@@ -193,6 +193,12 @@ NOT_SHAPING = {
         gl.glFogfv(gl.GL_FOG_COLOR, (1.0, 0.0, 0.0, 1.0)),
         gl.glHint(gl.GL_FOG_HINT, gl.GL_NICEST),
     ),
+    "evaluator maps and the automatic normal": lambda gl: (  # CPU work: no shader code
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]]),
+        gl.glEnable(gl.GL_MAP2_VERTEX_3),
+        gl.glEnable(gl.GL_AUTO_NORMAL),
+        gl.glMapGrid2f(4, 0.0, 1.0, 4, 0.0, 1.0),
+    ),
 }
 
 
