@@ -10,7 +10,8 @@ are batched, lit, textured and compiled into lists like any other.
 - glEvalCoord and glEvalPoint make one vertex of the open primitive. The attributes they evaluate
   are that vertex's only: the current colour, normal and texture coordinate stay as they were (Mesa
   restores them after each evaluation, src/mesa/vbo/vbo_exec_api.c). Outside glBegin/glEnd they
-  make no vertex, as in Mesa.
+  make no vertex, as in Mesa. In a display list they evaluate when the list plays, with the maps
+  and grids current then, as Mesa's lists do (app/gl/evaluator_list.py).
 - glEvalMesh1/2 are commands: in a display list they are recorded and evaluate at glCallList with
   the maps and the grid current then, as Mesa's lists do."""
 
@@ -20,7 +21,7 @@ import numpy as np
 
 from app.enums import GL
 from app.gl.batch import LIT, LIT_TEX, TEXTURED
-from app.gl.commands import IMMEDIATE, command, unsupported
+from app.gl.commands import IMMEDIATE, command
 from app.gl.evaluation import (
     GL_FILL,
     GL_LINE,
@@ -32,6 +33,7 @@ from app.gl.evaluation import (
     evaluate_surface,
     grid_point,
 )
+from app.gl.evaluator_list import defer_evaluation
 from app.gl.evaluator_state import MAP1, MAP2, MAP_TARGETS, MAX_EVAL_ORDER, Map, copied_points
 
 F32 = np.float32
@@ -141,6 +143,7 @@ class EvaluatorCalls:
         ev = self.state.evaluators
         for primitive, evaluated in evaluate_mesh1(ev, self.state.enabled, int(mode), int(i1), int(i2)):
             self.draw_evaluated(primitive, evaluated)
+        self._drawn_if_played()
 
     @command()
     def glEvalMesh2(self, mode, i1, i2, j1, j2) -> None:
@@ -150,6 +153,13 @@ class EvaluatorCalls:
         args = (int(mode), int(i1), int(i2), int(j1), int(j2))
         for primitive, evaluated in evaluate_mesh2(ev, self.state.enabled, *args):
             self.draw_evaluated(primitive, evaluated)
+        self._drawn_if_played()
+
+    def _drawn_if_played(self) -> None:
+        """A list plays its commands without flushing the batch before each: a mesh it evaluates is
+        drawn at once, before the list's next command changes the state it is drawn with."""
+        if self.lists.depth:
+            self.batch.flush()
 
     def draw_evaluated(self, mode: int, evaluated: Evaluated) -> None:
         """One primitive of evaluated vertices, handed to assembly as one array in the layout
@@ -171,8 +181,7 @@ class EvaluatorCalls:
 
     # --- glEvalCoord / glEvalPoint: one vertex of the open primitive ---------------------------
     def glEvalCoord1f(self, u) -> None:
-        if self._evaluating():
-            self._vertex(evaluate_curve(self.state.evaluators, self.state.enabled, F32(u)))
+        self._evaluate_vertex(("coord1", F32(u)))
 
     glEvalCoord1d = glEvalCoord1f
 
@@ -182,9 +191,7 @@ class EvaluatorCalls:
     glEvalCoord1dv = glEvalCoord1fv
 
     def glEvalCoord2f(self, u, v) -> None:
-        if self._evaluating():
-            ev, enabled = self.state.evaluators, self.state.enabled
-            self._vertex(evaluate_surface(ev, enabled, F32(u), F32(v)))
+        self._evaluate_vertex(("coord2", F32(u), F32(v)))
 
     glEvalCoord2d = glEvalCoord2f
 
@@ -194,24 +201,36 @@ class EvaluatorCalls:
     glEvalCoord2dv = glEvalCoord2fv
 
     def glEvalPoint1(self, i) -> None:
-        un, u1, u2 = self.state.evaluators.grid1
-        self.glEvalCoord1f(grid_point(un, u1, u2, int(i)))
+        self._evaluate_vertex(("point1", int(i)))
 
     def glEvalPoint2(self, i, j) -> None:
-        un, u1, u2, vn, v1, v2 = self.state.evaluators.grid2
-        self.glEvalCoord2f(grid_point(un, u1, u2, int(i)), grid_point(vn, v1, v2, int(j)))
+        self._evaluate_vertex(("point2", int(i), int(j)))
 
-    def _evaluating(self) -> bool:
-        """Whether a glEvalCoord makes a vertex: only inside glBegin/glEnd. While a list compiles,
-        Mesa records it to evaluate at glCallList with the maps current then; the emulation's lists
-        hold whole primitives, so it refuses rather than evaluate with today's maps."""
+    def _evaluate_vertex(self, mark: tuple) -> None:
+        """A vertex only inside glBegin/glEnd (none outside, as in Mesa). While a list compiles it
+        is marked in the primitive, to be evaluated when the list plays (app/gl/evaluator_list.py)."""
         if self.assembly.mode is None:
-            return False
+            return
         if self.lists.compiling is not None:
-            raise unsupported("glEvalCoord/glEvalPoint", "a call between glBegin and glEnd in a display list")
-        return True
+            return defer_evaluation(self, mark)
+        self.evaluated_vertex(mark)
 
-    def _vertex(self, evaluated: Evaluated | None) -> None:
+    def evaluated_vertex(self, mark: tuple) -> None:
+        """The vertex of `mark` ("coord1", u), ("coord2", u, v), ("point1", i), ("point2", i, j)
+        with the maps and grids as they are now, its evaluated attributes set for it alone."""
+        ev, enabled = self.state.evaluators, self.state.enabled
+        kind = mark[0]
+        if kind == "coord1":
+            evaluated = evaluate_curve(ev, enabled, mark[1])
+        elif kind == "point1":
+            un, u1, u2 = ev.grid1
+            evaluated = evaluate_curve(ev, enabled, grid_point(un, u1, u2, mark[1]))
+        elif kind == "coord2":
+            evaluated = evaluate_surface(ev, enabled, mark[1], mark[2])
+        else:
+            un, u1, u2, vn, v1, v2 = ev.grid2
+            u, v = grid_point(un, u1, u2, mark[1]), grid_point(vn, v1, v2, mark[2])
+            evaluated = evaluate_surface(ev, enabled, u, v)
         if evaluated is None:  # no vertex map enabled: no vertex
             return
         current = self.current

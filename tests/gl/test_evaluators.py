@@ -242,6 +242,35 @@ def test_evaluated_attributes_do_not_become_current():
     np.testing.assert_allclose(emulated[0], (0.25, 0.5, 0.75, 1.0), atol=1e-6)
 
 
+def _normal_after_evaluating_one(fixed_function: str):
+    with app.headless((16, 16), backend="auto", fixed_function=fixed_function) as gl:
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
+        gl.glMap1f(gl.GL_MAP1_NORMAL, 0.0, 1.0, [[1, 0, 0], [1, 0, 0]])
+        gl.glEnable(gl.GL_MAP1_VERTEX_3)
+        gl.glEnable(gl.GL_MAP1_NORMAL)
+        gl.glPushMatrix()
+        gl.glTranslatef(0.0, 1.0, 0.0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glEvalCoord1f(0.5)
+        gl.glEnd()
+        gl.glPopMatrix()  # Mesa draws its vertex buffer here, before the glGet writes current values
+        normal = np.asarray(gl.glGetFloatv(gl.GL_CURRENT_NORMAL), dtype=float)
+        assert gl.glGetError() == 0
+        return normal
+
+
+def test_where_mesa_differs_an_evaluated_attribute_the_program_never_set():
+    """GL keeps the current values across an evaluation, and Mesa does where the program had set
+    the attribute (test above). Where it had not (since Mesa last wrote its current values back,
+    e.g. at a glGet), Mesa's vertex buffer gains the attribute without its value
+    (src/mesa/vbo/vbo_exec_api.c, vbo_exec_wrap_upgrade_vertex), and, depending on how the buffer
+    is flushed afterwards, the slot's old contents become the current value: zero in a fresh
+    context, here where matrix calls come before and after. Later unlit-normal vertices are then dark on
+    Mesa. The emulation keeps GL's value."""
+    np.testing.assert_allclose(_normal_after_evaluating_one("emulated"), (0.0, 0.0, 1.0))
+    np.testing.assert_allclose(_normal_after_evaluating_one("native"), (0.0, 0.0, 0.0))
+
+
 def test_display_lists_record_maps_and_evaluate_meshes_when_called():
     """A list records its glMap (a copy of the points) and its glEvalMesh2, which evaluates at
     glCallList with the grid and maps current then: the second list, holding only the mesh, draws
@@ -265,19 +294,63 @@ def test_display_lists_record_maps_and_evaluate_meshes_when_called():
         gl.glTranslatef(0.0, 0.0, -1.0)
         gl.glMapGrid2f(5, 0.0, 0.5, 5, 0.0, 0.5)
         gl.glCallList(2)
+        gl.glNewList(3, gl.GL_COMPILE)  # a mesh, then a state change in the same list
+        gl.glEvalMesh2(gl.GL_LINE, 0, 5, 0, 5)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glEvalMesh2(gl.GL_POINT, 0, 5, 0, 5)
+        gl.glEndList()
+        gl.glTranslatef(0.0, 0.0, 2.0)
+        gl.glCallList(3)
 
     assert_matches(program, (40, 40))
 
 
-def test_eval_coord_inside_a_list_primitive_is_refused_by_name():
-    with app.headless((16, 16), backend="auto") as gl:
-        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, CURVE)
+def test_eval_coord_in_a_list_evaluates_when_the_list_plays():
+    """glEvalCoord1f and glEvalPoint2 inside glBegin/glEnd of a list compiled before any map exists:
+    at glCallList they evaluate with the maps, grid and current colour of that moment, between
+    plain vertices the list holds as compiled."""
+
+    def program(gl):
+        scene(gl)
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glDisable(gl.GL_LIGHTING)  # the line unlit: Mesa leaves a stale normal after evaluating one
+        gl.glBegin(gl.GL_LINE_STRIP)
+        gl.glVertex3f(-1.5, -1.5, 0.0)
+        for i in range(11):
+            gl.glEvalCoord1f(i / 10.0)
+        gl.glEnd()
+        gl.glEnable(gl.GL_LIGHTING)
+        for j in range(4):
+            gl.glBegin(gl.GL_QUAD_STRIP)
+            for i in range(5):
+                gl.glEvalPoint2(i, j)
+                gl.glEvalPoint2(i, j + 1)
+            gl.glEnd()
+        gl.glEndList()
+        gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, 1.0, [[-1.5, 1.5, 1.0], [0.0, -3.0, 1.0], [1.5, 1.5, 1.0]])
         gl.glEnable(gl.GL_MAP1_VERTEX_3)
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, patch())
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        gl.glMapGrid2f(4, 0.0, 1.0, 4, 0.0, 1.0)
+        gl.glCallList(1)
+        gl.glMapGrid2f(4, 0.0, 0.5, 4, 0.5, 1.0)  # another part of the surface, another colour
+        gl.glColor3f(0.2, 0.9, 0.3)
+        gl.glTranslatef(0.0, 0.0, 0.8)
+        gl.glCallList(1)
+
+    assert_matches(program, (40, 40))
+
+
+def test_a_list_primitive_setting_an_attribute_after_an_evaluation_is_refused_by_name():
+    with app.headless((16, 16), backend="auto") as gl:
         gl.glNewList(1, gl.GL_COMPILE)
         gl.glBegin(gl.GL_LINE_STRIP)
+        gl.glEvalCoord1f(0.5)
+        gl.glColor3f(1.0, 0.0, 0.0)
+        gl.glEvalCoord1f(0.7)
         with pytest.raises(NotImplementedError, match="glEvalCoord"):
-            gl.glEvalCoord1f(0.5)
-        gl.glEnd()
+            gl.glEnd()
         gl.glEndList()
         assert gl.glGetError() == 0
 
