@@ -199,6 +199,10 @@ def textured_surface(gl, texcoord_map="GL_MAP2_TEXTURE_COORD_2"):
     gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, patch())
     if texcoord_map == "GL_MAP2_TEXTURE_COORD_2":
         texpts = [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]]
+    elif texcoord_map == "GL_MAP2_TEXTURE_COORD_1":  # t is 0: the checker's first row
+        texpts = [[[0.0], [0.5]], [[1.5], [2.0]]]
+    elif texcoord_map == "GL_MAP2_TEXTURE_COORD_3":
+        texpts = [[[0.0, 0.0, 0.3], [0.0, 1.5, 0.3]], [[1.5, 0.0, 0.3], [1.5, 1.5, 0.3]]]
     else:  # four components: q = 1 everywhere, r ignored
         texpts = [[[0.0, 0.0, 0.5, 1.0], [0.0, 2.0, 0.5, 1.0]], [[2.0, 0.0, 0.5, 1.0], [2.0, 2.0, 0.5, 1.0]]]
         gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)  # the four-component map wins over it
@@ -209,7 +213,7 @@ def textured_surface(gl, texcoord_map="GL_MAP2_TEXTURE_COORD_2"):
     gl.glEvalMesh2(gl.GL_FILL, 0, 12, 0, 12)
 
 
-@pytest.mark.parametrize("texcoord_map", ["GL_MAP2_TEXTURE_COORD_2", "GL_MAP2_TEXTURE_COORD_4"])
+@pytest.mark.parametrize("texcoord_map", [f"GL_MAP2_TEXTURE_COORD_{n}" for n in (1, 2, 3, 4)])
 def test_texturing_a_bezier_surface(texcoord_map):
     assert_matches(lambda gl: textured_surface(gl, texcoord_map), (40, 40))
 
@@ -465,3 +469,23 @@ def test_compile_and_execute_flat_shading_and_polygon_outlines(shade):
         gl.glCallList(1)
 
     assert_matches(program, (40, 40))
+
+
+def test_the_c_spelling_with_strides_reads_what_pyopengls_does():
+    """C's glMap2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points) over a flat
+    array with padding between points (strides beyond the components) gives the map PyOpenGL's
+    spelling gives from the shaped array (PyOpenGL itself accepts only its own)."""
+    net = np.asarray(patch(3, 2), dtype=np.float64)
+    padded = np.concatenate([net, np.full((3, 2, 2), 7.0)], axis=2)  # 5 values a point
+    with app.headless((8, 8), backend="auto") as gl:
+        gl.glMap2d(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 10, 3, 0.0, 1.0, 5, 2, padded.reshape(-1))
+        c_spelling = gl.glGetMapfv(gl.GL_MAP2_VERTEX_3, gl.GL_COEFF)
+        gl.glMap2d(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, net)
+        np.testing.assert_array_equal(c_spelling, gl.glGetMapfv(gl.GL_MAP2_VERTEX_3, gl.GL_COEFF))
+        gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, 6, 2, [1, 0, 0, 1, 9, 9, 0, 1, 0, 1, 9, 9])
+        np.testing.assert_array_equal(
+            gl.glGetMapfv(gl.GL_MAP1_COLOR_4, gl.GL_COEFF), [1, 0, 0, 1, 0, 1, 0, 1]
+        )
+        with pytest.raises(ValueError, match="glMap1f: the control points are too few"):
+            gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, 6, 3, [1, 0, 0, 1])
+        assert gl.glGetError() == 0
