@@ -27,14 +27,12 @@ from app.gl.evaluation import (
     GL_LINE,
     GL_POINT,
     Evaluated,
-    evaluate_curve,
     evaluate_mesh1,
     evaluate_mesh2,
-    evaluate_surface,
-    grid_point,
 )
 from app.gl.evaluator_list import defer_evaluation
 from app.gl.evaluator_state import MAP1, MAP2, MAP_TARGETS, MAX_EVAL_ORDER, Map, copied_points
+from app.gl.evaluator_vertices import defer_vertex
 
 F32 = np.float32
 GL_COEFF, GL_ORDER, GL_DOMAIN = GL["GL_COEFF"], GL["GL_ORDER"], GL["GL_DOMAIN"]
@@ -180,8 +178,11 @@ class EvaluatorCalls:
         assembly.end(vertices=vertices)
 
     # --- glEvalCoord / glEvalPoint: one vertex of the open primitive ---------------------------
+    # The parameters are kept as given; they become float32 where they are evaluated
+    # (app/gl/evaluator_vertices.py, `parameters`), as Mesa's glEvalCoord*d round them.
     def glEvalCoord1f(self, u) -> None:
-        self._evaluate_vertex(("coord1", F32(u)))
+        if self.assembly.mode is not None:
+            self._evaluate_vertex(("coord1", u))
 
     glEvalCoord1d = glEvalCoord1f
 
@@ -191,7 +192,8 @@ class EvaluatorCalls:
     glEvalCoord1dv = glEvalCoord1fv
 
     def glEvalCoord2f(self, u, v) -> None:
-        self._evaluate_vertex(("coord2", F32(u), F32(v)))
+        if self.assembly.mode is not None:
+            self._evaluate_vertex(("coord2", u, v))
 
     glEvalCoord2d = glEvalCoord2f
 
@@ -201,50 +203,20 @@ class EvaluatorCalls:
     glEvalCoord2dv = glEvalCoord2fv
 
     def glEvalPoint1(self, i) -> None:
-        self._evaluate_vertex(("point1", int(i)))
+        if self.assembly.mode is not None:
+            self._evaluate_vertex(("point1", int(i)))
 
     def glEvalPoint2(self, i, j) -> None:
-        self._evaluate_vertex(("point2", int(i), int(j)))
+        if self.assembly.mode is not None:
+            self._evaluate_vertex(("point2", int(i), int(j)))
 
     def _evaluate_vertex(self, mark: tuple) -> None:
-        """A vertex only inside glBegin/glEnd (none outside, as in Mesa). While a list compiles it
-        is marked in the primitive, to be evaluated when the list plays (app/gl/evaluator_list.py)."""
-        if self.assembly.mode is None:
-            return
+        """A vertex, inside glBegin/glEnd only (none outside, as in Mesa), evaluated with the
+        primitive's others at glEnd (app/gl/evaluator_vertices.py); while a list compiles, when
+        the list plays (app/gl/evaluator_list.py)."""
         if self.lists.compiling is not None:
             return defer_evaluation(self, mark)
-        self.evaluated_vertex(mark)
-
-    def evaluated_vertex(self, mark: tuple) -> None:
-        """The vertex of `mark` ("coord1", u), ("coord2", u, v), ("point1", i), ("point2", i, j)
-        with the maps and grids as they are now, its evaluated attributes set for it alone."""
-        ev, enabled = self.state.evaluators, self.state.enabled
-        kind = mark[0]
-        if kind == "coord1":
-            evaluated = evaluate_curve(ev, enabled, mark[1])
-        elif kind == "point1":
-            un, u1, u2 = ev.grid1
-            evaluated = evaluate_curve(ev, enabled, grid_point(un, u1, u2, mark[1]))
-        elif kind == "coord2":
-            evaluated = evaluate_surface(ev, enabled, mark[1], mark[2])
-        else:
-            un, u1, u2, vn, v1, v2 = ev.grid2
-            u, v = grid_point(un, u1, u2, mark[1]), grid_point(vn, v1, v2, mark[2])
-            evaluated = evaluate_surface(ev, enabled, u, v)
-        if evaluated is None:  # no vertex map enabled: no vertex
-            return
-        current = self.current
-        saved = (current.color, current.normal, current.texcoord)
-        if evaluated.color is not None:
-            current.set_color(tuple(float(c) for c in evaluated.color[0]))
-        if evaluated.normal is not None:
-            current.set_normal(tuple(float(c) for c in evaluated.normal[0]))
-        if evaluated.texcoord is not None:
-            current.set_texcoord(tuple(float(c) for c in evaluated.texcoord[0]))
-        current.vertex4(*(float(c) for c in evaluated.position[0]))
-        current.set_color(saved[0])
-        current.set_normal(saved[1])
-        current.set_texcoord(saved[2])
+        defer_vertex(self, mark)
 
     # --- glGetMap ---------------------------------------------------------------------------
     def _get_map(self, target, query) -> np.ndarray | None:

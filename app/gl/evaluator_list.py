@@ -9,7 +9,7 @@ emulation's lists hold whole primitives, so such a primitive is recorded differe
 - at glEnd the primitive's vertices and marks are recorded into the list as one command,
   `replay`, which at glCallList issues the primitive through immediate mode: the plain vertices as
   compiled (the caller's current values where the list left them unknown), the marked ones
-  evaluated then (`EvaluatorCalls.evaluated_vertex`, app/gl/evaluator_calls.py).
+  evaluated then (app/gl/evaluator_vertices.py).
 
 Refused by name (NotImplementedError), not drawn differently: such a primitive with glMaterial in
 it, or one that sets the colour, normal or texture coordinate after a vertex that left it to the
@@ -21,6 +21,7 @@ import numpy as np
 
 from app.gl.batch import FLOATS, MATERIAL_TEX, WITH_MATERIAL
 from app.gl.commands import unsupported
+from app.gl.evaluator_vertices import defer_vertex
 
 # The attribute columns of a list's vertices (BASIC_TEX: position, colour, normal, texcoord).
 COLOR, NORMAL, TEXCOORD = slice(4, 8), slice(8, 11), slice(11, 15)
@@ -91,7 +92,7 @@ def replay(gl, mode: int, rows: np.ndarray, marks: dict) -> None:
         if mark is None:
             current.vertex4(*row[:4])
         else:
-            gl.evaluated_vertex(mark)
+            defer_vertex(gl, mark)
     gl.assembly.end()
     gl.batch.flush()  # drawn now: the list's next commands play without flushing the batch
     current.set_color(saved[0])

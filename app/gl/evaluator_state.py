@@ -74,6 +74,9 @@ class Evaluators:
     # glMapGrid1: (un, u1, u2); glMapGrid2: (un, u1, u2, vn, v1, v2), the ends as float32
     grid1: tuple = (1, F32(0.0), F32(1.0))
     grid2: tuple = (1, F32(0.0), F32(1.0), 1, F32(0.0), F32(1.0))
+    # Evaluations of glEvalCoord/glEvalPoint primitives by the maps and parameters they used
+    # (app/gl/evaluator_vertices.py); a map is replaced, never changed, so its id keys it.
+    cache: dict = field(default_factory=dict)
 
     def active(self, enabled: set, surface: bool) -> dict[str, tuple[Map, int]]:
         """The maps an evaluation uses, by the attribute they give: "position", "color",
