@@ -32,7 +32,7 @@ from app.gl.evaluation import (
 )
 from app.gl.evaluator_list import defer_evaluation
 from app.gl.evaluator_state import MAP1, MAP2, MAP_TARGETS, MAX_EVAL_ORDER, Map, copied_points
-from app.gl.evaluator_vertices import defer_vertex
+from app.gl.evaluator_vertices import cached, defer_vertex
 
 F32 = np.float32
 GL_COEFF, GL_ORDER, GL_DOMAIN = GL["GL_COEFF"], GL["GL_ORDER"], GL["GL_DOMAIN"]
@@ -138,8 +138,11 @@ class EvaluatorCalls:
     def glEvalMesh1(self, mode, i1, i2) -> None:
         if mode not in (GL_POINT, GL_LINE):
             return self.errors.record("GL_INVALID_ENUM", f"glEvalMesh1({mode})")
-        ev = self.state.evaluators
-        for primitive, evaluated in evaluate_mesh1(ev, self.state.enabled, int(mode), int(i1), int(i2)):
+        ev, enabled, args = self.state.evaluators, self.state.enabled, (int(mode), int(i1), int(i2))
+        key = ("mesh1", ev.grid1, args)
+        for primitive, evaluated in cached(
+            ev, enabled, False, key, lambda: evaluate_mesh1(ev, enabled, *args)
+        ):
             self.draw_evaluated(primitive, evaluated)
         self._drawn_if_played()
 
@@ -147,9 +150,12 @@ class EvaluatorCalls:
     def glEvalMesh2(self, mode, i1, i2, j1, j2) -> None:
         if mode not in (GL_POINT, GL_LINE, GL_FILL):
             return self.errors.record("GL_INVALID_ENUM", f"glEvalMesh2({mode})")
-        ev = self.state.evaluators
+        ev, enabled = self.state.evaluators, self.state.enabled
         args = (int(mode), int(i1), int(i2), int(j1), int(j2))
-        for primitive, evaluated in evaluate_mesh2(ev, self.state.enabled, *args):
+        key = ("mesh2", ev.grid2, args)  # a program draws the same mesh frame after frame
+        for primitive, evaluated in cached(
+            ev, enabled, True, key, lambda: evaluate_mesh2(ev, enabled, *args)
+        ):
             self.draw_evaluated(primitive, evaluated)
         self._drawn_if_played()
 

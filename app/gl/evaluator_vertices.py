@@ -120,15 +120,24 @@ def parameters(ev: Evaluators, marks: list, surface: bool) -> tuple[np.ndarray, 
 
 def _evaluated(ev: Evaluators, enabled: set, marks: list, surface: bool):
     u, v = parameters(ev, marks, surface)
+    key = (u.tobytes(), None if v is None else v.tobytes())
+    if surface:
+        return cached(ev, enabled, True, key, lambda: evaluate_surface(ev, enabled, u, v))
+    return cached(ev, enabled, False, key, lambda: evaluate_curve(ev, enabled, u))
+
+
+def cached(ev: Evaluators, enabled: set, surface: bool, key: tuple, compute):
+    """`compute()`, remembered by the maps of its dimension (by identity: glMap replaces a map,
+    never changes it), which of them are enabled, and `key` (what else it reads)."""
     maps = ev.map2 if surface else ev.map1
     on = tuple(cap in enabled for cap in _CAPS)
-    key = (surface, on, tuple(id(m) for m in maps.values()), u.tobytes(), None if v is None else v.tobytes())
+    full = (surface, on, tuple(id(m) for m in maps.values()), key)
     cache = ev.cache
-    hit = cache.get(key)
+    hit = cache.get(full)
     if hit is not None:
         return hit[0]
-    evaluated = evaluate_surface(ev, enabled, u, v) if surface else evaluate_curve(ev, enabled, u)
+    value = compute()
     if len(cache) >= CACHE_SIZE:
         cache.pop(next(iter(cache)))
-    cache[key] = (evaluated, tuple(maps.values()))  # the maps kept alive: their ids stay theirs
-    return evaluated
+    cache[full] = (value, tuple(maps.values()))  # the maps kept alive: their ids stay theirs
+    return value

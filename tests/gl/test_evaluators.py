@@ -489,3 +489,30 @@ def test_the_c_spelling_with_strides_reads_what_pyopengls_does():
         with pytest.raises(ValueError, match="glMap1f: the control points are too few"):
             gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, 6, 3, [1, 0, 0, 1])
         assert gl.glGetError() == 0
+
+
+def test_the_same_calls_after_a_new_map_or_enable_draw_the_new_surface():
+    """Evaluations are cached by the maps, enables and parameters they read: a new glMap of the
+    same target, or GL_AUTO_NORMAL switched, is evaluated anew, in meshes and in glEvalCoord."""
+
+    def draw(gl):
+        gl.glEvalMesh2(gl.GL_FILL, 0, 4, 0, 4)
+        gl.glBegin(gl.GL_LINE_STRIP)
+        for i in range(9):
+            gl.glEvalCoord2f(i / 8.0, 0.5)
+        gl.glEnd()
+
+    def program(gl):
+        scene(gl)
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, patch())
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        gl.glMapGrid2f(4, 0.0, 1.0, 4, 0.0, 1.0)
+        draw(gl)
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        gl.glTranslatef(0.0, 0.0, 0.7)
+        draw(gl)
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, patch(3, 3))
+        gl.glTranslatef(0.0, 0.0, 0.7)
+        draw(gl)
+
+    assert_matches(program, (40, 40))
