@@ -516,3 +516,15 @@ def test_the_same_calls_after_a_new_map_or_enable_draw_the_new_surface():
         draw(gl)
 
     assert_matches(program, (40, 40))
+
+
+def test_auto_normal_on_a_map_of_order_one_is_refused_by_name():
+    with app.headless((8, 8), backend="auto") as gl:
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, [[[0, 0, 0]], [[1, 0, 0]]])  # vorder 1
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        with pytest.raises(NotImplementedError, match="GL_AUTO_NORMAL with a map of order 1"):
+            gl.glEvalMesh2(gl.GL_FILL, 0, 1, 0, 1)
+        gl.glDisable(gl.GL_AUTO_NORMAL)
+        gl.glEvalMesh2(gl.GL_LINE, 0, 1, 0, 1)  # a line, without the normal: drawn
+        assert gl.glGetError() == 0
