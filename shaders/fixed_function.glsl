@@ -14,11 +14,11 @@
 //   SHININESS_ZERO_QUIRK (Mesa's specialisation for shininess 0, see app/oracle/lighting_model.py),
 //   POINT_SNAP (points: GL 1.x's non-sprite point centres, §3.4),
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
-//   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL|BLEND|ADD>, TEXTURE_HAS_COLOR/ALPHA, TEXTURE_INTENSITY
-//   (the base format),
-//   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
-//   carry no coordinate: the current one), TEXGEN with TEXGEN_<S|T>_<OBJECT|EYE|SPHERE> (glTexGen),
-//   see app/gl/texturing.py.
+//   TEXTURE (some texture unit is on) with, per enabled unit n, TEXTUREn, TEXTUREn_MODE and
+//   TEXTUREn_BASE (its environment mode and base format, ENV_* and BASE_* below), TEXTUREn_CLAMP_S/T
+//   (GL_CLAMP under GL_LINEAR), TEXGENn_S/T (glTexGen's mode, GEN_* below, or 0); TEXTURE_<MODE>
+//   (some unit uses the mode), TEXGEN (some unit generates), TEXCOORD_UNIFORM (lists' and GLUT
+//   solids' vertices carry no coordinate: the current ones), see app/gl/texturing.py.
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
 //   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded),
 //   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position),
@@ -258,7 +258,8 @@ vec4 shade(vec3 P, vec3 N, Material m SECONDARY_OUT) {
 #define v_back_specular vs_back_specular
 #define v_back_emission vs_back_emission
 #define v_shininess vs_shininess
-#define v_texcoord vs_texcoord
+#define v_texcoord0 vs_texcoord0
+#define v_texcoord1 vs_texcoord1
 in float in_edge_flag;  // 1 where the edge from this corner to the triangle's next is the polygon's
 out float vs_edge_flag;
 #endif
@@ -299,56 +300,70 @@ in vec4 in_back_ambient, in_back_diffuse, in_back_specular, in_back_emission;
 in float in_front_shininess, in_back_shininess;
 #endif
 #if defined TEXTURE
-// The texture coordinate, through the texture matrix; interpolated with perspective as GL's is.
+// Each enabled unit's texture coordinate (TEXTURE0, TEXTURE1: app/gl/texture_units.py), through its
+// texture matrix; interpolated with perspective as GL's is.
 #if defined TEXCOORD_UNIFORM
-uniform vec4 u_texcoord;  // the current one: a display list or GLUT solid whose vertices carry none
-#define VERTEX_TEXCOORD u_texcoord
-#else
-in vec4 in_texcoord;
-#define VERTEX_TEXCOORD in_texcoord
+uniform vec4 u_texcoord[2];  // the current ones: a display list or GLUT solid whose vertices carry none
 #endif
-uniform mat4 u_texture_matrix;
-out vec4 v_texcoord;
+uniform mat4 u_texture_matrix[2];
+#if defined TEXTURE0
+#if defined TEXCOORD_UNIFORM
+#define VERTEX_TEXCOORD0 u_texcoord[0]
+#else
+in vec4 in_texcoord0;
+#define VERTEX_TEXCOORD0 in_texcoord0
+#endif
+out vec4 v_texcoord0;
+#endif
+#if defined TEXTURE1
+#if defined TEXCOORD_UNIFORM
+#define VERTEX_TEXCOORD1 u_texcoord[1]
+#else
+in vec4 in_texcoord1;
+#define VERTEX_TEXCOORD1 in_texcoord1
+#endif
+out vec4 v_texcoord1;
+#endif
 #if defined TEXGEN
 // glTexGen (GL 1.1 §2.10.4) replaces s and/or t: a plane through the object or eye position, or
-// the sphere map of the eye-space reflection vector, as Mesa's ffvertex_prog.c computes it.
-uniform vec4 u_texgen_object[2];
-uniform vec4 u_texgen_eye[2];  // as GL stores them: the planes through the inverse modelview
+// the sphere map of the eye-space reflection vector, as Mesa's ffvertex_prog.c computes it. The
+// modes are constants (TEXGEN<unit>_S, TEXGEN<unit>_T: 0 none, then the GEN_* below), so the
+// compiler keeps only the branches a unit takes.
+#define GEN_OBJECT 1
+#define GEN_EYE 2
+#define GEN_SPHERE 3
+uniform vec4 u_texgen_object[4];  // unit u's s and t planes at 2u and 2u + 1
+uniform vec4 u_texgen_eye[4];  // as GL stores them: the planes through the inverse modelview
 uniform mat4 u_texgen_modelview;
 #if defined TEXGEN_SPHERE
 uniform mat3 u_texgen_normal_matrix;
-#endif
-vec4 generated_texcoord(vec4 tc) {
-    vec4 eye = u_texgen_modelview * in_position;
-#if defined TEXGEN_SPHERE
-    vec3 u = normalize(eye.xyz);
+vec2 sphere_map() {
+    vec3 u = normalize((u_texgen_modelview * in_position).xyz);
     vec3 n = u_texgen_normal_matrix * in_normal;
 #if defined TEXGEN_NORMALIZE
     n = normalize(n);
 #endif
     vec3 r = u - 2.0 * n * dot(n, u);
     float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
-    vec2 sphere = r.xy / m + 0.5;
+    return r.xy / m + 0.5;
+}
 #endif
-#if defined TEXGEN_S_OBJECT
-    tc.s = dot(u_texgen_object[0], in_position);
-#elif defined TEXGEN_S_EYE
-    tc.s = dot(u_texgen_eye[0], eye);
-#elif defined TEXGEN_S_SPHERE
-    tc.s = sphere.x;
+float generated(float given, int mode, int plane, int axis) {
+    if (mode == GEN_OBJECT) return dot(u_texgen_object[plane], in_position);
+    if (mode == GEN_EYE) return dot(u_texgen_eye[plane], u_texgen_modelview * in_position);
+#if defined TEXGEN_SPHERE
+    if (mode == GEN_SPHERE) return sphere_map()[axis];
 #endif
-#if defined TEXGEN_T_OBJECT
-    tc.t = dot(u_texgen_object[1], in_position);
-#elif defined TEXGEN_T_EYE
-    tc.t = dot(u_texgen_eye[1], eye);
-#elif defined TEXGEN_T_SPHERE
-    tc.t = sphere.y;
-#endif
+    return given;
+}
+vec4 generated_texcoord(vec4 tc, int unit, int s_mode, int t_mode) {
+    tc.s = generated(tc.s, s_mode, 2 * unit, 0);
+    tc.t = generated(tc.t, t_mode, 2 * unit + 1, 1);
     return tc;
 }
-#define GENERATED(tc) generated_texcoord(tc)
+#define GENERATED(tc, unit, s_mode, t_mode) generated_texcoord(tc, unit, s_mode, t_mode)
 #else
-#define GENERATED(tc) (tc)
+#define GENERATED(tc, unit, s_mode, t_mode) (tc)
 #endif
 #endif
 uniform mat4 u_clip_from_object;
@@ -395,8 +410,11 @@ void main() {
 #if defined POLYGON_LINES
     vs_edge_flag = in_edge_flag;
 #endif
-#if defined TEXTURE
-    v_texcoord = u_texture_matrix * GENERATED(VERTEX_TEXCOORD);
+#if defined TEXTURE0
+    v_texcoord0 = u_texture_matrix[0] * GENERATED(VERTEX_TEXCOORD0, 0, TEXGEN0_S, TEXGEN0_T);
+#endif
+#if defined TEXTURE1
+    v_texcoord1 = u_texture_matrix[1] * GENERATED(VERTEX_TEXCOORD1, 1, TEXGEN1_S, TEXGEN1_T);
 #endif
 #if defined FOG
     v_fog = abs((u_eye_from_object * in_position).z);
@@ -471,9 +489,13 @@ uniform int u_line_faces;  // bit 0: front-facing triangles become lines, bit 1:
 uniform bool u_front_ccw;  // glFrontFace(GL_CCW)
 
 in float vs_edge_flag[];
-#if defined TEXTURE
-in vec4 vs_texcoord[];
-out vec4 v_texcoord;
+#if defined TEXTURE0
+in vec4 vs_texcoord0[];
+out vec4 v_texcoord0;
+#endif
+#if defined TEXTURE1
+in vec4 vs_texcoord1[];
+out vec4 v_texcoord1;
 #endif
 #if defined FOG
 in float vs_fog[];
@@ -528,8 +550,11 @@ SHADE out vec4 v_back_secondary;
 // chosen colour goes out in both slots.
 void corner(int at, int shaded, bool back) {
     gl_Position = gl_in[at].gl_Position;
-#if defined TEXTURE
-    v_texcoord = vs_texcoord[at];  // interpolated along the edge whatever the shade model
+#if defined TEXTURE0
+    v_texcoord0 = vs_texcoord0[at];  // interpolated along the edge whatever the shade model
+#endif
+#if defined TEXTURE1
+    v_texcoord1 = vs_texcoord1[at];
 #endif
 #if defined FOG
     v_fog = vs_fog[at];
@@ -597,67 +622,89 @@ void main() {
 out vec4 f_color;
 
 #if defined TEXTURE
-// The texture environment (GL 1.1 §3.8.9, table 3.22) on the fragment's colour f. The texture's
-// swizzle (app/gl/texture_calls.py) gives t its base format's components; TEXTURE_HAS_COLOR and
-// TEXTURE_HAS_ALPHA say which of them the format has, the others come from the fragment.
-uniform sampler2D u_texture;
-in vec4 v_texcoord;
+// The texture environment (GL 1.1 §3.8.9, table 3.22; GL 1.3 §3.8.16 for several units) on the
+// fragment's colour f, one enabled unit after the other, each taking the one before's result as
+// its f. The texture's swizzle (app/gl/texture_calls.py) gives t its base format's components;
+// `base` says which of them the format has, the others come from the fragment. Mode and base are
+// constants (TEXTURE<unit>_MODE, TEXTURE<unit>_BASE), so the compiler keeps only the unit's own
+// code; a mode's text is here only where some unit uses it (TEXTURE_<MODE>).
+#define ENV_REPLACE 1
+#define ENV_MODULATE 2
+#define ENV_DECAL 3
+#define ENV_BLEND 4
+#define ENV_ADD 5
+#define BASE_RGB 1
+#define BASE_RGBA 2
+#define BASE_LUMINANCE 3
+#define BASE_LUMINANCE_ALPHA 4
+#define BASE_ALPHA 5
+#define BASE_INTENSITY 6
 #if defined TEXTURE_BLEND
-uniform vec4 u_texture_env_color;  // GL_TEXTURE_ENV_COLOR
+uniform vec4 u_texture_env_color[2];  // each unit's GL_TEXTURE_ENV_COLOR
 #endif
-vec4 texture_environment(vec4 f) {
-    vec2 st = v_texcoord.xy / v_texcoord.w;
-#if defined TEXTURE_CLAMP_S
-    st.x = clamp(st.x, 0.0, 1.0);  // GL_CLAMP: the sampler then blends the border in at the edge
-#endif
-#if defined TEXTURE_CLAMP_T
-    st.y = clamp(st.y, 0.0, 1.0);
-#endif
-    vec4 t = texture(u_texture, st);
+vec4 texture_environment(vec4 f, vec4 t, int mode, int base, int unit) {
+    bool has_color = base != BASE_ALPHA;
+    bool has_alpha = base != BASE_RGB && base != BASE_LUMINANCE;
+    bool intensity = base == BASE_INTENSITY;  // GL_ADD and GL_BLEND treat its alpha as a colour
     vec4 c = f;
 #if defined TEXTURE_REPLACE
-#if defined TEXTURE_HAS_COLOR
-    c.rgb = t.rgb;
+    if (mode == ENV_REPLACE) {
+        if (has_color) c.rgb = t.rgb;
+        if (has_alpha) c.a = t.a;
+    }
 #endif
-#if defined TEXTURE_HAS_ALPHA
-    c.a = t.a;
+#if defined TEXTURE_MODULATE
+    if (mode == ENV_MODULATE) {
+        if (has_color) c.rgb = f.rgb * t.rgb;
+        if (has_alpha) c.a = f.a * t.a;
+    }
 #endif
-#elif defined TEXTURE_MODULATE
-#if defined TEXTURE_HAS_COLOR
-    c.rgb = f.rgb * t.rgb;
+#if defined TEXTURE_DECAL
+    if (mode == ENV_DECAL) c.rgb = has_alpha ? mix(f.rgb, t.rgb, t.a) : t.rgb;
 #endif
-#if defined TEXTURE_HAS_ALPHA
-    c.a = f.a * t.a;
+#if defined TEXTURE_ADD
+    if (mode == ENV_ADD) {
+        if (has_color) c.rgb = min(f.rgb + t.rgb, 1.0);
+        if (intensity) c.a = min(f.a + t.a, 1.0);
+        else if (has_alpha) c.a = f.a * t.a;
+    }
 #endif
-#elif defined TEXTURE_DECAL
-#if defined TEXTURE_HAS_ALPHA
-    c.rgb = mix(f.rgb, t.rgb, t.a);
-#else
-    c.rgb = t.rgb;
-#endif
-#elif defined TEXTURE_ADD
-#if defined TEXTURE_HAS_COLOR
-    c.rgb = min(f.rgb + t.rgb, 1.0);
-#endif
-#if defined TEXTURE_INTENSITY
-    c.a = min(f.a + t.a, 1.0);
-#elif defined TEXTURE_HAS_ALPHA
-    c.a = f.a * t.a;
-#endif
-#elif defined TEXTURE_BLEND
-#if defined TEXTURE_HAS_COLOR
-    c.rgb = mix(f.rgb, u_texture_env_color.rgb, t.rgb);
-#endif
-#if defined TEXTURE_INTENSITY
-    c.a = mix(f.a, u_texture_env_color.a, t.a);
-#elif defined TEXTURE_HAS_ALPHA
-    c.a = f.a * t.a;
-#endif
+#if defined TEXTURE_BLEND
+    if (mode == ENV_BLEND) {
+        if (has_color) c.rgb = mix(f.rgb, u_texture_env_color[unit].rgb, t.rgb);
+        if (intensity) c.a = mix(f.a, u_texture_env_color[unit].a, t.a);
+        else if (has_alpha) c.a = f.a * t.a;
+    }
 #endif
     return c;
 }
+// A unit's texel at its interpolated coordinate; clamp_s/t: GL_CLAMP under GL_LINEAR, where the
+// coordinate is clamped to [0, 1] and the sampler then blends the border in at the edge.
+vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t) {
+    vec2 st = tc.xy / tc.w;
+    if (clamp_s) st.x = clamp(st.x, 0.0, 1.0);
+    if (clamp_t) st.y = clamp(st.y, 0.0, 1.0);
+    return texture(sampler, st);
+}
+#if defined TEXTURE0
+uniform sampler2D u_texture0;
+in vec4 v_texcoord0;
+#define UNIT0(f) texture_environment(f, texel(u_texture0, v_texcoord0, TEXTURE0_CLAMP_S, TEXTURE0_CLAMP_T), TEXTURE0_MODE, TEXTURE0_BASE, 0)
+#else
+#define UNIT0(f) (f)
+#endif
+#if defined TEXTURE1
+uniform sampler2D u_texture1;
+in vec4 v_texcoord1;
+#define UNIT1(f) texture_environment(f, texel(u_texture1, v_texcoord1, TEXTURE1_CLAMP_S, TEXTURE1_CLAMP_T), TEXTURE1_MODE, TEXTURE1_BASE, 1)
+#else
+#define UNIT1(f) (f)
+#endif
+vec4 texture_units(vec4 f) {
+    return UNIT1(UNIT0(f));
+}
 // GL_SEPARATE_SPECULAR_COLOR: the texture applies to the primary colour, the specular is added after.
-#define TEXTURED(color) texture_environment(color)
+#define TEXTURED(color) texture_units(color)
 #else
 #define TEXTURED(color) (color)
 #endif
@@ -758,7 +805,7 @@ void main() {
 #endif
 #endif
 #if defined TEXTURE && !defined SEPARATE_SPECULAR
-    f_color = texture_environment(f_color);
+    f_color = texture_units(f_color);
 #endif
 #if defined FOG
     // GL 2.1 §3.10 with Mesa's constants and operations (st_nir_lower_fog.c): the factor

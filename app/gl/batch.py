@@ -13,8 +13,9 @@ Vertex layouts (float32 throughout):
                  no shader variant reads the current colour (app/gl/draw_batch.py, `layout_for`)
   WITH_MATERIAL  BASIC, then the front and back materials (ambient, diffuse, specular, emission,
                  shininess each: 17 floats a face) — 45 floats; only for glMaterial inside glBegin
-  BASIC_TEX, LIT_TEX, MATERIAL_TEX   BASIC, LIT or WITH_MATERIAL, then the texture coordinate
-                 (s, t, r, q): with GL_TEXTURE_2D on at glBegin, and always in display lists
+  BASIC_TEX, LIT_TEX, MATERIAL_TEX   BASIC, LIT or WITH_MATERIAL, then each texture unit's
+                 coordinate (s, t, r, q) in unit order: with GL_TEXTURE_2D on at glBegin on any
+                 unit, and always in display lists
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import numpy as np
 
 from app.gl.argument_types import vertex_type_error
 from app.gl.primitives import LINES, POINTS, TRIANGLES
+from app.gl.texture_units import UNITS
 
 BASIC, LIT, WITH_MATERIAL = "basic", "lit", "material"
 BASIC_TEX, LIT_TEX, MATERIAL_TEX = "basic+tex", "lit+tex", "material+tex"
@@ -43,9 +45,11 @@ LAYOUTS = {
     LIT: [("in_position", 4), ("in_normal", 3)],
     WITH_MATERIAL: [("in_position", 4), ("in_color", 4), ("in_normal", 3), *_MATERIAL],
 }
-LAYOUTS[BASIC_TEX] = [*LAYOUTS[BASIC], ("in_texcoord", 4)]
-LAYOUTS[LIT_TEX] = [*LAYOUTS[LIT], ("in_texcoord", 4)]
-LAYOUTS[MATERIAL_TEX] = [*LAYOUTS[WITH_MATERIAL], ("in_texcoord", 4)]
+# Each texture unit's coordinate: in_texcoord0, in_texcoord1, ... (app/gl/texture_units.py).
+TEXCOORDS = [(f"in_texcoord{unit}", 4) for unit in range(UNITS)]
+LAYOUTS[BASIC_TEX] = [*LAYOUTS[BASIC], *TEXCOORDS]
+LAYOUTS[LIT_TEX] = [*LAYOUTS[LIT], *TEXCOORDS]
+LAYOUTS[MATERIAL_TEX] = [*LAYOUTS[WITH_MATERIAL], *TEXCOORDS]
 FLOATS = {name: sum(n for _, n in attributes) for name, attributes in LAYOUTS.items()}
 
 

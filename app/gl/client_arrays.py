@@ -103,7 +103,17 @@ class ClientArrays:
     enabled: set[int] = field(default_factory=set)
 
     def active(self, array: int) -> Pointer | None:
-        """The array's pointer where it is enabled and given; None otherwise."""
+        """The array's pointer where it is enabled and given; None otherwise (`array`: an enum, or
+        `slot`'s key of another unit's texture-coordinate array)."""
         if array in self.enabled:
             return self.pointers.get(array)
         return None
+
+    def is_enabled(self, array: int, unit: int = 0) -> bool:
+        return slot(array, unit) in self.enabled
+
+
+def slot(array: int, unit: int = 0):
+    """Where `array` is kept when texture unit `unit` is glClientActiveTexture's: each unit has its own
+    texture-coordinate array (app/gl/texture_units.py); unit 0's is keyed by its enum, as before."""
+    return (TEXTURE_COORD_ARRAY, unit) if array == TEXTURE_COORD_ARRAY and unit else array

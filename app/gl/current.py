@@ -12,7 +12,7 @@ With lighting on and GL_COLOR_MATERIAL off no shader variant reads the current c
 primitive's vertices leave it out (the LIT layout: 7 floats instead of 11): `carry_color(False)`.
 glColor still sets the current colour.
 
-The texture coordinate (glTexCoord) is current like the colour; vertices carry it only while
+The texture coordinates (glTexCoord, glMultiTexCoord: one per texture unit) are current like the colour; vertices carry it only while
 texturing is on at glBegin (and always while a display list compiles): `start(..., carry_texcoord)`.
 It is kept with the material tail in one tuple (`_tail`), so glColor and glNormal cost what they did.
 
@@ -22,6 +22,8 @@ cost time. The other spellings convert through `set_color` / `set_normal`
 (app/gl/entry_points.py)."""
 
 from __future__ import annotations
+
+from app.gl.texture_units import START_TEXCOORD, UNITS
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
 # Integer colour and normal components map to [-1, 1] or [0, 1] as Mesa's compatibility profile
@@ -50,9 +52,10 @@ class CurrentAttributes:
         self._carry_color = True
         self._color_part: tuple = self.color  # the colour as vertices carry it: () in the LIT layout
         self.material_tail: tuple = ()  # both faces' materials, after a glMaterial inside glBegin
-        # The texture coordinate (s, t, r, q), and as vertices carry it: () unless texturing is on
-        # at glBegin (app/gl/texturing.py), so untextured vertices stay as small as before.
-        self.texcoord: tuple = (0.0, 0.0, 0.0, 1.0)
+        # Each texture unit's coordinate (s, t, r, q), and as vertices carry them, all units' in unit
+        # order: () unless texturing is on at glBegin (app/gl/texturing.py), so untextured vertices
+        # stay as small as before.
+        self.texcoords: list = [START_TEXCOORD] * UNITS
         self._carry_texcoord = False
         self._tex_part: tuple = ()
         self._tail: tuple = ()  # the material tail and the texture part: what follows the normal
@@ -65,7 +68,7 @@ class CurrentAttributes:
         self.open = True
         self.floats = []
         self._carry_texcoord = carry_texcoord
-        self._tex_part = self.texcoord if carry_texcoord else ()
+        self._tex_part = sum(self.texcoords, ()) if carry_texcoord else ()
         self._tail = self.material_tail + self._tex_part
         self.carry_color(carry_color)
 
@@ -140,11 +143,17 @@ class CurrentAttributes:
         self.normal = normal
         self.values = self._color_part + normal + self._tail
 
-    def set_texcoord(self, strq: tuple) -> None:
-        self.texcoord = strq
+    @property
+    def texcoord(self) -> tuple:
+        """Texture unit 0's coordinate (glTexCoord's)."""
+        return self.texcoords[0]
+
+    def set_texcoord(self, strq: tuple, unit: int = 0) -> None:
+        """glTexCoord (unit 0) and glMultiTexCoord (`unit`)."""
+        self.texcoords[unit] = strq
         if self._carry_texcoord:
-            self._tex_part = strq
-            self._tail = self.material_tail + strq
+            self._tex_part = sum(self.texcoords, ())
+            self._tail = self.material_tail + self._tex_part
             self.values = self._color_part + self.normal + self._tail
 
     def texcoord2(self, s, t) -> None:

@@ -48,12 +48,14 @@ from app.gl.batch import (
 from app.gl.draw_batch import SHAPES, takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES
 from app.gl.polygon_edges import corner_flags
+from app.gl.texture_units import UNITS
 from app.models.materials import MaterialState
 
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
 MAX_LIST_NESTING = 64  # GL_MAX_LIST_NESTING
 NAN = float("nan")
-UNKNOWN_COLOR, UNKNOWN_NORMAL, UNKNOWN_TEXCOORD = (NAN,) * 4, (NAN,) * 3, (NAN,) * 4
+UNKNOWN_COLOR, UNKNOWN_NORMAL = (NAN,) * 4, (NAN,) * 3
+UNKNOWN_TEXCOORDS = ((NAN,) * 4,) * UNITS  # every texture unit's coordinate
 
 
 def unknown_material() -> MaterialState:
@@ -145,35 +147,40 @@ class DisplayLists:
     def _values(self) -> tuple:
         lit = self.state.lighting
         current = self.state.current
-        return (current.color, current.normal, lit.front, lit.back, current.texcoord)
+        return (current.color, current.normal, lit.front, lit.back, tuple(current.texcoords))
 
     def _load(self, values: tuple) -> None:
-        color, normal, front, back, texcoord = values
+        color, normal, front, back, texcoords = values
         self.state.current.load(color, normal)
-        self.state.current.set_texcoord(texcoord)
+        for unit, texcoord in enumerate(texcoords):
+            self.state.current.set_texcoord(texcoord, unit)
         lit = self.state.lighting
         lit.front, lit.back = front, back
         lit.touch_material()
 
     def _unknown_view(self) -> tuple:
-        return (UNKNOWN_COLOR, UNKNOWN_NORMAL, unknown_material(), unknown_material(), UNKNOWN_TEXCOORD)
+        return (UNKNOWN_COLOR, UNKNOWN_NORMAL, unknown_material(), unknown_material(), UNKNOWN_TEXCOORDS)
 
     def _write_view(self) -> None:
         """A "current" entry for what the list set since the last one."""
         compiling = self.compiling
-        color, normal, front, back, texcoord = self._values()
-        last_color, last_normal, last_front, last_back, last_texcoord = compiling.view
+        color, normal, front, back, texcoords = self._values()
+        last_color, last_normal, last_front, last_back, last_texcoords = compiling.view
         materials = None
         if front.values() != last_front.values() or back.values() != last_back.values():
             materials = (front.copy(), back.copy())
         changed_color = color if color != last_color and _known(color) else None
         changed_normal = normal if normal != last_normal and _known(normal) else None
-        changed_texcoord = texcoord if texcoord != last_texcoord and _known(texcoord) else None
-        if changed_color or changed_normal or materials or changed_texcoord:
+        changed_texcoords = tuple(
+            texcoord if texcoord != last and _known(texcoord) else None
+            for texcoord, last in zip(texcoords, last_texcoords, strict=True)
+        )
+        changed = any(t is not None for t in changed_texcoords)
+        if changed_color or changed_normal or materials or changed:
             compiling.target.ops.append(
-                ("current", changed_color, changed_normal, materials, changed_texcoord)
+                ("current", changed_color, changed_normal, materials, changed_texcoords if changed else None)
             )
-        compiling.view = (color, normal, front.copy(), back.copy(), texcoord)
+        compiling.view = (color, normal, front.copy(), back.copy(), texcoords)
 
     # --- compiling ------------------------------------------------------------------------
     def begin(self, name: int, mode: int) -> None:
@@ -340,7 +347,7 @@ class DisplayLists:
         if layout in (WITH_MATERIAL, MATERIAL_TEX):
             row += lit.front.values() + lit.back.values()
         if layout in TEXTURED:
-            row += tuple(current.texcoord)
+            row += sum(current.texcoords, ())
         return np.array(row, dtype=np.float32)
 
     def _play_draw(self, display_list: DisplayList, index: int, run: ListDraw) -> None:
@@ -366,11 +373,12 @@ class DisplayLists:
 
         self.draw.draw(run.kind, vao, len(indices), outlines)
 
-    def _play_current(self, color, normal, materials, texcoord=None) -> None:
+    def _play_current(self, color, normal, materials, texcoords=None) -> None:
         current = self.state.current
         current.load(color or current.color, normal or current.normal)
-        if texcoord is not None:
-            current.set_texcoord(texcoord)
+        for unit, texcoord in enumerate(texcoords or ()):
+            if texcoord is not None:
+                current.set_texcoord(texcoord, unit)
         if materials is not None:
             lit = self.state.lighting
             for played, live in zip(materials, (lit.front, lit.back), strict=True):

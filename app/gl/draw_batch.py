@@ -20,6 +20,7 @@ from app.gl.clip_planes import enabled_planes
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
+from app.gl.texture_units import any_unit_textured
 from app.gl.vertex_stream import VertexStream
 
 EARLY_DRAW_VERTICES = 1024
@@ -49,9 +50,9 @@ class DrawBatch:
     # --- the sink's side: what primitive assembly asks and hands over ---------------------
     def layout_for(self, state) -> str:
         """LIT where the colour is read by no variant: lit, and no colour material; the _TEX
-        variant where texturing is on, so the vertices carry their texture coordinates."""
+        variant where texturing is on (on any unit), so the vertices carry their texture coordinates."""
         enabled = state.enabled
-        textured = GL_TEXTURE_2D in enabled
+        textured = GL_TEXTURE_2D in enabled or any_unit_textured(state)
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:
             return LIT_TEX if textured else LIT
         return BASIC_TEX if textured else BASIC

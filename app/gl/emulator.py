@@ -50,6 +50,7 @@ from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
 from app.gl.matrix_calls import MatrixCalls
 from app.gl.meshes import MeshCache
+from app.gl.multitexture_calls import MultitextureCalls
 from app.gl.pixel_rectangles import PixelRectangles
 from app.gl.program_selection import ProgramSelection
 from app.gl.programs import ProgramCache, stage_source
@@ -78,6 +79,7 @@ class EmulatedGL(
     BitmapCalls,
     TextureCalls,
     TexGenCalls,
+    MultitextureCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core

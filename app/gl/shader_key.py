@@ -24,8 +24,9 @@ Key fields (`ShaderKey`):
   point_snap        points, placed as GL 1.x places non-sprite points (a size-1 point on a pixel
                     corner, glVertex2i's, would otherwise be a sprite tie between four pixels)
   polygon_lines     quads and polygons in line mode: a geometry stage draws only their own edges
-  texture           () with texturing off (or the bound texture incomplete), else (env mode, base
-                    internal format, clamp s, clamp t, texcoord as a uniform): app/gl/texturing.py
+  texture           () with texturing off on every unit (or the bound textures incomplete), else
+                    (each unit's (env mode, base internal format, clamp s, clamp t, texgen s, t,
+                    normalize) or None, texcoords as uniforms): app/gl/texturing.py
   alpha_test        GL_ALPHA_TEST's comparison ("less", ...; "" when off or GL_ALWAYS)
   polygon_stipple   GL_POLYGON_STIPPLE on filled polygons: a discard where the pattern's bit is 0
   clip_planes       how many GL_CLIP_PLANEi are enabled (their planes are uploaded in plane order)

@@ -37,7 +37,6 @@ class State:
     matrix_mode: int = GL["GL_MODELVIEW"]
     modelview: MatrixStack = field(default_factory=lambda: MatrixStack(32))
     projection: MatrixStack = field(default_factory=lambda: MatrixStack(32))
-    texture: MatrixStack = field(default_factory=lambda: MatrixStack(10))
     viewport: tuple[int, int, int, int] = (0, 0, 0, 0)
     depth_range: tuple[float, float] = (0.0, 1.0)
     clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
@@ -65,6 +64,11 @@ class State:
     def __post_init__(self) -> None:
         if self.viewport == (0, 0, 0, 0):
             self.viewport = (0, 0, self.width, self.height)
+
+    @property
+    def texture(self) -> MatrixStack:
+        """The active texture unit's texture matrix stack (app/gl/texture_units.py)."""
+        return self.textures.units[self.textures.active].matrix
 
     @property
     def current_stack(self) -> MatrixStack:

@@ -11,6 +11,7 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
+from app.gl.texture_units import UNIT_QUERIES, enables_for
 
 # Capabilities the emulation implements.
 CAPABILITIES = {
@@ -78,6 +79,7 @@ QUERIES = {
     GL["GL_FOG_COLOR"]: lambda s: np.array(s.fog.color),
     GL["GL_FOG_COORD_SRC"]: lambda s: GL["GL_FRAGMENT_DEPTH"],
     GL["GL_MAX_CLIP_PLANES"]: lambda s: MAX_CLIP_PLANES,
+    **UNIT_QUERIES,
     GL["GL_BLEND_SRC"]: lambda s: s.fragment.blend_src[0],
     GL["GL_BLEND_DST"]: lambda s: s.fragment.blend_dst[0],
     GL["GL_ALPHA_TEST_FUNC"]: lambda s: s.fragment.alpha_func,
@@ -178,7 +180,8 @@ class StateCalls:
             if cap == GL["GL_COLOR_MATERIAL"] and not on and cap in self.state.enabled:
                 self.state.lighting.take_tracked_color(self.state.current.color)  # it keeps the last one
             self.state.lighting.touch()  # which lights are uploaded, and in what order
-        (self.state.enabled.add if on else self.state.enabled.discard)(int(cap))
+        enabled = enables_for(self.state, cap)  # a texture capability: the active unit's
+        (enabled.add if on else enabled.discard)(int(cap))
 
     @command()
     def glFrontFace(self, mode) -> None:
@@ -206,8 +209,8 @@ class StateCalls:
     @command(flush=False, compiled=IMMEDIATE)
     def glIsEnabled(self, cap) -> bool:
         if cap in CLIENT_ARRAYS:  # vertex arrays: client state (app/gl/client_arrays.py)
-            return int(cap) in self.client_arrays.enabled
-        return int(cap) in self.state.enabled
+            return self.client_arrays.is_enabled(int(cap), self.state.textures.client_active)
+        return int(cap) in enables_for(self.state, cap)
 
     @command()
     def glDepthFunc(self, func) -> None:
@@ -253,7 +256,7 @@ class StateCalls:
     # --- glGet* ----------------------------------------------------------------------
     def _query(self, pname) -> np.ndarray | float:
         if pname in self.capabilities:
-            return float(int(pname) in self.state.enabled)
+            return float(int(pname) in enables_for(self.state, pname))
         query = QUERIES.get(pname)
         if query is None:
             raise unsupported("glGet", f"pname {pname}")

@@ -1,5 +1,6 @@
 """Texture objects and the texture environment (GL 1.1 §3.8): the names, what each 2D texture holds
-and how it is sampled, the bound name and glTexEnv's mode. One texture unit, GL_TEXTURE_2D only.
+and how it is sampled; each texture unit's bound name and glTexEnv's mode (app/gl/texture_units.py).
+GL_TEXTURE_2D only.
 
 A texture's image lives in a moderngl texture of the image's size. Its *base internal format*
 ("rgb", "rgba", "luminance", "luminance_alpha", "alpha", "intensity") decides which of the
@@ -11,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from app.enums import GL
-from app.gl.texgen_state import TexGen
+from app.gl.texture_units import UNITS, TextureUnit
 
 # Base internal formats by the internalformat argument (1–4 are GL 1.0's component counts).
 BASE_FORMATS = {
@@ -94,19 +95,36 @@ class TextureObject:
         self.levels = {}
 
 
+def _unit_field(name: str) -> property:
+    """One of the active unit's fields (app/gl/texture_units.py), read and set as the calls name it."""
+    return property(
+        lambda self: getattr(self.units[self.active], name),
+        lambda self, value: setattr(self.units[self.active], name, value),
+    )
+
+
 @dataclass
 class TextureState:
     objects: dict[int, TextureObject] = field(default_factory=dict)  # glGenTextures' names and bound ones
     default: TextureObject = field(default_factory=TextureObject)  # texture 0
-    bound: int = 0
-    env_mode: int = GL["GL_MODULATE"]
-    env_color: tuple = (0.0, 0.0, 0.0, 0.0)  # GL_TEXTURE_ENV_COLOR, GL_BLEND's constant
-    texgen: TexGen = field(default_factory=TexGen)
     next_name: int = 1
+    units: list[TextureUnit] = field(default_factory=lambda: [TextureUnit() for _ in range(UNITS)])
+    active: int = 0  # glActiveTexture's unit
+    client_active: int = 0  # glClientActiveTexture's unit
+
+    # The active unit's binding, environment and glTexGen state: what the texture calls change.
+    bound = _unit_field("bound")
+    env_mode = _unit_field("env_mode")
+    env_color = _unit_field("env_color")
+    texgen = _unit_field("texgen")
 
     @property
     def current(self) -> TextureObject:
-        return self.objects[self.bound] if self.bound else self.default
+        return self.bound_object(self.active)
+
+    def bound_object(self, unit: int) -> TextureObject:
+        bound = self.units[unit].bound
+        return self.objects[bound] if bound else self.default
 
     def release(self) -> None:
         for texture in (*self.objects.values(), self.default):

@@ -1,10 +1,12 @@
-"""The texturing stage (GL 1.1 §3.8): what of the texture state shapes the shader key, the `#define`s
-of the `TEXTURE` block in shaders/fixed_function.glsl, and what a draw binds and uploads for it.
+"""The texturing stage (GL 1.1 §3.8, GL 1.3 §3.8.16 for several texture units): what of the texture
+state shapes the shader key, the `#define`s of the `TEXTURE` blocks in shaders/fixed_function.glsl,
+and what a draw binds and uploads for them.
 
-The key reads, with GL_TEXTURE_2D on and the bound texture complete: the environment mode, the
-texture's base internal format (which components the environment takes from the texture, GL 1.1
-table 3.22), per axis whether GL_CLAMP must be emulated in the shader, and glTexGen's modes for s
-and t (app/gl/texgen_state.py). GL_CLAMP samples the
+The key reads, for each unit (app/gl/texture_units.py) with GL_TEXTURE_2D on and its bound texture
+complete: the environment mode, the texture's base internal format (which components the
+environment takes from the texture, GL 1.1 table 3.22), per axis whether GL_CLAMP must be emulated
+in the shader, and glTexGen's modes for s and t (app/gl/texgen_state.py). The units apply in order,
+each environment taking the one before's result as the fragment's colour. GL_CLAMP samples the
 border colour half-way at the edge under GL_LINEAR, which no core wrap mode does: the coordinate
 is clamped to [0, 1] in the shader and the sampler clamps to the border. Under GL_NEAREST it picks
 the edge texel, as GL_CLAMP_TO_EDGE does, and needs nothing in the shader."""
@@ -16,36 +18,41 @@ import numpy as np
 from app.enums import GL
 from app.gl import transforms
 from app.gl.texture_state import ENV_MODES
+from app.gl.texture_units import UNITS, unit_enables
 
 GL_TEXTURE_2D, GL_CLAMP, GL_LINEAR = GL["GL_TEXTURE_2D"], GL["GL_CLAMP"], GL["GL_LINEAR"]
 GL_NORMALIZE, GL_RESCALE_NORMAL = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
-HAS_COLOR = {"rgb", "rgba", "luminance", "luminance_alpha", "intensity"}
-HAS_ALPHA = {"rgba", "luminance_alpha", "alpha", "intensity"}
+# The shader's constants for modes, base formats and glTexGen modes (ENV_*, BASE_*, GEN_* there).
+ENV_NUMBERS = {"replace": 1, "modulate": 2, "decal": 3, "blend": 4, "add": 5}
+BASE_NUMBERS = {"rgb": 1, "rgba": 2, "luminance": 3, "luminance_alpha": 4, "alpha": 5, "intensity": 6}
+GEN_NUMBERS = {None: 0, "object": 1, "eye": 2, "sphere": 3}
 
 
-def texture_inputs(state) -> tuple | None:
-    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize), or None where
-    no texturing happens."""
-    if GL_TEXTURE_2D not in state.enabled:
+def unit_inputs(state, unit: int) -> tuple | None:
+    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize) of one unit,
+    or None where it does not texture."""
+    enabled = unit_enables(state, unit)
+    if GL_TEXTURE_2D not in enabled:
         return None
     textures = state.textures
-    texture = textures.current
+    texture = textures.bound_object(unit)
     if not texture.complete():
-        return None  # GL: as if texturing were disabled (GL 1.1 §3.8.9)
+        return None  # GL: as if the unit's texturing were disabled (GL 1.1 §3.8.9)
     linear = texture.mag_filter == GL_LINEAR
     if GL_CLAMP in (texture.wrap_s, texture.wrap_t) and texture.min_filter != texture.mag_filter:
         raise NotImplementedError(
             "glTexParameter: GL_CLAMP with different min and mag filters is not supported by the"
             " emulation (GL_CLAMP with both GL_NEAREST or both GL_LINEAR is)"
         )
-    generated = textures.texgen.inputs(state.enabled)
+    settings = textures.units[unit]
+    generated = settings.texgen.inputs(enabled)
     sphere = "sphere" in generated
     if sphere and GL_RESCALE_NORMAL in state.enabled:
         raise NotImplementedError(
             "glTexGen: GL_SPHERE_MAP with GL_RESCALE_NORMAL is not supported by the emulation"
         )
     return (
-        ENV_MODES[textures.env_mode],
+        ENV_MODES[settings.env_mode],
         texture.base,
         texture.wrap_s == GL_CLAMP and linear,
         texture.wrap_t == GL_CLAMP and linear,
@@ -54,63 +61,94 @@ def texture_inputs(state) -> tuple | None:
     )
 
 
+def texture_inputs(state) -> tuple | None:
+    """Each unit's `unit_inputs`, or None where no unit textures."""
+    units = tuple(unit_inputs(state, unit) for unit in range(UNITS))
+    return units if any(u is not None for u in units) else None
+
+
 def texture_field(inputs: tuple | None, texcoords: bool) -> tuple:
-    """The key's `texture` field: () or `texture_inputs`' tuple and whether the texcoord is a uniform."""
+    """The key's `texture` field: () or (each unit's inputs or None, whether the texcoords are uniforms)."""
     if inputs is None:
         return ()
-    mode, base = inputs[0], inputs[1]
-    if mode == "decal" and base not in ("rgb", "rgba"):
-        raise NotImplementedError(
-            f"glTexEnv: GL_DECAL on a {base} texture is not supported by the emulation (GL leaves it "
-            "undefined; GL_RGB and GL_RGBA textures are)"
-        )
-    return (*inputs, not texcoords)
+    for unit in inputs:
+        if unit is not None and unit[0] == "decal" and unit[1] not in ("rgb", "rgba"):
+            raise NotImplementedError(
+                f"glTexEnv: GL_DECAL on a {unit[1]} texture is not supported by the emulation (GL "
+                "leaves it undefined; GL_RGB and GL_RGBA textures are)"
+            )
+    return (inputs, not texcoords)
 
 
 def texture_defines(field: tuple) -> list[tuple[str, str]]:
     if not field:
         return []
-    mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, uniform = field
-    out = [("TEXTURE", "1"), (f"TEXTURE_{mode.upper()}", "1")]
-    for axis, gen in (("S", gen_s), ("T", gen_t)):
-        if gen is not None:
-            out += [("TEXGEN", "1"), (f"TEXGEN_{axis}_{gen.upper()}", "1")]
-    if "sphere" in (gen_s, gen_t):
-        out.append(("TEXGEN_SPHERE", "1"))
-    flags = {
-        "TEXTURE_HAS_COLOR": base in HAS_COLOR,
-        "TEXTURE_HAS_ALPHA": base in HAS_ALPHA,
-        "TEXTURE_INTENSITY": base == "intensity",  # GL_ADD and GL_BLEND treat its alpha as a colour
-        "TEXTURE_CLAMP_S": clamp_s,
-        "TEXTURE_CLAMP_T": clamp_t,
-        "TEXCOORD_UNIFORM": uniform,
-        "TEXGEN_NORMALIZE": normalize,
-    }
-    return list(dict.fromkeys(out + [(name, "1") for name, on in flags.items() if on]))
+    units, uniform = field
+    out = [("TEXTURE", "1")]
+    modes, flags = [], {"TEXCOORD_UNIFORM": uniform}
+    for n, unit in enumerate(units):
+        if unit is None:
+            continue
+        mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize = unit
+        out += [
+            (f"TEXTURE{n}", "1"),
+            (f"TEXTURE{n}_MODE", str(ENV_NUMBERS[mode])),
+            (f"TEXTURE{n}_BASE", str(BASE_NUMBERS[base])),
+            (f"TEXTURE{n}_CLAMP_S", "true" if clamp_s else "false"),
+            (f"TEXTURE{n}_CLAMP_T", "true" if clamp_t else "false"),
+            (f"TEXGEN{n}_S", str(GEN_NUMBERS[gen_s])),
+            (f"TEXGEN{n}_T", str(GEN_NUMBERS[gen_t])),
+        ]
+        modes.append(mode)
+        flags["TEXGEN"] = flags.get("TEXGEN", False) or (gen_s, gen_t) != (None, None)
+        flags["TEXGEN_SPHERE"] = flags.get("TEXGEN_SPHERE", False) or "sphere" in (gen_s, gen_t)
+        flags["TEXGEN_NORMALIZE"] = flags.get("TEXGEN_NORMALIZE", False) or normalize
+    out += [(f"TEXTURE_{mode.upper()}", "1") for mode in dict.fromkeys(modes)]
+    return out + [(name, "1") for name, on in flags.items() if on]
 
 
 def prepare_draw(program, state, field: tuple) -> None:
-    """Bind the texture to unit 0 and write the texture matrix (and the current texture coordinate
-    where the vertices do not carry one: display lists and GLUT solids)."""
+    """Bind each unit's texture to its own texture unit and write the texture matrices (and the
+    current texture coordinates where the vertices do not carry them: display lists and GLUT solids)."""
     if not field:
         return
-    state.textures.current.texture.use(0)
-    program["u_texture_matrix"].write(transforms.to_gl(state.texture.top, np.float32).tobytes())
-    if field[7]:
-        program["u_texcoord"].value = tuple(float(v) for v in state.current.texcoord)
-    if field[4] is not None or field[5] is not None:
+    units, uniform = field
+    textures = state.textures
+    matrices = np.zeros((UNITS, 4, 4), np.float32)
+    texgen = False
+    for n, unit in enumerate(units):
+        if unit is None:
+            continue
+        textures.bound_object(n).texture.use(n)
+        program[f"u_texture{n}"].value = n
+        matrices[n] = transforms.to_gl(textures.units[n].matrix.top, np.float32)
+        texgen = texgen or unit[4] is not None or unit[5] is not None
+    _write_array(program, "u_texture_matrix", matrices)
+    if uniform:
+        _write_array(program, "u_texcoord", np.array(state.current.texcoords, np.float32))
+    if texgen:
         upload_texgen(program, state)
-    if field[0] == "blend" and "u_texture_env_color" in program:  # unused on an alpha texture
-        program["u_texture_env_color"].value = state.textures.env_color
+    if "u_texture_env_color" in program:  # a unit blends (and its texture has a colour or intensity)
+        colors = np.array([u.env_color for u in textures.units], np.float32)
+        _write_array(program, "u_texture_env_color", colors)
+
+
+def _write_array(program, name: str, values: np.ndarray) -> None:
+    """A uniform array's elements, as many as the compiled program kept (it drops unused tails)."""
+    if name in program:
+        uniform = program[name]
+        uniform.write(np.ascontiguousarray(values[: uniform.array_length]).tobytes())
 
 
 def upload_texgen(program, state) -> None:
-    """The planes, the modelview and its normal matrix that glTexGen's vertex code reads."""
-    texgen = state.textures.texgen
+    """The planes of every unit, the modelview and its normal matrix that glTexGen's vertex code reads."""
+    units = state.textures.units
     modelview = state.modelview.top
+    objects = np.array([plane for unit in units for plane in unit.texgen.object_planes], np.float32)
+    eyes = np.array([plane for unit in units for plane in unit.texgen.eye_planes], np.float32)
+    _write_array(program, "u_texgen_object", objects)
+    _write_array(program, "u_texgen_eye", eyes)
     for name, value in (
-        ("u_texgen_object", np.array(texgen.object_planes, np.float32)),
-        ("u_texgen_eye", np.array(texgen.eye_planes, np.float32)),
         ("u_texgen_modelview", transforms.to_gl(modelview, np.float32)),
         ("u_texgen_normal_matrix", np.ascontiguousarray(np.linalg.inv(modelview[:3, :3]), np.float32)),
     ):

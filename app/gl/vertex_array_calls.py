@@ -24,9 +24,11 @@ from app.gl.client_arrays import (
     UNSUPPORTED_ARRAYS,
     VERTEX_ARRAY,
     Pointer,
+    slot,
 )
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.interleaved_formats import INTERLEAVED
+from app.gl.texture_units import UNITS
 
 BYTE, SHORT, INT = GL["GL_BYTE"], GL["GL_SHORT"], GL["GL_INT"]
 FLOAT, DOUBLE = GL["GL_FLOAT"], GL["GL_DOUBLE"]
@@ -47,7 +49,8 @@ class VertexArrayCalls:
             raise unsupported(function, UNSUPPORTED_ARRAYS[array])
         if array not in ARRAYS:
             return self.errors.record("GL_INVALID_ENUM", f"{function}({array})")
-        (self.client_arrays.enabled.add if on else self.client_arrays.enabled.discard)(int(array))
+        key = slot(int(array), self.state.textures.client_active)
+        (self.client_arrays.enabled.add if on else self.client_arrays.enabled.discard)(key)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glEnableClientState(self, array) -> None:
@@ -65,7 +68,8 @@ class VertexArrayCalls:
             return self.errors.record("GL_INVALID_ENUM", f"{function}: type {type_}")
         if pointer is None or isinstance(pointer, int):
             raise unsupported(function, "a buffer-object offset as the pointer")
-        self.client_arrays.pointers[array] = Pointer(int(size), int(type_), int(stride), pointer)
+        key = slot(array, self.state.textures.client_active)
+        self.client_arrays.pointers[key] = Pointer(int(size), int(type_), int(stride), pointer)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glVertexPointer(self, size, type, stride, pointer) -> None:  # noqa: A002 - GL's names
@@ -81,7 +85,7 @@ class VertexArrayCalls:
 
     @command(flush=False, compiled=IMMEDIATE)
     def glTexCoordPointer(self, size, type, stride, pointer) -> None:  # noqa: A002
-        # Kept for when texturing exists; no draw reads it yet (glEnable(GL_TEXTURE_2D) is refused).
+        # glClientActiveTexture's unit's array (app/gl/client_arrays.py, `slot`).
         self._pointer("glTexCoordPointer", TEXTURE_COORD_ARRAY, size, type, stride, pointer)
 
     @command(flush=False, compiled=IMMEDIATE)
@@ -97,7 +101,8 @@ class VertexArrayCalls:
         stride = int(stride) or record
         arrays = self.client_arrays
         # GL 1.1: the format enables exactly its arrays, and disables the others.
-        arrays.enabled.difference_update(ARRAYS)
+        unit = self.state.textures.client_active  # its texture coordinates are this unit's
+        arrays.enabled.difference_update(slot(array, unit) for array in ARRAYS)
         parts = {VERTEX_ARRAY: (vertex_size, FLOAT, vertex_offset)}
         if texture is not None:
             parts[TEXTURE_COORD_ARRAY] = (texture[0], FLOAT, texture[1])
@@ -106,8 +111,9 @@ class VertexArrayCalls:
         if normal is not None:
             parts[NORMAL_ARRAY] = (3, FLOAT, normal)
         for array, (size, type_, offset) in parts.items():
-            arrays.pointers[array] = Pointer(size, type_, stride, pointer, offset, as_bytes=True)
-            arrays.enabled.add(array)
+            key = slot(array, unit)
+            arrays.pointers[key] = Pointer(size, type_, stride, pointer, offset, as_bytes=True)
+            arrays.enabled.add(key)
 
     # --- the draws: geometry through primitive assembly ----------------------------------
     def _outside_begin(self, function: str) -> bool:
@@ -151,11 +157,13 @@ class VertexArrayCalls:
         normal = self.client_arrays.active(NORMAL_ARRAY)
         if normal is not None:
             out[:, normal_at : normal_at + 3] = normal.normalised(indices, function)
-        texcoord = self.client_arrays.active(TEXTURE_COORD_ARRAY)
-        if texcoord is not None and self.assembly.layout in TEXTURED:  # s, t, r, q: the last four
-            at = out.shape[1] - 4
-            out[:, at:] = (0.0, 0.0, 0.0, 1.0)
-            out[:, at : at + texcoord.size] = texcoord.read(indices, function)
+        if self.assembly.layout in TEXTURED:  # each unit's s, t, r, q: the last 4 × UNITS floats
+            for unit in range(UNITS):
+                texcoord = self.client_arrays.active(slot(TEXTURE_COORD_ARRAY, unit))
+                if texcoord is not None:
+                    at = out.shape[1] - 4 * (UNITS - unit)
+                    out[:, at : at + 4] = (0.0, 0.0, 0.0, 1.0)
+                    out[:, at : at + texcoord.size] = texcoord.read(indices, function)
         return out
 
     def glDrawArrays(self, mode, first, count) -> None:
@@ -204,6 +212,11 @@ class VertexArrayCalls:
         normal = arrays.active(NORMAL_ARRAY)
         if normal is not None:
             current.set_normal(tuple(float(v) for v in normal.normalised(at, "glArrayElement")[0]))
+        for unit in range(UNITS):
+            texcoord = arrays.active(slot(TEXTURE_COORD_ARRAY, unit))
+            if texcoord is not None:
+                strq = tuple(float(v) for v in texcoord.read(at, "glArrayElement")[0])
+                current.set_texcoord(strq + (0.0, 0.0, 0.0, 1.0)[len(strq) :], unit)
         vertex = arrays.active(VERTEX_ARRAY)
         if vertex is not None:
             position = tuple(float(v) for v in vertex.read(at, "glArrayElement")[0])

@@ -462,8 +462,9 @@ def test_the_listed_shader_has_the_texture_block_only_when_texturing():
         gl.glEnable(gl.GL_TEXTURE_2D)
         textured_quad(gl)
         (plain_key, _, plain, _), (key, _, fragment, _) = gl.generated_shaders()
-        assert "texture=()" in plain_key and "texture=('modulate', 'rgba'" in key
-        assert "u_texture" not in expanded(plain) and "u_texture" in expanded(fragment)
+        assert "texture=()" in plain_key and "texture=((('modulate', 'rgba'" in key
+        assert "u_texture" not in expanded(plain) and "u_texture0" in expanded(fragment)
+        assert "u_texture1" not in expanded(fragment)  # unit 1 is off: none of its code
         assert gl.glGetError() == 0
 
 
