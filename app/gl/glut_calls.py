@@ -3,8 +3,8 @@ display list each is recorded as the call it is."""
 
 from __future__ import annotations
 
-from app.enums import GL
 from app.gl.commands import command, unsupported
+from app.gl.texture_units import textured_units
 from app.models import glut_solids
 
 
@@ -60,13 +60,13 @@ class GlutCalls:
 
     @command()
     def glutSolidTeapot(self, size) -> None:
-        if GL["GL_TEXTURE_2D"] in self.state.enabled:  # freeglut gives the teapot its own coordinates
+        if textured_units(self.state):  # freeglut gives the teapot its own coordinates
             raise unsupported("glutSolidTeapot", "GL_TEXTURE_2D enabled (the teapot's texture coordinates)")
         self.meshes.draw_mesh(glut_solids.solid_teapot(float(size)))
 
     @command()
     def glutWireTeapot(self, size) -> None:
-        if GL["GL_TEXTURE_2D"] in self.state.enabled:  # freeglut gives the teapot its own coordinates
+        if textured_units(self.state):  # freeglut gives the teapot its own coordinates
             raise unsupported("glutWireTeapot", "GL_TEXTURE_2D enabled (the teapot's texture coordinates)")
         self.meshes.draw_mesh(glut_solids.wire_teapot(float(size)))
 

@@ -120,7 +120,8 @@ def prepare_draw(program, state, field: tuple) -> None:
         if unit is None:
             continue
         textures.bound_object(n).texture.use(n)
-        program[f"u_texture{n}"].value = n
+        if f"u_texture{n}" in program:  # a later unit may replace all of it: the sampler is then gone
+            program[f"u_texture{n}"].value = n
         matrices[n] = transforms.to_gl(textures.units[n].matrix.top, np.float32)
         texgen = texgen or unit[4] is not None or unit[5] is not None
     _write_array(program, "u_texture_matrix", matrices)
