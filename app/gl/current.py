@@ -12,8 +12,9 @@ With lighting on and GL_COLOR_MATERIAL off no shader variant reads the current c
 primitive's vertices leave it out (the LIT layout: 7 floats instead of 11): `carry_color(False)`.
 glColor still sets the current colour.
 
-The texture coordinates (glTexCoord, glMultiTexCoord: one per texture unit) are current like the colour; vertices carry it only while
-texturing is on at glBegin (and always while a display list compiles): `start(..., carry_texcoord)`.
+The texture coordinates (glTexCoord, glMultiTexCoord: one per texture unit) are current like the
+colour; vertices carry all units' only while texturing is on at glBegin (and always while a display
+list compiles): `start(..., carry_texcoord)`.
 It is kept with the material tail in one tuple (`_tail`), so glColor and glNormal cost what they did.
 
 The hot spellings (glColor3f, glColor4f, glNormal3f: `color3`, `color4`, `normal3`) keep the

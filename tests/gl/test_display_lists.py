@@ -74,9 +74,8 @@ def test_list_geometry_is_uploaded_once():
         compiled = gl.lists.lists[name]
         assert len(compiled.buffers) == 2  # all quad strips merged: one vertex and one index buffer
         vertices, indices = (buffer.size for buffer in compiled.buffers)
-        assert (
-            vertices == 6 * 18 * 15 * 4
-        )  # each strip's vertices once (15 floats: with the texcoord), not per triangle
+        # each strip's vertices once (19 floats: with both texture units' coordinates), not per triangle
+        assert vertices == 6 * 18 * 19 * 4
         assert indices == 6 * 16 * 3 * 2  # two triangles a quad, 16-bit indices
         for _ in range(3):
             gl.glCallList(name)
