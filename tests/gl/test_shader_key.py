@@ -63,6 +63,17 @@ def textured(internal="GL_RGBA", env="GL_MODULATE"):
     return setup
 
 
+def on_unit_one(env="GL_ADD"):
+    """Texture 1 also on texture unit 1, under `env` there."""
+
+    def setup(gl):
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        textured(env=env)(gl)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+
+    return setup
+
+
 def textured_change(change):
     """Texturing on first, then `change`: the key's texture field must follow the change."""
 
@@ -151,6 +162,9 @@ SHAPING = {
         lambda gl: gl.glutSolidCube(0.5),
         "texture",
     ),
+    "texturing on unit 1 only": (on_unit_one(), triangle, "texture"),
+    "texturing on both units": (textured_change(on_unit_one()), triangle, "texture"),
+    "unit 1's environment": (textured_change(on_unit_one("GL_BLEND")), triangle, "texture"),
     "fog": (lambda gl: gl.glEnable(gl.GL_FOG), None, "fog"),
     "alpha test": (
         lambda gl: (gl.glEnable(gl.GL_ALPHA_TEST), gl.glAlphaFunc(gl.GL_LESS, 0.5)),
@@ -176,6 +190,14 @@ NOT_SHAPING = {
     "texture coordinate": lambda gl: gl.glTexCoord2f(0.3, 0.7),
     "texture matrix": lambda gl: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glRotatef(30.0, 0.0, 0.0, 1.0)),
     "a texture bound, texturing off": textured_change(lambda gl: gl.glDisable(gl.GL_TEXTURE_2D)),
+    "the active texture unit": lambda gl: gl.glActiveTexture(gl.GL_TEXTURE1),
+    "unit 1's coordinate": lambda gl: gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.3, 0.7),
+    "unit 1's texture matrix and env colour": lambda gl: (
+        gl.glActiveTexture(gl.GL_TEXTURE1),
+        gl.glMatrixMode(gl.GL_TEXTURE),
+        gl.glRotatef(30.0, 0.0, 0.0, 1.0),
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.5, 0.2, 0.1, 1.0)),
+    ),
     "a texgen plane": lambda gl: gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (0.5, 0.0, 0.0, 0.0)),
     "blending and masks": lambda gl: (
         gl.glEnable(gl.GL_BLEND),
