@@ -633,13 +633,14 @@ out vec4 f_color;
 #define ENV_DECAL 3
 #define ENV_BLEND 4
 #define ENV_ADD 5
+#define ENV_COMBINE 6
 #define BASE_RGB 1
 #define BASE_RGBA 2
 #define BASE_LUMINANCE 3
 #define BASE_LUMINANCE_ALPHA 4
 #define BASE_ALPHA 5
 #define BASE_INTENSITY 6
-#if defined TEXTURE_BLEND
+#if defined TEXTURE_BLEND || defined TEXTURE_COMBINE
 uniform vec4 u_texture_env_color[2];  // each unit's GL_TEXTURE_ENV_COLOR
 #endif
 vec4 texture_environment(vec4 f, vec4 t, int mode, int base, int unit) {
@@ -678,6 +679,74 @@ vec4 texture_environment(vec4 f, vec4 t, int mode, int base, int unit) {
 #endif
     return c;
 }
+#if defined TEXTURE_COMBINE
+// GL_COMBINE (GL 1.3 §3.8.13): RGB and alpha each a function of three sources. A unit's
+// TEXTUREn_COMBINE_RGB/ALPHA are ivec4(function, source 0, source 1, source 2), its
+// TEXTUREn_OPERANDS_RGB/ALPHA ivec3(operand 0, 1, 2), in the numbers below
+// (app/gl/texture_combine.py); the scales are uniforms.
+#define C_REPLACE 1
+#define C_MODULATE 2
+#define C_ADD 3
+#define C_ADD_SIGNED 4
+#define C_INTERPOLATE 5
+#define C_SUBTRACT 6
+#define C_DOT3_RGB 7
+#define C_DOT3_RGBA 8
+#define SRC_TEXTURE 1
+#define SRC_CONSTANT 2
+#define SRC_PRIMARY 3
+#define SRC_PREVIOUS 4
+#define OP_SRC_COLOR 1
+#define OP_ONE_MINUS_SRC_COLOR 2
+#define OP_SRC_ALPHA 3
+#define OP_ONE_MINUS_SRC_ALPHA 4
+uniform vec2 u_texture_combine_scale[2];  // each unit's GL_RGB_SCALE, GL_ALPHA_SCALE
+vec4 combine_source(int source, vec4 t, vec4 previous, vec4 primary, int unit) {
+    if (source == SRC_TEXTURE) return t;
+    if (source == SRC_CONSTANT) return u_texture_env_color[unit];
+    if (source == SRC_PRIMARY) return primary;
+    return previous;
+}
+vec3 rgb_operand(int operand, vec4 c) {
+    if (operand == OP_SRC_COLOR) return c.rgb;
+    if (operand == OP_ONE_MINUS_SRC_COLOR) return 1.0 - c.rgb;
+    if (operand == OP_SRC_ALPHA) return vec3(c.a);
+    return vec3(1.0 - c.a);
+}
+float alpha_operand(int operand, vec4 c) {
+    return operand == OP_SRC_ALPHA ? c.a : 1.0 - c.a;
+}
+vec3 combined_rgb(int function, vec3 a0, vec3 a1, vec3 a2) {
+    if (function == C_REPLACE) return a0;
+    if (function == C_MODULATE) return a0 * a1;
+    if (function == C_ADD) return a0 + a1;
+    if (function == C_ADD_SIGNED) return a0 + a1 - 0.5;
+    if (function == C_INTERPOLATE) return mix(a1, a0, a2);  // GL: a0 a2 + a1 (1 - a2), as Mesa computes it
+    if (function == C_SUBTRACT) return a0 - a1;
+    return vec3(4.0 * dot(a0 - 0.5, a1 - 0.5));  // GL_DOT3_RGB(A)
+}
+float combined_alpha(int function, float a0, float a1, float a2) {
+    if (function == C_REPLACE) return a0;
+    if (function == C_MODULATE) return a0 * a1;
+    if (function == C_ADD) return a0 + a1;
+    if (function == C_ADD_SIGNED) return a0 + a1 - 0.5;
+    if (function == C_INTERPOLATE) return mix(a1, a0, a2);  // GL: a0 a2 + a1 (1 - a2), as Mesa computes it
+    return a0 - a1;  // GL_SUBTRACT
+}
+vec4 texture_combine(vec4 previous, vec4 t, vec4 primary, int unit, ivec4 rgb, ivec4 alpha, ivec3 rgb_operands, ivec3 alpha_operands) {
+    vec3 c = combined_rgb(rgb.x,
+        rgb_operand(rgb_operands.x, combine_source(rgb.y, t, previous, primary, unit)),
+        rgb_operand(rgb_operands.y, combine_source(rgb.z, t, previous, primary, unit)),
+        rgb_operand(rgb_operands.z, combine_source(rgb.w, t, previous, primary, unit)));
+    vec2 scale = u_texture_combine_scale[unit];
+    if (rgb.x == C_DOT3_RGBA) return clamp(vec4(c * scale.x, c.r * scale.x), 0.0, 1.0);  // alpha is the dot
+    float a = combined_alpha(alpha.x,
+        alpha_operand(alpha_operands.x, combine_source(alpha.y, t, previous, primary, unit)),
+        alpha_operand(alpha_operands.y, combine_source(alpha.z, t, previous, primary, unit)),
+        alpha_operand(alpha_operands.z, combine_source(alpha.w, t, previous, primary, unit)));
+    return clamp(vec4(c * scale.x, a * scale.y), 0.0, 1.0);
+}
+#endif
 // A unit's texel at its interpolated coordinate; clamp_s/t: GL_CLAMP under GL_LINEAR, where the
 // coordinate is clamped to [0, 1] and the sampler then blends the border in at the edge.
 vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t) {
@@ -689,18 +758,29 @@ vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t) {
 #if defined TEXTURE0
 uniform sampler2D u_texture0;
 in vec4 v_texcoord0;
-#define UNIT0(f) texture_environment(f, texel(u_texture0, v_texcoord0, TEXTURE0_CLAMP_S, TEXTURE0_CLAMP_T), TEXTURE0_MODE, TEXTURE0_BASE, 0)
+#define TEXEL0 texel(u_texture0, v_texcoord0, TEXTURE0_CLAMP_S, TEXTURE0_CLAMP_T)
+#if TEXTURE0_MODE == ENV_COMBINE
+#define UNIT0(f) texture_combine(f, TEXEL0, primary, 0, TEXTURE0_COMBINE_RGB, TEXTURE0_COMBINE_ALPHA, TEXTURE0_OPERANDS_RGB, TEXTURE0_OPERANDS_ALPHA)
+#else
+#define UNIT0(f) texture_environment(f, TEXEL0, TEXTURE0_MODE, TEXTURE0_BASE, 0)
+#endif
 #else
 #define UNIT0(f) (f)
 #endif
 #if defined TEXTURE1
 uniform sampler2D u_texture1;
 in vec4 v_texcoord1;
-#define UNIT1(f) texture_environment(f, texel(u_texture1, v_texcoord1, TEXTURE1_CLAMP_S, TEXTURE1_CLAMP_T), TEXTURE1_MODE, TEXTURE1_BASE, 1)
+#define TEXEL1 texel(u_texture1, v_texcoord1, TEXTURE1_CLAMP_S, TEXTURE1_CLAMP_T)
+#if TEXTURE1_MODE == ENV_COMBINE
+#define UNIT1(f) texture_combine(f, TEXEL1, primary, 1, TEXTURE1_COMBINE_RGB, TEXTURE1_COMBINE_ALPHA, TEXTURE1_OPERANDS_RGB, TEXTURE1_OPERANDS_ALPHA)
+#else
+#define UNIT1(f) texture_environment(f, TEXEL1, TEXTURE1_MODE, TEXTURE1_BASE, 1)
+#endif
 #else
 #define UNIT1(f) (f)
 #endif
 vec4 texture_units(vec4 f) {
+    vec4 primary = f;  // GL_COMBINE's GL_PRIMARY_COLOR: the colour before any unit
     return UNIT1(UNIT0(f));
 }
 // GL_SEPARATE_SPECULAR_COLOR: the texture applies to the primary colour, the specular is added after.

@@ -16,6 +16,8 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.mipmaps import glu_levels, is_power_of_two, unpacked
 from app.gl.pixel_store import COMPONENTS, readable_pointer
 from app.gl.raster import UPLOAD
+from app.gl.texture_combine import PNAMES as COMBINE_PNAMES
+from app.gl.texture_combine import SCALES as COMBINE_SCALES
 from app.gl.texture_state import BASE_FORMATS, BASE_SWIZZLES, ENV_MODES, MIPMAP_FILTERS, TextureObject
 
 GL_TEXTURE_2D, GL_UNSIGNED_BYTE = GL["GL_TEXTURE_2D"], GL["GL_UNSIGNED_BYTE"]
@@ -301,6 +303,14 @@ class TextureCalls:
 
     @command()
     def glTexEnvi(self, target, pname, param) -> None:
+        if target == GL["GL_TEXTURE_ENV"] and (pname in COMBINE_PNAMES or pname in COMBINE_SCALES):
+            combine = self.state.textures.units[self.state.textures.active].combine
+            refused = combine.set(int(pname), int(param)) if pname in COMBINE_PNAMES else None
+            if pname in COMBINE_SCALES:
+                refused = combine.set_scale(int(pname), float(param))
+            if refused:
+                self.errors.record(refused, f"glTexEnv({pname}, {param})")
+            return
         if target != GL["GL_TEXTURE_ENV"] or pname != GL["GL_TEXTURE_ENV_MODE"]:
             if target == GL["GL_TEXTURE_ENV"] and pname in GL.values():
                 raise unsupported(
@@ -319,10 +329,11 @@ class TextureCalls:
                 raise ValueError(f"glTexEnvfv: GL_TEXTURE_ENV_COLOR takes 4 values, not {len(values)}")
             self.state.textures.env_color = tuple(min(max(v, 0.0), 1.0) for v in values)
             return
-        self.glTexEnvi(target, pname, int(np.ravel(params)[0]))
+        first = np.ravel(params)[0]
+        self.glTexEnvi(target, pname, float(first) if pname in COMBINE_SCALES else int(first))
 
     def glTexEnvf(self, target, pname, param) -> None:
-        self.glTexEnvi(target, pname, int(param))
+        self.glTexEnvi(target, pname, float(param) if pname in COMBINE_SCALES else int(param))
 
     @command()
     def gluBuild2DMipmaps(self, target, internalformat, width, height, fmt, gl_type, data) -> int:

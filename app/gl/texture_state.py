@@ -50,6 +50,7 @@ ENV_MODES = {
     GL["GL_DECAL"]: "decal",
     GL["GL_BLEND"]: "blend",
     GL["GL_ADD"]: "add",
+    GL["GL_COMBINE"]: "combine",  # app/gl/texture_combine.py
 }
 
 

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from app.enums import GL
 from app.gl.matrix_stack import MatrixStack
 from app.gl.texgen_state import TexGen
+from app.gl.texture_combine import Combine
 
 UNITS = 2
 GL_TEXTURE0 = GL["GL_TEXTURE0"]
@@ -39,6 +40,7 @@ class TextureUnit:
     texgen: TexGen = field(default_factory=TexGen)
     matrix: MatrixStack = field(default_factory=lambda: MatrixStack(10))
     enabled: set = field(default_factory=set)  # units 1 and up: their capabilities (unit 0: State.enabled)
+    combine: Combine = field(default_factory=Combine)  # GL_COMBINE's state (app/gl/texture_combine.py)
 
 
 def unit_enables(state, unit: int) -> set:

@@ -17,20 +17,21 @@ import numpy as np
 
 from app.enums import GL
 from app.gl import transforms
+from app.gl.texture_combine import combine_defines
 from app.gl.texture_state import ENV_MODES
 from app.gl.texture_units import UNITS, unit_enables
 
 GL_TEXTURE_2D, GL_CLAMP, GL_LINEAR = GL["GL_TEXTURE_2D"], GL["GL_CLAMP"], GL["GL_LINEAR"]
 GL_NORMALIZE, GL_RESCALE_NORMAL = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
 # The shader's constants for modes, base formats and glTexGen modes (ENV_*, BASE_*, GEN_* there).
-ENV_NUMBERS = {"replace": 1, "modulate": 2, "decal": 3, "blend": 4, "add": 5}
+ENV_NUMBERS = {"replace": 1, "modulate": 2, "decal": 3, "blend": 4, "add": 5, "combine": 6}
 BASE_NUMBERS = {"rgb": 1, "rgba": 2, "luminance": 3, "luminance_alpha": 4, "alpha": 5, "intensity": 6}
 GEN_NUMBERS = {None: 0, "object": 1, "eye": 2, "sphere": 3}
 
 
 def unit_inputs(state, unit: int) -> tuple | None:
-    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize) of one unit,
-    or None where it does not texture."""
+    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize, GL_COMBINE's
+    part or None) of one unit, or None where it does not texture."""
     enabled = unit_enables(state, unit)
     if GL_TEXTURE_2D not in enabled:
         return None
@@ -51,13 +52,15 @@ def unit_inputs(state, unit: int) -> tuple | None:
         raise NotImplementedError(
             "glTexGen: GL_SPHERE_MAP with GL_RESCALE_NORMAL is not supported by the emulation"
         )
+    mode = ENV_MODES[settings.env_mode]
     return (
-        ENV_MODES[settings.env_mode],
+        mode,
         texture.base,
         texture.wrap_s == GL_CLAMP and linear,
         texture.wrap_t == GL_CLAMP and linear,
         *generated,
         sphere and GL_NORMALIZE in state.enabled,
+        settings.combine.inputs() if mode == "combine" else None,
     )
 
 
@@ -89,7 +92,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
     for n, unit in enumerate(units):
         if unit is None:
             continue
-        mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize = unit
+        mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, combine = unit
         out += [
             (f"TEXTURE{n}", "1"),
             (f"TEXTURE{n}_MODE", str(ENV_NUMBERS[mode])),
@@ -99,6 +102,8 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
             (f"TEXGEN{n}_S", str(GEN_NUMBERS[gen_s])),
             (f"TEXGEN{n}_T", str(GEN_NUMBERS[gen_t])),
         ]
+        if combine is not None:
+            out += combine_defines(n, combine)
         modes.append(mode)
         flags["TEXGEN"] = flags.get("TEXGEN", False) or (gen_s, gen_t) != (None, None)
         flags["TEXGEN_SPHERE"] = flags.get("TEXGEN_SPHERE", False) or "sphere" in (gen_s, gen_t)
@@ -129,9 +134,12 @@ def prepare_draw(program, state, field: tuple) -> None:
         _write_array(program, "u_texcoord", np.array(state.current.texcoords, np.float32))
     if texgen:
         upload_texgen(program, state)
-    if "u_texture_env_color" in program:  # a unit blends (and its texture has a colour or intensity)
+    if "u_texture_env_color" in program:  # a unit blends, or combines with GL_CONSTANT
         colors = np.array([u.env_color for u in textures.units], np.float32)
         _write_array(program, "u_texture_env_color", colors)
+    if "u_texture_combine_scale" in program:
+        scales = np.array([u.combine.scales for u in textures.units], np.float32)
+        _write_array(program, "u_texture_combine_scale", scales)
 
 
 def _write_array(program, name: str, values: np.ndarray) -> None:

@@ -165,6 +165,16 @@ SHAPING = {
     "texturing on unit 1 only": (on_unit_one(), triangle, "texture"),
     "texturing on both units": (textured_change(on_unit_one()), triangle, "texture"),
     "unit 1's environment": (textured_change(on_unit_one("GL_BLEND")), triangle, "texture"),
+    "GL_COMBINE's function": (
+        textured_change(
+            lambda gl: (
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE),
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_INTERPOLATE),
+            )
+        ),
+        triangle,
+        "texture",
+    ),
     "fog": (lambda gl: gl.glEnable(gl.GL_FOG), None, "fog"),
     "alpha test": (
         lambda gl: (gl.glEnable(gl.GL_ALPHA_TEST), gl.glAlphaFunc(gl.GL_LESS, 0.5)),
@@ -197,6 +207,10 @@ NOT_SHAPING = {
         gl.glMatrixMode(gl.GL_TEXTURE),
         gl.glRotatef(30.0, 0.0, 0.0, 1.0),
         gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.5, 0.2, 0.1, 1.0)),
+    ),
+    "GL_COMBINE's scales": lambda gl: (
+        gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_RGB_SCALE, 2.0),
+        gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_ALPHA_SCALE, 4.0),
     ),
     "a texgen plane": lambda gl: gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (0.5, 0.0, 0.0, 0.0)),
     "blending and masks": lambda gl: (
