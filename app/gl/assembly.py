@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import BASIC, BASIC_TEX, FLOATS, LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL
+from app.gl.batch import BASIC, FLOATS, LIT_LAYOUTS, MATERIAL_OF, TEXCOORD_UNITS, WITH_COLOR
 from app.gl.polygon_edges import POLYGON_PRIMITIVES
 from app.gl.primitives import ASSEMBLY, IndexCache
 
@@ -48,7 +48,7 @@ class PrimitiveAssembly:
         self.mode = int(mode)
         self._material_start = None
         self.layout = self.sink.layout_for(self.state)
-        self.current.start(self.layout not in (LIT, LIT_TEX), self.layout in TEXTURED)
+        self.current.start(self.layout not in LIT_LAYOUTS, TEXCOORD_UNITS.get(self.layout, 0))
 
     def end(self, split_as_clipped: bool = False, vertices=None) -> None:
         """`split_as_clipped`: smooth GL_QUADS take the clipped draw's diagonal whether or not the
@@ -68,7 +68,7 @@ class PrimitiveAssembly:
             )
             self._material_start = None
             self.current.set_material_tail(())
-            layout = MATERIAL_TEX if layout == BASIC_TEX else WITH_MATERIAL
+            layout = MATERIAL_OF[layout]
         if not len(vertices):
             return
         count = len(vertices) if isinstance(vertices, np.ndarray) else len(vertices) // FLOATS[layout]
@@ -106,7 +106,7 @@ class PrimitiveAssembly:
         """Called before a glMaterial changes the materials while a primitive is open."""
         if self._material_start is not None:
             return
-        if self.layout in (LIT, LIT_TEX):  # the material layout extends BASIC: give the vertices a colour
+        if self.layout in LIT_LAYOUTS:  # the material layout extends BASIC: give the vertices a colour
             color = self.current.color  # read by no variant here (lighting on, no colour material)
             flat, basic, width = self.current.floats, [], FLOATS[self.layout]
             for i in range(0, len(flat), width):
@@ -114,7 +114,7 @@ class PrimitiveAssembly:
                 basic += color
                 basic += flat[i + 4 : i + width]
             self.current.floats = basic
-            self.layout = BASIC_TEX if self.layout in TEXTURED else BASIC
+            self.layout = WITH_COLOR[self.layout]
             self.current.carry_color(True)
         self._material_start = len(self.current.floats)
         self._material_pad = self._materials()

@@ -13,9 +13,11 @@ Vertex layouts (float32 throughout):
                  no shader variant reads the current colour (app/gl/draw_batch.py, `layout_for`)
   WITH_MATERIAL  BASIC, then the front and back materials (ambient, diffuse, specular, emission,
                  shininess each: 17 floats a face) — 45 floats; only for glMaterial inside glBegin
-  BASIC_TEX, LIT_TEX, MATERIAL_TEX   BASIC, LIT or WITH_MATERIAL, then each texture unit's
-                 coordinate (s, t, r, q) in unit order: with GL_TEXTURE_2D on at glBegin on any
-                 unit, and always in display lists
+  BASIC_TEX, LIT_TEX, MATERIAL_TEX   BASIC, LIT or WITH_MATERIAL, then texture unit 0's
+                 coordinate (s, t, r, q): with GL_TEXTURE_2D on at glBegin on unit 0 only
+  BASIC_MULTI, LIT_MULTI, MATERIAL_MULTI   the same with every unit's coordinate, in unit order:
+                 with GL_TEXTURE_2D on at glBegin on another unit, and always in display lists
+                 (vertices that carry unit 0's alone keep glTexCoord's per-vertex cost as it was)
 """
 
 from __future__ import annotations
@@ -31,8 +33,23 @@ from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.texture_units import UNITS
 
 BASIC, LIT, WITH_MATERIAL = "basic", "lit", "material"
-BASIC_TEX, LIT_TEX, MATERIAL_TEX = "basic+tex", "lit+tex", "material+tex"
-TEXTURED = (BASIC_TEX, LIT_TEX, MATERIAL_TEX)  # the layouts whose vertices carry the texture coordinate
+BASIC_TEX, LIT_TEX, MATERIAL_TEX = "basic+tex", "lit+tex", "material+tex"  # unit 0's coordinate
+BASIC_MULTI, LIT_MULTI, MATERIAL_MULTI = "basic+tex2", "lit+tex2", "material+tex2"  # every unit's
+# The layouts whose vertices carry texture coordinates, and of how many units.
+TEXCOORD_UNITS = {
+    BASIC_TEX: 1,
+    LIT_TEX: 1,
+    MATERIAL_TEX: 1,
+    BASIC_MULTI: UNITS,
+    LIT_MULTI: UNITS,
+    MATERIAL_MULTI: UNITS,
+}
+TEXTURED = tuple(TEXCOORD_UNITS)
+LIT_LAYOUTS = (LIT, LIT_TEX, LIT_MULTI)  # no colour
+MATERIAL_LAYOUTS = (WITH_MATERIAL, MATERIAL_TEX, MATERIAL_MULTI)
+# The layout with a colour (for a glMaterial inside glBegin) and with the materials added.
+WITH_COLOR = {LIT: BASIC, LIT_TEX: BASIC_TEX, LIT_MULTI: BASIC_MULTI}
+MATERIAL_OF = {BASIC: WITH_MATERIAL, BASIC_TEX: MATERIAL_TEX, BASIC_MULTI: MATERIAL_MULTI}
 VERTEX_FLOATS = 11
 MODES = {TRIANGLES: moderngl.TRIANGLES, LINES: moderngl.LINES, POINTS: moderngl.POINTS}
 _MATERIAL = [
@@ -47,9 +64,13 @@ LAYOUTS = {
 }
 # Each texture unit's coordinate: in_texcoord0, in_texcoord1, ... (app/gl/texture_units.py).
 TEXCOORDS = [(f"in_texcoord{unit}", 4) for unit in range(UNITS)]
-LAYOUTS[BASIC_TEX] = [*LAYOUTS[BASIC], *TEXCOORDS]
-LAYOUTS[LIT_TEX] = [*LAYOUTS[LIT], *TEXCOORDS]
-LAYOUTS[MATERIAL_TEX] = [*LAYOUTS[WITH_MATERIAL], *TEXCOORDS]
+for _plain, _one, _all in (
+    (BASIC, BASIC_TEX, BASIC_MULTI),
+    (LIT, LIT_TEX, LIT_MULTI),
+    (WITH_MATERIAL, MATERIAL_TEX, MATERIAL_MULTI),
+):
+    LAYOUTS[_one] = [*LAYOUTS[_plain], TEXCOORDS[0]]
+    LAYOUTS[_all] = [*LAYOUTS[_plain], *TEXCOORDS]
 FLOATS = {name: sum(n for _, n in attributes) for name, attributes in LAYOUTS.items()}
 
 

@@ -13,8 +13,8 @@ primitive's vertices leave it out (the LIT layout: 7 floats instead of 11): `car
 glColor still sets the current colour.
 
 The texture coordinates (glTexCoord, glMultiTexCoord: one per texture unit) are current like the
-colour; vertices carry all units' only while texturing is on at glBegin (and always while a display
-list compiles): `start(..., carry_texcoord)`.
+colour; vertices carry unit 0's, or all units', only while texturing is on at glBegin (and all
+units' always while a display list compiles): `start(..., carry_texcoords)`.
 It is kept with the material tail in one tuple (`_tail`), so glColor and glNormal cost what they did.
 
 The hot spellings (glColor3f, glColor4f, glNormal3f: `color3`, `color4`, `normal3`) keep the
@@ -57,6 +57,8 @@ class CurrentAttributes:
         # order: () unless texturing is on at glBegin (app/gl/texturing.py), so untextured vertices
         # stay as small as before.
         self.texcoords: list = [START_TEXCOORD] * UNITS
+        self._carry_units = 0  # how many units' coordinates vertices carry
+        self._other_units: tuple = ()  # units 1 and up, as vertices carry them
         self._carry_texcoord = False
         self._tex_part: tuple = ()
         self._tail: tuple = ()  # the material tail and the texture part: what follows the normal
@@ -64,12 +66,16 @@ class CurrentAttributes:
         self.open = False  # between glBegin and glEnd
         self.floats: list = []  # the open primitive's vertices, floats in a row
 
-    def start(self, carry_color: bool, carry_texcoord: bool = False) -> None:
-        """glBegin: a new primitive, whose vertices carry the colour or not, the texture coordinate or not."""
+    def start(self, carry_color: bool, carry_texcoords: int = 0) -> None:
+        """glBegin: a new primitive, whose vertices carry the colour or not, and the texture
+        coordinates of the first `carry_texcoords` units (app/gl/batch.py's layouts)."""
         self.open = True
         self.floats = []
-        self._carry_texcoord = carry_texcoord
-        self._tex_part = sum(self.texcoords, ()) if carry_texcoord else ()
+        self._carry_texcoord = carry_texcoords > 0
+        self._carry_units = carry_texcoords
+        texcoords = self.texcoords
+        self._other_units = sum(texcoords[1:carry_texcoords], ())
+        self._tex_part = texcoords[0] + self._other_units if carry_texcoords else ()
         self._tail = self.material_tail + self._tex_part
         self.carry_color(carry_color)
 
@@ -151,11 +157,19 @@ class CurrentAttributes:
 
     def set_texcoord(self, strq: tuple, unit: int = 0) -> None:
         """glTexCoord (unit 0) and glMultiTexCoord (`unit`)."""
-        self.texcoords[unit] = strq
+        texcoords = self.texcoords
+        texcoords[unit] = strq
         if self._carry_texcoord:
-            self._tex_part = sum(self.texcoords, ())
+            if unit:
+                self._other_units = sum(texcoords[1 : self._carry_units], ())
+            self._tex_part = texcoords[0] + self._other_units
             self._tail = self.material_tail + self._tex_part
             self.values = self._color_part + self.normal + self._tail
 
     def texcoord2(self, s, t) -> None:
-        self.set_texcoord((s, t, 0.0, 1.0))
+        strq = (s, t, 0.0, 1.0)
+        self.texcoords[0] = strq
+        if self._carry_texcoord:  # set_texcoord inlined: glTexCoord2f is per vertex
+            self._tex_part = strq + self._other_units
+            self._tail = self.material_tail + self._tex_part
+            self.values = self._color_part + self.normal + self._tail

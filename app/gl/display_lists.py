@@ -37,10 +37,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.gl.batch import (
-    BASIC_TEX,
-    MATERIAL_TEX,
-    TEXTURED,
-    WITH_MATERIAL,
+    BASIC_MULTI,
+    MATERIAL_LAYOUTS,
+    TEXCOORD_UNITS,
     index_dtype,
     to_array,
     vertex_array,
@@ -253,7 +252,7 @@ class DisplayLists:
     def layout_for(self, state) -> str:
         """A list records the colour and the texture coordinate whatever the state: it may be played
         back with lighting off or texturing on."""
-        return BASIC_TEX
+        return BASIC_MULTI  # every unit's coordinate
 
     def wants_edge_flags(self, state) -> bool:
         """A list may be played back in line mode: it keeps its polygons' edge flags whatever the mode."""
@@ -344,10 +343,10 @@ class DisplayLists:
         lit = self.state.lighting
         current = self.state.current
         row = (0.0, 0.0, 0.0, 0.0) + current.color + current.normal
-        if layout in (WITH_MATERIAL, MATERIAL_TEX):
+        if layout in MATERIAL_LAYOUTS:
             row += lit.front.values() + lit.back.values()
-        if layout in TEXTURED:
-            row += sum(current.texcoords, ())
+        if layout in TEXCOORD_UNITS:
+            row += sum(current.texcoords[: TEXCOORD_UNITS[layout]], ())
         return np.array(row, dtype=np.float32)
 
     def _play_draw(self, display_list: DisplayList, index: int, run: ListDraw) -> None:

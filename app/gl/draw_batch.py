@@ -15,7 +15,18 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import BASIC, BASIC_TEX, LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL, Batch
+from app.gl.batch import (
+    BASIC,
+    BASIC_MULTI,
+    BASIC_TEX,
+    LAYOUTS,
+    LIT,
+    LIT_MULTI,
+    LIT_TEX,
+    MATERIAL_LAYOUTS,
+    TEXTURED,
+    Batch,
+)
 from app.gl.clip_planes import enabled_planes
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
@@ -27,10 +38,10 @@ EARLY_DRAW_VERTICES = 1024
 # The shape of each batch's draw, by (kind, layout): made once, not per flush.
 SHAPES = {
     (kind, layout): DrawShape(
-        kind, material_per_vertex=layout in (WITH_MATERIAL, MATERIAL_TEX), texcoords=layout in TEXTURED
+        kind, material_per_vertex=layout in MATERIAL_LAYOUTS, texcoords=layout in TEXTURED
     )
     for kind in (TRIANGLES, LINES, POINTS)
-    for layout in (BASIC, LIT, WITH_MATERIAL, BASIC_TEX, LIT_TEX, MATERIAL_TEX)
+    for layout in LAYOUTS
 }
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
 GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
@@ -50,12 +61,12 @@ class DrawBatch:
     # --- the sink's side: what primitive assembly asks and hands over ---------------------
     def layout_for(self, state) -> str:
         """LIT where the colour is read by no variant: lit, and no colour material; the _TEX
-        variant where texturing is on (on any unit), so the vertices carry their texture coordinates."""
+        variant where texturing is on on unit 0 alone, _MULTI on another unit too, so the vertices carry their texture coordinates."""
         enabled = state.enabled
-        textured = GL_TEXTURE_2D in enabled or any_unit_textured(state)
+        units = 2 if any_unit_textured(state) else 1 if GL_TEXTURE_2D in enabled else 0
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:
-            return LIT_TEX if textured else LIT
-        return BASIC_TEX if textured else BASIC
+            return (LIT, LIT_TEX, LIT_MULTI)[units]
+        return (BASIC, BASIC_TEX, BASIC_MULTI)[units]
 
     def wants_edge_flags(self, state) -> bool:
         """Line mode on either face: polygons are then drawn as their outlines."""

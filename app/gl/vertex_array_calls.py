@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT, TEXTURED
+from app.gl.batch import LIT, TEXCOORD_UNITS
 from app.gl.client_arrays import (
     ARRAYS,
     COLOR_ARRAY,
@@ -157,13 +157,13 @@ class VertexArrayCalls:
         normal = self.client_arrays.active(NORMAL_ARRAY)
         if normal is not None:
             out[:, normal_at : normal_at + 3] = normal.normalised(indices, function)
-        if self.assembly.layout in TEXTURED:  # each unit's s, t, r, q: the last 4 × UNITS floats
-            for unit in range(UNITS):
-                texcoord = self.client_arrays.active(slot(TEXTURE_COORD_ARRAY, unit))
-                if texcoord is not None:
-                    at = out.shape[1] - 4 * (UNITS - unit)
-                    out[:, at : at + 4] = (0.0, 0.0, 0.0, 1.0)
-                    out[:, at : at + texcoord.size] = texcoord.read(indices, function)
+        units = TEXCOORD_UNITS.get(self.assembly.layout, 0)  # each unit's s, t, r, q: the last floats
+        for unit in range(units):
+            texcoord = self.client_arrays.active(slot(TEXTURE_COORD_ARRAY, unit))
+            if texcoord is not None:
+                at = out.shape[1] - 4 * (units - unit)
+                out[:, at : at + 4] = (0.0, 0.0, 0.0, 1.0)
+                out[:, at : at + texcoord.size] = texcoord.read(indices, function)
         return out
 
     def glDrawArrays(self, mode, first, count) -> None:

@@ -426,3 +426,23 @@ def test_linear_filtering_and_clamp_on_unit_one():
     fraction = match_fraction(emulated.image, native.image)
     assert fraction >= 0.995, f"only {fraction:.4f} of pixels within 2/255"
     assert emulated.error == native.error == 0
+
+
+def test_a_material_change_inside_begin_keeps_both_coordinates():
+    def program(gl):
+        unit_texture(gl, 0, "GL_MODULATE")
+        unit_texture(gl, 1, "GL_ADD")
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for i in (0, 1, 2):
+            if i == 2:  # the vertices so far gain a colour and the materials (app/gl/assembly.py)
+                gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.2, 0.9, 0.4, 1.0))
+            for unit in (0, 1):
+                gl.glMultiTexCoord2f(gl.GL_TEXTURE0 + unit, *COORDS[unit][i])
+            gl.glVertex2f(*CORNERS[i])
+        gl.glEnd()
+
+    emulated, native = both(program, SIZE)
+    assert_images_equal(emulated.image, native.image)
+    assert emulated.error == native.error == 0

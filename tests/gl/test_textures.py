@@ -312,7 +312,7 @@ def test_unsupported_modes_name_the_function():
 
     with app.headless(SIZE) as gl:
         with pytest.raises(NotImplementedError, match="glTexEnv"):
-            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_ADD)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_LOD_BIAS, 1)
         with pytest.raises(NotImplementedError, match="glTexImage2D"):  # no level 0 yet
             gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
         with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
