@@ -70,6 +70,7 @@ UNIT_QUERIES = {
     GL["GL_ACTIVE_TEXTURE"]: lambda s: GL_TEXTURE0 + s.textures.active,
     GL["GL_CLIENT_ACTIVE_TEXTURE"]: lambda s: GL_TEXTURE0 + s.textures.client_active,
     GL["GL_MAX_TEXTURE_UNITS"]: lambda s: UNITS,
+    GL["GL_MAX_TEXTURE_COORDS"]: lambda s: UNITS,
     GL["GL_CURRENT_TEXTURE_COORDS"]: lambda s: _array(s.current.texcoords[s.textures.active]),
 }
 

@@ -319,6 +319,7 @@ def test_units_reported_and_errors():
             native_error = error.err
     with app.headless(SIZE) as gl:
         assert int(gl.glGetIntegerv(gl.GL_MAX_TEXTURE_UNITS)) == 2  # the emulation's
+        assert int(gl.glGetIntegerv(gl.GL_MAX_TEXTURE_COORDS)) == 2
         assert gl.glInitMultitextureARB()
         gl.glActiveTexture(gl.GL_TEXTURE_2D)
         assert gl.glGetError() == native_error == gl.GL_INVALID_ENUM
@@ -446,3 +447,24 @@ def test_a_material_change_inside_begin_keeps_both_coordinates():
     emulated, native = both(program, SIZE)
     assert_images_equal(emulated.image, native.image)
     assert emulated.error == native.error == 0
+
+
+def test_interleaved_arrays_fill_the_client_active_unit():
+    records = np.array(
+        [(*COORDS[1][i], *COLORS[i][:3], float(x), float(y), 0.0) for i, (x, y) in enumerate(CORNERS)],
+        np.float32,
+    )
+
+    def program(gl):
+        unit_texture(gl, 0, "GL_MODULATE")
+        unit_texture(gl, 1, "GL_ADD")
+        gl.glClientActiveTexture(gl.GL_TEXTURE1)
+        gl.glInterleavedArrays(gl.GL_T2F_C3F_V3F, 0, records)
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE0, 0.3, 0.6)
+        gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+        gl.glDisableClientState(gl.GL_TEXTURE_COORD_ARRAY)
+        gl.glClientActiveTexture(gl.GL_TEXTURE0)
+        return bool(gl.glIsEnabled(gl.GL_TEXTURE_COORD_ARRAY))
+
+    emulated, native = assert_exact(program)
+    assert emulated.result is native.result is False
