@@ -4,6 +4,7 @@ produced it (`python -m app shader SCENE`)."""
 
 from __future__ import annotations
 
+import re
 import time
 from dataclasses import dataclass
 from importlib import resources
@@ -29,8 +30,14 @@ class Variant:
         return "\n".join(lines) + "\n"
 
 
+# `#include "name.glsl"` on a line of its own: that file's text in its place, so a concept with much
+# code of its own (shaders/texture_combine.glsl) can live in its own file. GLSL has no #include.
+INCLUDE = re.compile(r'^#include "([\w.]+\.glsl)"$', re.MULTILINE)
+
+
 def shader_text(file: str) -> str:
-    return resources.files("shaders").joinpath(file).read_text()
+    text = resources.files("shaders").joinpath(file).read_text()
+    return INCLUDE.sub(lambda match: shader_text(match.group(1)).rstrip("\n"), text)
 
 
 def stage_source(variant: Variant, stage: str) -> str:
