@@ -39,7 +39,9 @@ def test_a_glut_program_is_found_as_a_scene_of_its_own():
     assert cls.name == "spinning" and tuple(cls.size) == (64, 48)  # glutInitWindowSize, read from the source
 
 
-@pytest.mark.parametrize("name", ["hello", "spinning", "text", "fonts", "strokes", "arguments"])
+@pytest.mark.parametrize(
+    "name", ["hello", "spinning", "text", "fonts", "strokes", "arguments", "multitexture_arb"]
+)
 def test_frames_1_and_30_match_mesa(xvfb, name):
     emulated, _ = frames(name, "emulated", 30)
     native, _ = frames(name, "native", 30)
