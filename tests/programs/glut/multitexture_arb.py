@@ -34,7 +34,7 @@ def display():
     glMatrixMode(GL_MODELVIEW)
     glBegin(GL_QUADS)
     for (x, y), (s, t) in zip(
-        ((-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)), ((0, 0), (1, 0), (1, 1), (0, 1))
+        ((-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)), ((0, 0), (1, 0), (1, 1), (0, 1)), strict=True
     ):
         glColor3f(0.5 + 0.5 * s, 0.7, 1.0 - 0.5 * t)
         glMultiTexCoord2fARB(GL_TEXTURE0_ARB, 2.0 * s, 2.0 * t)
