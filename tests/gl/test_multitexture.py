@@ -468,3 +468,56 @@ def test_interleaved_arrays_fill_the_client_active_unit():
 
     emulated, native = assert_exact(program)
     assert emulated.result is native.result is False
+
+
+def test_sphere_map_on_unit_one_over_a_lit_sphere(xvfb):
+    from raster_harness import match_fraction
+
+    def program(gl):
+        unit_texture(gl, 0, "GL_MODULATE")
+        unit_texture(gl, 1, "GL_ADD")
+        gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+        gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glEnable(gl.GL_TEXTURE_GEN_T)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(-1, 1, -1, 1, -2, 2)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glRotatef(25.0, 1.0, 0.5, 0.0)
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE0, 0.3, 0.6)
+        gl.glutSolidSphere(0.9, 16, 12)
+
+    emulated, native = both(program, SIZE)
+    fraction = match_fraction(emulated.image, native.image)
+    assert fraction >= 0.995, f"only {fraction:.4f} of pixels within 2/255"
+    assert emulated.error == native.error == 0
+
+
+def test_compile_and_execute_keeps_both_units_current():
+    def program(gl):
+        unit_texture(gl, 0, "GL_MODULATE")
+        unit_texture(gl, 1, "GL_ADD")
+        gl.glNewList(3, gl.GL_COMPILE_AND_EXECUTE)
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.7, 0.2)
+        # Triangles: Mesa splits a list's smooth quad on another diagonal while it compiles and
+        # executes than when it plays the list back, with or without texturing.
+        gl.glBegin(gl.GL_TRIANGLES)
+        for i in (0, 1, 2):
+            gl.glColor4f(*COLORS[i])
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE0, *COORDS[0][i])
+            gl.glVertex2f(*[(2, 3), (15, 3), (15, 28)][i])
+        gl.glEnd()
+        gl.glEndList()
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.1, 0.9)
+        # drawn again in place: with unit 1's coordinate of the list, not (0.1, 0.9), it looks the same
+        gl.glCallList(3)  # the list sets unit 1's coordinate again
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        return np.array(gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS)).tolist()
+
+    emulated, native = assert_exact(program)
+    assert np.allclose(emulated.result, native.result)
