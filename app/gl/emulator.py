@@ -59,6 +59,7 @@ from app.gl.state import State
 from app.gl.state_calls import StateCalls
 from app.gl.texgen_calls import TexGenCalls
 from app.gl.texture_calls import TextureCalls
+from app.gl.texture_env_queries import TextureEnvQueries
 from app.gl.vertex_array_calls import VertexArrayCalls
 
 
@@ -80,6 +81,7 @@ class EmulatedGL(
     TextureCalls,
     TexGenCalls,
     MultitextureCalls,
+    TextureEnvQueries,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core

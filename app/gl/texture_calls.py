@@ -89,8 +89,9 @@ class TextureCalls:
             texture = textures.objects.pop(name, None) if name else None
             if texture is not None:
                 texture.release()
-            if name and textures.bound == name:
-                textures.bound = 0  # GL binds the default texture in its place
+            for unit in textures.units if name else ():
+                if unit.bound == name:
+                    unit.bound = 0  # GL binds the default texture in its place, on every unit
 
     @command(flush=False, compiled=IMMEDIATE)
     def glIsTexture(self, texture) -> bool:

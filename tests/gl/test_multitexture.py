@@ -521,3 +521,49 @@ def test_compile_and_execute_keeps_both_units_current():
 
     emulated, native = assert_exact(program)
     assert np.allclose(emulated.result, native.result)
+
+
+def test_deleting_a_texture_unbinds_it_from_every_unit():
+    def program(gl):
+        unit_texture(gl, 0, "GL_MODULATE", name=7)
+        unit_texture(gl, 1, "GL_ADD", name=7)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glDeleteTextures([7])
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        bound = int(gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D))
+        quad(gl)  # both units now have the default texture, which has no image: untextured
+        return bound
+
+    emulated, native = both(program, SIZE)
+    assert_images_equal(emulated.image, native.image)
+    assert emulated.error == native.error == 0 and emulated.result == native.result == 0
+
+
+def test_get_tex_env_answers_the_active_units():
+    def program(gl):
+        unit_texture(gl, 1, "GL_COMBINE")
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.1, 0.7, 0.4, 1.0))
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_DOT3_RGB)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND2_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_ALPHA_SCALE, 4.0)
+        env = gl.GL_TEXTURE_ENV
+        answers = [
+            int(gl.glGetTexEnviv(env, gl.GL_TEXTURE_ENV_MODE)),
+            np.array(gl.glGetTexEnvfv(env, gl.GL_TEXTURE_ENV_COLOR)).tolist(),
+            np.array(gl.glGetTexEnviv(env, gl.GL_TEXTURE_ENV_COLOR)).tolist(),
+            int(gl.glGetTexEnviv(env, gl.GL_COMBINE_RGB)),
+            int(gl.glGetTexEnviv(env, gl.GL_COMBINE_ALPHA)),
+            int(gl.glGetTexEnviv(env, gl.GL_SOURCE2_RGB)),
+            int(gl.glGetTexEnviv(env, gl.GL_OPERAND2_ALPHA)),
+            float(gl.glGetTexEnvfv(env, gl.GL_ALPHA_SCALE)),
+            float(gl.glGetTexEnvfv(env, gl.GL_RGB_SCALE)),
+        ]
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        answers.append(int(gl.glGetTexEnviv(env, gl.GL_TEXTURE_ENV_MODE)))
+        return answers
+
+    emulated, native = both(program, SIZE)
+    assert emulated.result[0] == native.result[0] == 0x8570  # GL_COMBINE
+    assert np.allclose(emulated.result[1], native.result[1])
+    assert emulated.result[2:] == native.result[2:]
+    assert emulated.error == native.error == 0
