@@ -18,7 +18,9 @@
 //   TEXTUREn_BASE (its environment mode and base format, ENV_* and BASE_* below), TEXTUREn_CLAMP_S/T
 //   (GL_CLAMP under GL_LINEAR), TEXGENn_S/T (glTexGen's mode, GEN_* below, or 0); TEXTURE_<MODE>
 //   (some unit uses the mode), TEXGEN (some unit generates), TEXCOORD_UNIFORM (lists' and GLUT
-//   solids' vertices carry no coordinate: the current ones), see app/gl/texturing.py.
+//   solids' vertices carry no coordinate: the current ones), see app/gl/texturing.py; a unit under
+//   GL_COMBINE also has TEXTUREn_COMBINE_RGB/ALPHA and TEXTUREn_OPERANDS_RGB/ALPHA
+//   (shaders/texture_combine.glsl, included below).
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
 //   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded),
 //   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position),
