@@ -46,33 +46,25 @@ class MultitextureCalls:
         """PyOpenGL's check that ARB_multitexture is there: it is."""
         return True
 
-    def multi_texcoord(self, name: str, texture, values) -> None:
-        """glMultiTexCoord's body: the unit's current coordinate, padded to (s, t, r, q)."""
-        unit = self._unit(name, texture)
-        if unit is None:
-            return
-        if not 1 <= len(values) <= 4:
-            raise TypeError(f"{name}: 1 to 4 coordinates, not {len(values)}")
-        checked_numbers(name, values)
-        strq = tuple(float(v) for v in values)
-        self.current.set_texcoord(strq + (0.0, 0.0, 0.0, 1.0)[len(strq) :], unit)
+    def multi_texcoord_refused(self, name: str, texture, values) -> None:
+        """What a glMultiTexCoord the fast path turned down does: the error or the refusal."""
+        if self._unit(name, texture) is not None:
+            raise TypeError(f"{name}: {name[15]} coordinates, not {len(values)}")
 
 
 def _spelling(name: str, count: int, vector: bool):
-    if vector:
+    """glMultiTexCoord<count><type>[v]: the unit's current coordinate, padded to (s, t, r, q). It is
+    per vertex, so the common case is one dictionary look-up, the number check and one call."""
+    pad = (0.0, 0.0, 0.0, 1.0)[count:]
 
-        def call(self, texture, v):
-            values = tuple(v)
-            if len(values) != count:
-                raise TypeError(f"{name}: {count} coordinates, not {len(values)}")
-            self.multi_texcoord(name, texture, values)
-
-    else:
-
-        def call(self, texture, *values):
-            if len(values) != count:
-                raise TypeError(f"{name}: {count} coordinates, not {len(values)}")
-            self.multi_texcoord(name, texture, values)
+    def call(self, texture, *values):
+        if vector and len(values) == 1:
+            values = tuple(values[0])
+        unit = UNIT_ENUMS.get(texture)
+        if unit is None or len(values) != count:
+            return self.multi_texcoord_refused(name, texture, values)
+        checked_numbers(name, values)
+        self.current.set_texcoord(tuple(map(float, values)) + pad, unit)
 
     call.__name__ = call.__qualname__ = name
     return call

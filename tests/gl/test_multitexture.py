@@ -567,3 +567,27 @@ def test_get_tex_env_answers_the_active_units():
     assert np.allclose(emulated.result[1], native.result[1])
     assert emulated.result[2:] == native.result[2:]
     assert emulated.error == native.error == 0
+
+
+def test_every_spelling_sets_the_units_coordinate():
+    import app
+
+    with app.headless(SIZE) as gl:
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        for name, args, expected in (
+            ("glMultiTexCoord1s", (3,), (3.0, 0.0, 0.0, 1.0)),
+            ("glMultiTexCoord2iv", ((1, 2),), (1.0, 2.0, 0.0, 1.0)),
+            ("glMultiTexCoord3d", (0.5, 0.25, 0.125), (0.5, 0.25, 0.125, 1.0)),
+            ("glMultiTexCoord4fvARB", ((0.1, 0.2, 0.3, 0.4),), (0.1, 0.2, 0.3, 0.4)),
+        ):
+            getattr(gl, name)(gl.GL_TEXTURE1, *args)
+            assert np.allclose(gl.glGetFloatv(gl.GL_CURRENT_TEXTURE_COORDS), expected), name
+        with pytest.raises(TypeError, match="glMultiTexCoord2f: 2 coordinates, not 3"):
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.1, 0.2, 0.3)
+        with pytest.raises(TypeError, match="glMultiTexCoord2f"):
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE1, "0.1", 0.2)
+        # Mesa takes such a target's low 3 bits as the unit and records nothing (measured); the
+        # emulation records GL_INVALID_ENUM, as GL does for a target that is no GL_TEXTUREi.
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE_2D, 0.1, 0.2)
+        assert gl.glGetError() == gl.GL_INVALID_ENUM
+        assert gl.glGetError() == 0
