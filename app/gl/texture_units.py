@@ -5,7 +5,8 @@ calls, glMatrixMode(GL_TEXTURE) and glEnable change; glClientActiveTexture the o
 glTexCoordPointer and glEnableClientState(GL_TEXTURE_COORD_ARRAY) change.
 
 The emulation has UNITS units and reports that many as GL_MAX_TEXTURE_UNITS (Mesa's llvmpipe
-reports 8): every textured vertex carries the coordinates of all of them, 4 floats a unit.
+reports 8). A textured vertex carries unit 0's coordinate alone while only unit 0 textures, else
+every unit's, 4 floats a unit (app/gl/batch.py's _TEX and _MULTI layouts).
 
 Unit 0's enables stay in `State.enabled`, where everything that predates the units reads them;
 the other units keep theirs in `TextureUnit.enabled` (`unit_enables`)."""
@@ -13,6 +14,8 @@ the other units keep theirs in `TextureUnit.enabled` (`unit_enables`)."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from app.enums import GL
 from app.gl.matrix_stack import MatrixStack
@@ -24,16 +27,18 @@ GL_TEXTURE0 = GL["GL_TEXTURE0"]
 UNIT_ENUMS = {GL_TEXTURE0 + i: i for i in range(UNITS)}
 # The units a program may name that the emulation does not have (Mesa's 8, and GL's 32 names).
 OTHER_UNIT_ENUMS = set(range(GL_TEXTURE0 + UNITS, GL_TEXTURE0 + 32))
-# What glEnable switches per texture unit.
-UNIT_CAPS = {GL["GL_TEXTURE_2D"], GL["GL_TEXTURE_GEN_S"], GL["GL_TEXTURE_GEN_T"]}
-for _name in ("GL_TEXTURE_1D", "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q"):
-    UNIT_CAPS.add(GL[_name])
+# What glEnable switches per texture unit (GL_TEXTURE_1D, r and q too, for whoever enables them).
+UNIT_CAPS = {
+    GL[name] for name in ("GL_TEXTURE_1D", "GL_TEXTURE_2D", *(f"GL_TEXTURE_GEN_{c}" for c in "STRQ"))
+}
 GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
 START_TEXCOORD = (0.0, 0.0, 0.0, 1.0)
 
 
 @dataclass
 class TextureUnit:
+    """One texture unit's state, with GL's initial values."""
+
     bound: int = 0  # the GL_TEXTURE_2D binding
     env_mode: int = GL["GL_MODULATE"]
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)  # GL_TEXTURE_ENV_COLOR, GL_BLEND's constant
@@ -71,11 +76,5 @@ UNIT_QUERIES = {
     GL["GL_CLIENT_ACTIVE_TEXTURE"]: lambda s: GL_TEXTURE0 + s.textures.client_active,
     GL["GL_MAX_TEXTURE_UNITS"]: lambda s: UNITS,
     GL["GL_MAX_TEXTURE_COORDS"]: lambda s: UNITS,
-    GL["GL_CURRENT_TEXTURE_COORDS"]: lambda s: _array(s.current.texcoords[s.textures.active]),
+    GL["GL_CURRENT_TEXTURE_COORDS"]: lambda s: np.array(s.current.texcoords[s.textures.active], np.float64),
 }
-
-
-def _array(values):
-    import numpy as np
-
-    return np.array(values, dtype=np.float64)
