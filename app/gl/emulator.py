@@ -51,6 +51,7 @@ from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
 from app.gl.matrix_calls import MatrixCalls
 from app.gl.meshes import MeshCache
+from app.gl.multitexture_calls import MultitextureCalls
 from app.gl.pixel_rectangles import PixelRectangles
 from app.gl.program_selection import ProgramSelection
 from app.gl.programs import ProgramCache, stage_source
@@ -59,6 +60,7 @@ from app.gl.state import State
 from app.gl.state_calls import StateCalls
 from app.gl.texgen_calls import TexGenCalls
 from app.gl.texture_calls import TextureCalls
+from app.gl.texture_env_queries import TextureEnvQueries
 from app.gl.vertex_array_calls import VertexArrayCalls
 
 
@@ -80,6 +82,8 @@ class EmulatedGL(
     TextureCalls,
     TexGenCalls,
     EvaluatorCalls,
+    MultitextureCalls,
+    TextureEnvQueries,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core

@@ -312,7 +312,7 @@ def test_unsupported_modes_name_the_function():
 
     with app.headless(SIZE) as gl:
         with pytest.raises(NotImplementedError, match="glTexEnv"):
-            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_ADD)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_LOD_BIAS, 1)
         with pytest.raises(NotImplementedError, match="glTexImage2D"):  # no level 0 yet
             gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
         with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
@@ -462,8 +462,9 @@ def test_the_listed_shader_has_the_texture_block_only_when_texturing():
         gl.glEnable(gl.GL_TEXTURE_2D)
         textured_quad(gl)
         (plain_key, _, plain, _), (key, _, fragment, _) = gl.generated_shaders()
-        assert "texture=()" in plain_key and "texture=('modulate', 'rgba'" in key
-        assert "u_texture" not in expanded(plain) and "u_texture" in expanded(fragment)
+        assert "texture=()" in plain_key and "texture=((('modulate', 'rgba'" in key
+        assert "u_texture" not in expanded(plain) and "u_texture0" in expanded(fragment)
+        assert "u_texture1" not in expanded(fragment)  # unit 1 is off: none of its code
         assert gl.glGetError() == 0
 
 
