@@ -214,6 +214,12 @@ class DisplayLists:
         self._load(self._unknown_view())
         self.compiling.view = self._unknown_view()
 
+    def forget_current(self) -> None:
+        """While compiling: what is current after the command just recorded is unknown to the list
+        (a glPopAttrib may restore any of it), as after a nested glCallList."""
+        self._load(self._unknown_view())
+        self.compiling.view = self._unknown_view()
+
     @contextmanager
     def _outside(self, gl):
         """The state as it is outside the list being compiled (with GL_COMPILE_AND_EXECUTE, after

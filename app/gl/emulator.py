@@ -30,6 +30,9 @@ import numpy as np
 from app.context import CoreContext
 from app.enums import GL, extensions
 from app.gl.assembly import PrimitiveAssembly
+from app.gl.attribute_calls import AttributeCalls
+from app.gl.attribute_groups import CLIENT_SAVED, SAVED
+from app.gl.attribute_stack import AttributeStack
 from app.gl.bitmap_calls import BitmapCalls
 from app.gl.client_arrays import ClientArrays
 from app.gl.clip_plane_calls import ClipPlaneCalls
@@ -56,6 +59,7 @@ from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
+from app.gl.string_calls import StringCalls
 from app.gl.texgen_calls import TexGenCalls
 from app.gl.texture_calls import TextureCalls
 from app.gl.vertex_array_calls import VertexArrayCalls
@@ -76,6 +80,8 @@ class EmulatedGL(
     RasterCalls,
     VertexArrayCalls,
     BitmapCalls,
+    AttributeCalls,
+    StringCalls,
     TextureCalls,
     TexGenCalls,
 ):
@@ -100,6 +106,9 @@ class EmulatedGL(
         self.pixels = PixelRectangles(
             self.ctx, self.driver, self.state, self.programs, self.draw, self.framebuffer
         )
+        # glPushAttrib's and glPushClientAttrib's stacks (app/gl/attribute_groups.py lists their state).
+        self.attributes = AttributeStack(SAVED, with_enables=True)
+        self.client_attributes = AttributeStack(CLIENT_SAVED, with_enables=False)
         install_on_namespace(self)
         self.ctx.enable_only(moderngl.PROGRAM_POINT_SIZE)
 

@@ -11,6 +11,7 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
+from app.gl.state_queries import NAMESPACE_QUERIES, UNIMPLEMENTED_CAPS, to_integers
 
 # Capabilities the emulation implements.
 CAPABILITIES = {
@@ -207,7 +208,12 @@ class StateCalls:
     def glIsEnabled(self, cap) -> bool:
         if cap in CLIENT_ARRAYS:  # vertex arrays: client state (app/gl/client_arrays.py)
             return int(cap) in self.client_arrays.enabled
-        return int(cap) in self.state.enabled
+        if cap in self.capabilities:
+            return int(cap) in self.state.enabled
+        if cap in UNIMPLEMENTED_CAPS:  # never changed: glEnable of one raises
+            return UNIMPLEMENTED_CAPS[cap]
+        self.errors.record("GL_INVALID_ENUM", f"glIsEnabled({cap})")
+        return False
 
     @command()
     def glDepthFunc(self, func) -> None:
@@ -251,29 +257,48 @@ class StateCalls:
         return self.errors.take()
 
     # --- glGet* ----------------------------------------------------------------------
-    def _query(self, pname) -> np.ndarray | float:
+    def _query(self, function: str, pname) -> np.ndarray | float | None:
+        """The value as glGetDoublev gives it; None (and GL_INVALID_ENUM) for a number that is no
+        GL enum; a GL enum the emulation does not answer raises NotImplementedError."""
         if pname in self.capabilities:
             return float(int(pname) in self.state.enabled)
+        if pname in CLIENT_ARRAYS:
+            return float(int(pname) in self.client_arrays.enabled)
         query = QUERIES.get(pname)
-        if query is None:
-            raise unsupported("glGet", f"pname {pname}")
-        return query(self.state)
+        if query is not None:
+            return query(self.state)
+        query = NAMESPACE_QUERIES.get(pname)
+        if query is not None:
+            return query(self)
+        if pname in UNIMPLEMENTED_CAPS:
+            return float(UNIMPLEMENTED_CAPS[pname])
+        if pname in GL.values():
+            raise unsupported(function, f"pname {pname}")
+        self.errors.record("GL_INVALID_ENUM", f"{function}({pname})")
+        return None
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetDoublev(self, pname):
-        return self._query(pname)
+        value = self._query("glGetDoublev", pname)
+        if value is None or isinstance(value, np.ndarray):
+            return value
+        return np.float64(value)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetFloatv(self, pname):
-        value = self._query(pname)
+        value = self._query("glGetFloatv", pname)
+        if value is None:
+            return None
         return value.astype(np.float32) if isinstance(value, np.ndarray) else np.float32(value)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetIntegerv(self, pname):
-        value = self._query(pname)
-        return np.rint(value).astype(np.int32) if isinstance(value, np.ndarray) else np.int32(round(value))
+        value = self._query("glGetIntegerv", pname)
+        return None if value is None else to_integers(int(pname), value)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetBooleanv(self, pname):
-        value = self._query(pname)
+        value = self._query("glGetBooleanv", pname)
+        if value is None:
+            return None
         return (value != 0).astype(np.uint8) if isinstance(value, np.ndarray) else np.uint8(value != 0)

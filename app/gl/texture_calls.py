@@ -274,6 +274,10 @@ class TextureCalls:
         for pname, wrap in (("GL_TEXTURE_WRAP_S", texture.wrap_s), ("GL_TEXTURE_WRAP_T", texture.wrap_t)):
             driver.glTexParameteri(GL_TEXTURE_2D, GL[pname], clamp if wrap == GL_CLAMP else wrap)
 
+    def apply_texture_parameters(self, texture: TextureObject) -> None:
+        """The texture's sampler state given to the driver again (glPopAttrib's GL_TEXTURE_BIT)."""
+        self._apply_parameters(texture)
+
     @command()
     def glTexParameteri(self, target, pname, param) -> None:
         if not self._check_target("glTexParameter", target):

@@ -1,0 +1,104 @@
+"""What glGet* and glIsEnabled answer beyond the state tables' own `QUERIES` (app/gl/state_calls.py):
+the queries that read a stage rather than `State` (the attribute stacks, display lists, client
+arrays), how each value converts to glGetIntegerv's integers, and glIsEnabled of the GL 1.x–2.1
+capabilities the emulation does not implement (their initial values: nothing can have changed
+them, since glEnable of one raises NotImplementedError).
+
+Conversions, as Mesa's get.c makes them: a colour, a normal or a depth value (`NORMALIZED`) maps
+[-1, 1] linearly onto the whole int range (2147483647 · x, truncated); other floats round to the
+nearest integer, halves away from zero; glGetBooleanv is "not zero"."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.attribute_stack import MAX_DEPTH
+from app.gl.client_arrays import COLOR_ARRAY, NORMAL_ARRAY, TEXTURE_COORD_ARRAY, VERTEX_ARRAY
+from app.gl.display_lists import MAX_LIST_NESTING
+
+
+def _pointer_query(array: int, attribute: str, default: int):
+    def query(gl):
+        pointer = gl.client_arrays.pointers.get(array)
+        return default if pointer is None else getattr(pointer, attribute)
+
+    return query
+
+
+GL_FLOAT = GL["GL_FLOAT"]
+# pname -> the value, read from the namespace.
+NAMESPACE_QUERIES = {
+    GL["GL_ATTRIB_STACK_DEPTH"]: lambda gl: gl.attributes.depth,
+    GL["GL_CLIENT_ATTRIB_STACK_DEPTH"]: lambda gl: gl.client_attributes.depth,
+    GL["GL_MAX_ATTRIB_STACK_DEPTH"]: lambda gl: MAX_DEPTH,
+    GL["GL_MAX_CLIENT_ATTRIB_STACK_DEPTH"]: lambda gl: MAX_DEPTH,
+    GL["GL_TEXTURE_STACK_DEPTH"]: lambda gl: gl.state.texture.depth,
+    GL["GL_CURRENT_TEXTURE_COORDS"]: lambda gl: np.array(gl.state.current.texcoord, dtype=np.float64),
+    GL["GL_STENCIL_VALUE_MASK"]: lambda gl: gl.state.fragment.stencil_func[2],
+    GL["GL_STENCIL_WRITEMASK"]: lambda gl: gl.state.fragment.stencil_write_mask,
+    GL["GL_LIST_BASE"]: lambda gl: gl.lists.base,
+    GL["GL_MAX_LIST_NESTING"]: lambda gl: MAX_LIST_NESTING,
+    GL["GL_RGBA_MODE"]: lambda gl: 1,
+    GL["GL_INDEX_MODE"]: lambda gl: 0,
+    GL["GL_RED_BITS"]: lambda gl: 8,
+    GL["GL_GREEN_BITS"]: lambda gl: 8,
+    GL["GL_BLUE_BITS"]: lambda gl: 8,
+    GL["GL_ALPHA_BITS"]: lambda gl: 8,
+    GL["GL_DEPTH_BITS"]: lambda gl: 24,
+    GL["GL_VERTEX_ARRAY_SIZE"]: _pointer_query(VERTEX_ARRAY, "size", 4),
+    GL["GL_VERTEX_ARRAY_TYPE"]: _pointer_query(VERTEX_ARRAY, "type", GL_FLOAT),
+    GL["GL_VERTEX_ARRAY_STRIDE"]: _pointer_query(VERTEX_ARRAY, "stride", 0),
+    GL["GL_NORMAL_ARRAY_TYPE"]: _pointer_query(NORMAL_ARRAY, "type", GL_FLOAT),
+    GL["GL_NORMAL_ARRAY_STRIDE"]: _pointer_query(NORMAL_ARRAY, "stride", 0),
+    GL["GL_COLOR_ARRAY_SIZE"]: _pointer_query(COLOR_ARRAY, "size", 4),
+    GL["GL_COLOR_ARRAY_TYPE"]: _pointer_query(COLOR_ARRAY, "type", GL_FLOAT),
+    GL["GL_COLOR_ARRAY_STRIDE"]: _pointer_query(COLOR_ARRAY, "stride", 0),
+    GL["GL_TEXTURE_COORD_ARRAY_SIZE"]: _pointer_query(TEXTURE_COORD_ARRAY, "size", 4),
+    GL["GL_TEXTURE_COORD_ARRAY_TYPE"]: _pointer_query(TEXTURE_COORD_ARRAY, "type", GL_FLOAT),
+    GL["GL_TEXTURE_COORD_ARRAY_STRIDE"]: _pointer_query(TEXTURE_COORD_ARRAY, "stride", 0),
+}
+
+# The pnames whose integer query maps [-1, 1] onto the int range (Mesa's TYPE_FLOATN, TYPE_DOUBLEN).
+NORMALIZED = {
+    GL[name]
+    for name in (
+        "GL_CURRENT_COLOR",
+        "GL_CURRENT_NORMAL",
+        "GL_CURRENT_RASTER_COLOR",
+        "GL_COLOR_CLEAR_VALUE",
+        "GL_DEPTH_CLEAR_VALUE",
+        "GL_DEPTH_RANGE",
+        "GL_FOG_COLOR",
+        "GL_LIGHT_MODEL_AMBIENT",
+        "GL_BLEND_COLOR",
+        "GL_ALPHA_TEST_REF",
+    )
+}
+
+# GL 1.x–2.1 capabilities the emulation does not implement, and their initial values.
+UNIMPLEMENTED_CAPS = {GL[name]: False for name in (
+    "GL_POINT_SMOOTH", "GL_LINE_SMOOTH", "GL_LINE_STIPPLE", "GL_POLYGON_SMOOTH", "GL_INDEX_LOGIC_OP",
+    "GL_AUTO_NORMAL", "GL_TEXTURE_1D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_R",
+    "GL_TEXTURE_GEN_Q", "GL_COLOR_SUM", "GL_POINT_SPRITE", "GL_VERTEX_PROGRAM_POINT_SIZE",
+    "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE", "GL_INDEX_ARRAY",
+    "GL_EDGE_FLAG_ARRAY", "GL_FOG_COORD_ARRAY", "GL_SECONDARY_COLOR_ARRAY",
+    *(f"GL_MAP{n}_{what}" for n in (1, 2) for what in (
+        "VERTEX_3", "VERTEX_4", "INDEX", "COLOR_4", "NORMAL",
+        "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3", "TEXTURE_COORD_4",
+    )),
+)}  # fmt: skip
+# Dithering and multisampling start enabled (GL 2.1 §4.1.10, §3.2.1); neither changes a picture
+# here (an 8-bit colour buffer, one sample).
+UNIMPLEMENTED_CAPS.update({GL["GL_DITHER"]: True, GL["GL_MULTISAMPLE"]: True})
+
+
+def to_integers(pname: int, value):
+    """glGetIntegerv's answer for a value of glGetDoublev's."""
+    array = np.asarray(value, dtype=np.float64)
+    if pname in NORMALIZED:
+        out = np.trunc(np.clip(array, -1.0, 1.0) * 2147483647.0)
+    else:
+        out = np.where(array >= 0.0, np.floor(array + 0.5), np.ceil(array - 0.5))
+    out = np.clip(out, -2147483648.0, 2147483647.0).astype(np.int32)
+    return out if isinstance(value, np.ndarray) else np.int32(out)
