@@ -35,8 +35,9 @@ NAMESPACE_QUERIES = {
     GL["GL_MAX_CLIENT_ATTRIB_STACK_DEPTH"]: lambda gl: MAX_DEPTH,
     GL["GL_TEXTURE_STACK_DEPTH"]: lambda gl: gl.state.texture.depth,
     GL["GL_CURRENT_TEXTURE_COORDS"]: lambda gl: np.array(gl.state.current.texcoord, dtype=np.float64),
-    GL["GL_STENCIL_VALUE_MASK"]: lambda gl: gl.state.fragment.stencil_func[2],
-    GL["GL_STENCIL_WRITEMASK"]: lambda gl: gl.state.fragment.stencil_write_mask,
+    # The masks as far as the 8 stencil bits reach, as Mesa answers them.
+    GL["GL_STENCIL_VALUE_MASK"]: lambda gl: gl.state.fragment.stencil_func[2] & 0xFF,
+    GL["GL_STENCIL_WRITEMASK"]: lambda gl: gl.state.fragment.stencil_write_mask & 0xFF,
     GL["GL_LIST_BASE"]: lambda gl: gl.lists.base,
     GL["GL_MAX_LIST_NESTING"]: lambda gl: MAX_LIST_NESTING,
     GL["GL_RGBA_MODE"]: lambda gl: 1,
@@ -73,6 +74,9 @@ NORMALIZED = {
         "GL_LIGHT_MODEL_AMBIENT",
         "GL_BLEND_COLOR",
         "GL_ALPHA_TEST_REF",
+        "GL_MODELVIEW_MATRIX",
+        "GL_PROJECTION_MATRIX",
+        "GL_TEXTURE_MATRIX",
     )
 }
 
@@ -97,8 +101,10 @@ def to_integers(pname: int, value):
     """glGetIntegerv's answer for a value of glGetDoublev's."""
     array = np.asarray(value, dtype=np.float64)
     if pname in NORMALIZED:
-        out = np.trunc(np.clip(array, -1.0, 1.0) * 2147483647.0)
+        out = np.trunc(array * 2147483647.0)
     else:
         out = np.where(array >= 0.0, np.floor(array + 0.5), np.ceil(array - 0.5))
-    out = np.clip(out, -2147483648.0, 2147483647.0).astype(np.int32)
+    # Out of range, C's float-to-int conversion gives INT_MIN on the machines Mesa runs on
+    # (measured: a projection matrix's 1.67 reads -2147483648).
+    out = np.where((out > 2147483647.0) | (out < -2147483648.0), -2147483648.0, out).astype(np.int32)
     return out if isinstance(value, np.ndarray) else np.int32(out)

@@ -115,4 +115,6 @@ def upload_texgen(program, state) -> None:
         ("u_texgen_normal_matrix", np.ascontiguousarray(np.linalg.inv(modelview[:3, :3]), np.float32)),
     ):
         if name in program:
-            program[name].write(value.tobytes())
+            # With only GL_TEXTURE_GEN_S on, the compiler keeps only the first plane of each array.
+            uniform = program[name]
+            program[name].write(value.tobytes()[: uniform.array_length * uniform.dimension * 4])

@@ -98,6 +98,19 @@ class NativeGL:
     def glReadPixels(self, *args, **kwargs):
         return self._keeping_pack_state("glReadPixels", args, kwargs)
 
+    # Its glTexImage and glTexSubImage convert their pixels the same way (OpenGL/GL/images.py).
+    def glTexImage1D(self, *args):
+        return self._keeping_pack_state("glTexImage1D", args)
+
+    def glTexImage2D(self, *args):
+        return self._keeping_pack_state("glTexImage2D", args)
+
+    def glTexSubImage1D(self, *args):
+        return self._keeping_pack_state("glTexSubImage1D", args)
+
+    def glTexSubImage2D(self, *args):
+        return self._keeping_pack_state("glTexSubImage2D", args)
+
     def _keeping_pack_state(self, name: str, args, kwargs=None):
         from OpenGL import GL
 
