@@ -46,7 +46,8 @@ class State:
     shade_model: int = GL["GL_SMOOTH"]
     point_size: float = 1.0
     line_width: float = 1.0
-    enabled: set[int] = field(default_factory=set)
+    # GL_DITHER starts on (GL 2.1 §4.1.10) and changes nothing at 8 bits a channel, on Mesa too.
+    enabled: set[int] = field(default_factory=lambda: {GL["GL_DITHER"]})
     depth_func: int = GL["GL_LESS"]
     front_face: int = GL["GL_CCW"]
     cull_face: int = GL["GL_BACK"]

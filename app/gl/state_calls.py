@@ -21,6 +21,7 @@ CAPABILITIES = {
     GL["GL_TEXTURE_GEN_S"],
     GL["GL_TEXTURE_GEN_T"],
     GL["GL_FOG"],
+    GL["GL_DITHER"],  # kept for glIsEnabled and the attribute stacks; no effect on 8-bit colour
     *FRAGMENT_CAPS,
     *CLIP_PLANE_CAPS,
     *LIGHTING_CAPABILITIES,

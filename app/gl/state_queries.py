@@ -92,9 +92,8 @@ UNIMPLEMENTED_CAPS = {GL[name]: False for name in (
         "TEXTURE_COORD_1", "TEXTURE_COORD_2", "TEXTURE_COORD_3", "TEXTURE_COORD_4",
     )),
 )}  # fmt: skip
-# Dithering and multisampling start enabled (GL 2.1 §4.1.10, §3.2.1); neither changes a picture
-# here (an 8-bit colour buffer, one sample).
-UNIMPLEMENTED_CAPS.update({GL["GL_DITHER"]: True, GL["GL_MULTISAMPLE"]: True})
+# Multisampling starts enabled (GL 2.1 §3.2.1); it changes nothing with one sample a pixel.
+UNIMPLEMENTED_CAPS[GL["GL_MULTISAMPLE"]] = True
 
 
 def to_integers(pname: int, value):

@@ -130,6 +130,7 @@ def _color_buffer(gl) -> None:
     gl.glAlphaFunc(gl.GL_GREATER, 0.3)
     gl.glColorMask(1, 0, 1, 1)
     gl.glLogicOp(gl.GL_XOR)
+    gl.glDisable(gl.GL_DITHER)
 
 
 def _depth_buffer(gl) -> None:
@@ -229,7 +230,7 @@ def toggle_enables(gl) -> None:
     """Every capability of the groups flipped from `base`, and nothing else (GL_ENABLE_BIT)."""
     # Not the lights (Mesa's GL_ENABLE_BIT leaves them: test_attribute_stacks.py pins it) nor
     # GL_COLOR_MATERIAL (enabling it sets the material, which GL_ENABLE_BIT does not restore).
-    for cap in ("GL_LIGHTING", "GL_DEPTH_TEST"):
+    for cap in ("GL_LIGHTING", "GL_DEPTH_TEST", "GL_DITHER"):
         gl.glDisable(getattr(gl, cap))
     for cap in ("GL_CULL_FACE", "GL_POLYGON_OFFSET_FILL",
                 "GL_POLYGON_STIPPLE", "GL_BLEND", "GL_ALPHA_TEST", "GL_COLOR_LOGIC_OP",

@@ -165,3 +165,22 @@ def test_unknown_pnames_of_the_getters():
             assert gl.glGetError() == gl.GL_INVALID_ENUM
         with pytest.raises(NotImplementedError, match="glGetIntegerv: pname"):
             gl.glGetIntegerv(gl.GL_ACCUM_RED_BITS)
+
+
+@pytest.mark.parametrize("dither", [True, False])
+def test_dither_is_kept_and_changes_no_pixel(dither):
+    """GL_DITHER starts on and is accepted both ways; at 8 bits a channel Mesa's picture is the
+    same with it on or off, and so is the emulation's: a smooth ramp, exactly equal."""
+    from tests.lighting_harness import assert_matches
+
+    def program(gl):
+        assert gl.glIsEnabled(gl.GL_DITHER)
+        (gl.glEnable if dither else gl.glDisable)(gl.GL_DITHER)
+        assert bool(gl.glIsEnabled(gl.GL_DITHER)) == dither
+        gl.glBegin(gl.GL_QUADS)
+        for x, y, c in ((-1, -1, 0.0), (1, -1, 1.0), (1, 1, 1.0), (-1, 1, 0.0)):
+            gl.glColor3f(0.3 * c, 0.6 * c, c)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+
+    assert_matches(program, (64, 8), at_least=1.0)
