@@ -60,6 +60,58 @@ NAMESPACE_QUERIES = {
     GL["GL_TEXTURE_COORD_ARRAY_STRIDE"]: _pointer_query(TEXTURE_COORD_ARRAY, "stride", 0),
 }
 
+
+def _driver_limit(key: str):
+    def query(gl):
+        value = gl.ctx.info[key]
+        return np.array(value, dtype=np.float64) if isinstance(value, tuple) else float(value)
+
+    return query
+
+
+# Limits the emulation has because its driver has them: what the core context reports (line
+# widths and point sizes are drawn by the driver, textures and the viewport are its own).
+NAMESPACE_QUERIES.update(
+    {
+        GL[pname]: _driver_limit(key)
+        for pname, key in (
+            ("GL_MAX_TEXTURE_SIZE", "GL_MAX_TEXTURE_SIZE"),
+            ("GL_MAX_VIEWPORT_DIMS", "GL_MAX_VIEWPORT_DIMS"),
+            ("GL_POINT_SIZE_RANGE", "GL_POINT_SIZE_RANGE"),
+            ("GL_ALIASED_POINT_SIZE_RANGE", "GL_POINT_SIZE_RANGE"),
+            ("GL_POINT_SIZE_GRANULARITY", "GL_POINT_SIZE_GRANULARITY"),
+            ("GL_LINE_WIDTH_RANGE", "GL_SMOOTH_LINE_WIDTH_RANGE"),
+            ("GL_LINE_WIDTH_GRANULARITY", "GL_SMOOTH_LINE_WIDTH_GRANULARITY"),
+            ("GL_ALIASED_LINE_WIDTH_RANGE", "GL_ALIASED_LINE_WIDTH_RANGE"),
+            ("GL_SUBPIXEL_BITS", "GL_SUBPIXEL_BITS"),
+        )
+    }
+)
+# State the emulation has no call to change (each such call raises NotImplementedError), so it
+# keeps GL's initial value; and the buffers it does not have.
+CONSTANTS = {
+    "GL_EDGE_FLAG": 1.0,  # glEdgeFlag is not emulated
+    "GL_AUX_BUFFERS": 0.0,
+    "GL_STEREO": 0.0,
+    "GL_SAMPLE_BUFFERS": 0.0,
+    "GL_SAMPLES": 0.0,
+    "GL_ACCUM_RED_BITS": 0.0,
+    "GL_ACCUM_GREEN_BITS": 0.0,
+    "GL_ACCUM_BLUE_BITS": 0.0,
+    "GL_ACCUM_ALPHA_BITS": 0.0,
+    "GL_PACK_SWAP_BYTES": 0.0,
+    "GL_PACK_LSB_FIRST": 0.0,
+    "GL_UNPACK_SWAP_BYTES": 0.0,
+    "GL_UNPACK_LSB_FIRST": 0.0,
+    "GL_MAP_COLOR": 0.0,  # glPixelTransfer is not emulated
+    "GL_MAP_STENCIL": 0.0,
+    "GL_INDEX_SHIFT": 0.0,
+    "GL_INDEX_OFFSET": 0.0,
+    **{f"GL_{c}_SCALE": 1.0 for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH")},
+    **{f"GL_{c}_BIAS": 0.0 for c in ("RED", "GREEN", "BLUE", "ALPHA", "DEPTH")},
+}
+NAMESPACE_QUERIES.update({GL[name]: (lambda v: lambda gl: v)(value) for name, value in CONSTANTS.items()})
+
 # The pnames whose integer query maps [-1, 1] onto the int range (Mesa's TYPE_FLOATN, TYPE_DOUBLEN).
 NORMALIZED = {
     GL[name]

@@ -164,7 +164,7 @@ def test_unknown_pnames_of_the_getters():
             assert getattr(gl, getter)(0x1234) is None
             assert gl.glGetError() == gl.GL_INVALID_ENUM
         with pytest.raises(NotImplementedError, match="glGetIntegerv: pname"):
-            gl.glGetIntegerv(gl.GL_ACCUM_RED_BITS)
+            gl.glGetIntegerv(gl.GL_CURRENT_RASTER_DISTANCE)
 
 
 @pytest.mark.parametrize("dither", [True, False])
