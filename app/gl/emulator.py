@@ -59,6 +59,7 @@ from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
+from app.gl.state_getters import StateGetterCalls
 from app.gl.string_calls import StringCalls
 from app.gl.texgen_calls import TexGenCalls
 from app.gl.texture_calls import TextureCalls
@@ -82,6 +83,7 @@ class EmulatedGL(
     BitmapCalls,
     AttributeCalls,
     StringCalls,
+    StateGetterCalls,
     TextureCalls,
     TexGenCalls,
 ):

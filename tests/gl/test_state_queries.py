@@ -184,3 +184,42 @@ def test_dither_is_kept_and_changes_no_pixel(dither):
         gl.glEnd()
 
     assert_matches(program, (64, 8), at_least=1.0)
+
+
+def _getter_answers(gl) -> dict:
+    out = {}
+    for function in ("glGetTexEnvfv", "glGetTexEnviv"):
+        for pname in ("GL_TEXTURE_ENV_MODE", "GL_TEXTURE_ENV_COLOR"):
+            out[function, pname] = getattr(gl, function)(gl.GL_TEXTURE_ENV, getattr(gl, pname))
+    for function in ("glGetTexGenfv", "glGetTexGeniv", "glGetTexGendv"):
+        for coord in ("GL_S", "GL_T"):
+            for pname in ("GL_TEXTURE_GEN_MODE", "GL_OBJECT_PLANE", "GL_EYE_PLANE"):
+                out[function, coord, pname] = getattr(gl, function)(getattr(gl, coord), getattr(gl, pname))
+    out["glGetPolygonStipple"] = gl.glGetPolygonStipple()
+    return out
+
+
+@pytest.mark.parametrize("changed", [False, True], ids=["initial", "changed"])
+def test_tex_env_tex_gen_and_stipple_getters(changed):
+    """Each answer's type, shape and value as PyOpenGL's on Mesa (a scalar where GL gives one
+    value; the environment colour as integers on the int range; planes truncated)."""
+    import struct
+
+    answers = {}
+    for fixed_function in ("emulated", "native"):
+        with app.headless((8, 8), backend="auto", fixed_function=fixed_function) as gl:
+            if changed:
+                gl.glTranslatef(0.5, -1.0, 0.0)
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL)
+                gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.3, 0.6, 0.9, 1.0))
+                gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+                gl.glTexGenfv(gl.GL_T, gl.GL_OBJECT_PLANE, (2.4, -3.5, 0.25, 1.0))
+                gl.glTexGenfv(gl.GL_S, gl.GL_EYE_PLANE, (1.0, 2.0, 0.5, 0.0))
+                gl.glPolygonStipple(struct.pack("32I", *(0x80000001 + i * 0x01010100 for i in range(32))))
+            answers[fixed_function] = _getter_answers(gl)
+            assert gl.glGetError() == 0
+    for key, theirs in answers["native"].items():
+        ours = answers["emulated"][key]
+        assert type(ours) is type(theirs) and np.shape(ours) == np.shape(theirs), key
+        assert np.asarray(ours).dtype == np.asarray(theirs).dtype, key
+        np.testing.assert_allclose(ours, theirs, rtol=1e-6, err_msg=str(key))
