@@ -80,16 +80,40 @@ GROUP_CAPS: dict[int, tuple[int, ...]] = {
 }
 
 
+_IMMUTABLE = {int, float, bool, str, bytes, tuple, frozenset, type(None)}
+
+
+def copied(value):
+    """A copy that later GL calls cannot change: the state's values are numbers, tuples and small
+    dataclasses of them (a Light, a MaterialState, TexGen's lists of planes), so lists, dicts,
+    sets and objects are copied down to their immutable leaves. Several times cheaper than a deep
+    copy (the lighting group's eight lights are most of a push)."""
+    kind = type(value)
+    if kind in _IMMUTABLE:
+        return value
+    if kind is list:
+        return [copied(v) for v in value]
+    if kind is dict:
+        return {k: copied(v) for k, v in value.items()}
+    if kind is set:
+        return set(value)
+    if hasattr(value, "__dict__") and not hasattr(value, "__slots__"):
+        out = object.__new__(kind)
+        out.__dict__.update({k: v if type(v) in _IMMUTABLE else copied(v) for k, v in vars(value).items()})
+        return out
+    return copy.deepcopy(value)
+
+
 @dataclass(frozen=True)
 class Fields:
-    """Attributes `names` of the object `owner(gl)` returns, copied with `copier` (a deep copy: the
-    values are plain tuples, numbers and small dataclasses; client pointers are copied shallowly,
-    since GL saves the pointer, not the caller's array)."""
+    """Attributes `names` of the object `owner(gl)` returns, copied with `copier` when pushed and
+    put back as they are when popped (the entry leaves the stack). Client pointers are copied
+    shallowly (`copy.copy`): GL saves the pointer, not the caller's array."""
 
     group: int
     owner: Callable
     names: tuple[str, ...]
-    copier: Callable = copy.deepcopy
+    copier: Callable = copied
 
     def snapshot(self, gl) -> tuple:
         owner = self.owner(gl)
@@ -98,7 +122,7 @@ class Fields:
     def restore(self, gl, saved: tuple) -> None:
         owner = self.owner(gl)
         for name, value in zip(self.names, saved, strict=True):
-            setattr(owner, name, self.copier(value))  # a copy again: the stack entry may pop twice
+            setattr(owner, name, value)
 
 
 @dataclass(frozen=True)
