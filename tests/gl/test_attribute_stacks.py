@@ -306,3 +306,34 @@ def test_mesa_leaves_the_lights_to_the_lighting_group():
                 gl.glEnable(gl.GL_LIGHT1)
                 gl.glPopAttrib()
                 assert bool(gl.glIsEnabled(gl.GL_LIGHT1)) == bool(after[1]), fixed_function
+
+
+def test_texture_bit_rebinds_a_texture_deleted_in_between():
+    """The bound texture deleted after the push: the pop binds its name again, as Mesa does."""
+
+    def program(gl):
+        scene.base(gl)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+        gl.glPushAttrib(gl.GL_TEXTURE_BIT)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP)
+        gl.glDeleteTextures([1])
+        gl.glPopAttrib()
+
+    assert_queries_match(program, SIZE)
+    with app.headless(SIZE, backend="auto") as gl:
+        program(gl)
+        assert gl.glIsTexture(1)
+
+
+def test_pop_in_a_list_compiled_and_executed():
+    def program(gl):
+        scene.base(gl)
+        gl.glPushAttrib(gl.GL_POINT_BIT | gl.GL_LIGHTING_BIT)
+        gl.glNewList(20, gl.GL_COMPILE_AND_EXECUTE)
+        gl.glPointSize(7.0)
+        gl.glPopAttrib()
+        gl.glPushAttrib(gl.GL_FOG_BIT)
+        gl.glEndList()
+        gl.glPopAttrib()
+
+    assert_queries_match(program, SIZE)
