@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import ctypes
 
-_u, _i, _p, _f = ctypes.c_uint, ctypes.c_int, ctypes.c_void_p, ctypes.c_float
+_u, _i, _p, _f, _d = ctypes.c_uint, ctypes.c_int, ctypes.c_void_p, ctypes.c_float, ctypes.c_double
 
 SIGNATURES = {
     "glPixelStorei": (None, [_u, _i]),
@@ -28,6 +28,7 @@ SIGNATURES = {
     "glEnable": (None, [_u]),
     "glDisable": (None, [_u]),
     "glPolygonOffset": (None, [_f, _f]),
+    "glDepthRange": (None, [_d, _d]),
     "glBlendColor": (None, [_f, _f, _f, _f]),
     "glScissor": (None, [_i, _i, _i, _i]),
     "glColorMask": (None, [_u, _u, _u, _u]),

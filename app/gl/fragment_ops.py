@@ -44,6 +44,7 @@ class FragmentOpsDriver:
         self.ctx = ctx
         self.driver = driver
         self._raw: tuple | None = None  # the offset and blend colour last given to the driver
+        self._depth_range: tuple | None = None  # glDepthRange as last given to the driver
 
     def flags(self, state) -> int:
         """The moderngl enable flag the state adds (blending)."""
@@ -59,6 +60,12 @@ class FragmentOpsDriver:
         # moderngl applies a framebuffer's scissor and masks when it is bound (`use`), not when
         # they are set: they are set for its later binds and given to the driver for this draw.
         fbo, driver = ctx.fbo, self.driver
+        # Geometry maps its depth through glDepthRange; a pixel rectangle's quad lies at the raster
+        # position's window z, which glRasterPos mapped already.
+        depth_range = state.depth_range if polygons else (0.0, 1.0)
+        if depth_range != self._depth_range:
+            driver.glDepthRange(*depth_range)
+            self._depth_range = depth_range
         scissor = (ops.scissor or (0, 0, state.width, state.height)) if GL_SCISSOR_TEST in enabled else None
         fbo.scissor = scissor
         fbo.color_mask = ops.color_mask
@@ -104,6 +111,7 @@ class FragmentOpsDriver:
 
     def forget(self) -> None:
         self._raw = None
+        self._depth_range = None
 
     def leave(self, fbo) -> None:
         """The driver's state back to what other drawing on the context expects (the window's
@@ -117,6 +125,8 @@ class FragmentOpsDriver:
         d.glColorMask(1, 1, 1, 1)
         d.glDepthMask(1)
         d.glStencilMask(0xFFFFFFFF)
+        d.glDepthRange(0.0, 1.0)
+        self._depth_range = (0.0, 1.0)
         for cap in (*OFFSET_CAPS, *CLIP_PLANE_CAPS, GL_COLOR_LOGIC_OP, GL_STENCIL_TEST):
             d.glDisable(cap)
         self._raw = None
