@@ -33,6 +33,12 @@ DEPTH_FUNCS = {
 }
 
 
+def _raster_color(s) -> np.ndarray:
+    if s.raster.lit:  # GL lit it; the emulation keeps the unlit colour (app/gl/state.py)
+        raise unsupported("glGet", "GL_CURRENT_RASTER_COLOR of a raster position set with GL_LIGHTING on")
+    return np.array(s.raster.color)
+
+
 # glGet* answers: pname -> the value from the state (built once, not per call).
 QUERIES = {
     GL["GL_MODELVIEW_MATRIX"]: lambda s: transforms.to_gl(s.modelview.top, np.float64),
@@ -47,7 +53,7 @@ QUERIES = {
     GL["GL_DEPTH_CLEAR_VALUE"]: lambda s: s.clear_depth,
     GL["GL_CURRENT_RASTER_POSITION"]: lambda s: np.array(s.raster.window + (s.raster.clip_w,)),
     GL["GL_CURRENT_RASTER_POSITION_VALID"]: lambda s: float(s.raster.valid),
-    GL["GL_CURRENT_RASTER_COLOR"]: lambda s: np.array(s.raster.color),
+    GL["GL_CURRENT_RASTER_COLOR"]: lambda s: _raster_color(s),
     GL["GL_MATRIX_MODE"]: lambda s: s.matrix_mode,
     GL["GL_MODELVIEW_STACK_DEPTH"]: lambda s: s.modelview.depth,
     GL["GL_PROJECTION_STACK_DEPTH"]: lambda s: s.projection.depth,

@@ -165,6 +165,10 @@ def test_unknown_pnames_of_the_getters():
             assert gl.glGetError() == gl.GL_INVALID_ENUM
         with pytest.raises(NotImplementedError, match="glGetIntegerv: pname"):
             gl.glGetIntegerv(gl.GL_CURRENT_RASTER_DISTANCE)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glRasterPos2f(0.0, 0.0)  # GL lights the raster colour: not emulated, so not answered
+        with pytest.raises(NotImplementedError, match="GL_CURRENT_RASTER_COLOR"):
+            gl.glGetFloatv(gl.GL_CURRENT_RASTER_COLOR)
 
 
 @pytest.mark.parametrize("dither", [True, False])
