@@ -7,9 +7,13 @@ from __future__ import annotations
 
 import math
 
+from app.enums import GL
 from app.gl.bitmap import unpack_bits
 from app.gl.commands import command, unsupported
 from app.gl.state import RasterPosition
+from app.gl.texturing import texture_inputs
+
+GL_ALPHA_TEST = GL["GL_ALPHA_TEST"]
 
 # Mesa adds this before flooring the corner (main/drawpix.c), so a raster position a rounding error
 # below an integer still lands on it.
@@ -34,6 +38,11 @@ class BitmapCalls:
         x, y, z = raster.window
         if mask.size and raster.lit:
             raise unsupported("glBitmap", "a raster position set with GL_LIGHTING on (its lit colour)")
+        if mask.size:  # GL alpha-tests and textures a bitmap's fragments; its quad does neither
+            if GL_ALPHA_TEST in self.state.enabled:
+                raise unsupported("glBitmap", "GL_ALPHA_TEST enabled")
+            if texture_inputs(self.state) is not None:
+                raise unsupported("glBitmap", "GL_TEXTURE_2D enabled with a complete texture bound")
         if mask.size:
             x0 = math.floor(x + EPSILON - xorig)
             y0 = math.floor(y + EPSILON - yorig)

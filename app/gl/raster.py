@@ -19,6 +19,7 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import changes_fragments
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
 from app.gl.state import RasterPosition
+from app.gl.texturing import texture_inputs
 
 TEXTURE_KIND_BY_TYPE = {GL["GL_UNSIGNED_BYTE"]: "unorm8", GL["GL_BYTE"]: "snorm8"}
 # A signed byte (indexed by its bits) as the 8-bit colour buffer stores it: c/127, −128 as −1,
@@ -157,11 +158,14 @@ class RasterCalls:
         self.pixels.draw_rectangle(texture, width, height)
 
     def _refuse_shaded_rectangles(self, function: str) -> None:
-        """GL fogs a pixel rectangle by the raster position's distance and alpha-tests it; the
-        pixel-rectangle program does neither, so those states are refused rather than ignored."""
+        """GL fogs a pixel rectangle by the raster position's distance, alpha-tests it and
+        textures it with the raster position's texture coordinate; the pixel-rectangle program
+        does none of it, so those states are refused rather than ignored."""
         for cap in ("GL_FOG", "GL_ALPHA_TEST"):
             if GL[cap] in self.state.enabled:
                 raise unsupported(function, f"{cap} enabled")
+        if texture_inputs(self.state) is not None:
+            raise unsupported(function, "GL_TEXTURE_2D enabled with a complete texture bound")
 
     def _draws_pixels_directly(self, fmt, gl_type) -> bool:
         """Whether the image can go straight into the colour buffer: unzoomed, each pixel lands on
