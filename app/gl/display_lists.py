@@ -131,6 +131,8 @@ class DisplayLists:
         self.compiling: Compiling | None = None
         self.base = 0
         self.depth = 0  # glCallList nesting
+        # The list being compiled while a command runs outside it (glGet's GL_LIST_INDEX sees it).
+        self.suspended: Compiling | None = None
 
     def release(self) -> None:
         """Every list's buffers and vertex arrays (the context is going away)."""
@@ -230,6 +232,7 @@ class DisplayLists:
         view = self._values()
         self._load(compiling.real)
         self.compiling = None
+        self.suspended = compiling
         self.assembly.sink = self.batch
         try:
             if compiling.mode == GL_COMPILE_AND_EXECUTE:
@@ -241,6 +244,7 @@ class DisplayLists:
             self.batch.flush()
             self._load(view)
             self.compiling = compiling
+            self.suspended = None
             self.assembly.sink = self
 
     def outside_list(self, gl, function, args, kwargs):

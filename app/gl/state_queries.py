@@ -26,6 +26,14 @@ def _pointer_query(array: int, attribute: str, default: int):
     return query
 
 
+def _list_being_compiled(attribute: str):
+    def query(gl):
+        compiling = gl.lists.compiling or gl.lists.suspended  # glGet runs outside the list
+        return 0 if compiling is None else getattr(compiling, attribute)
+
+    return query
+
+
 GL_FLOAT = GL["GL_FLOAT"]
 # pname -> the value, read from the namespace.
 NAMESPACE_QUERIES = {
@@ -39,6 +47,8 @@ NAMESPACE_QUERIES = {
     GL["GL_STENCIL_VALUE_MASK"]: lambda gl: gl.state.fragment.stencil_func[2] & 0xFF,
     GL["GL_STENCIL_WRITEMASK"]: lambda gl: gl.state.fragment.stencil_write_mask & 0xFF,
     GL["GL_LIST_BASE"]: lambda gl: gl.lists.base,
+    GL["GL_LIST_INDEX"]: _list_being_compiled("name"),
+    GL["GL_LIST_MODE"]: _list_being_compiled("mode"),
     GL["GL_MAX_LIST_NESTING"]: lambda gl: MAX_LIST_NESTING,
     GL["GL_RGBA_MODE"]: lambda gl: 1,
     GL["GL_INDEX_MODE"]: lambda gl: 0,

@@ -227,3 +227,18 @@ def test_tex_env_tex_gen_and_stipple_getters(changed):
         assert type(ours) is type(theirs) and np.shape(ours) == np.shape(theirs), key
         assert np.asarray(ours).dtype == np.asarray(theirs).dtype, key
         np.testing.assert_allclose(ours, theirs, rtol=1e-6, err_msg=str(key))
+
+
+def test_list_index_and_mode_while_compiling():
+    for fixed_function in ("emulated", "native"):
+        with app.headless((8, 8), backend="auto", fixed_function=fixed_function) as gl:
+            seen = [(gl.glGetIntegerv(gl.GL_LIST_INDEX), gl.glGetIntegerv(gl.GL_LIST_MODE))]
+            for name, mode in ((7, gl.GL_COMPILE), (9, gl.GL_COMPILE_AND_EXECUTE)):
+                gl.glNewList(name, mode)
+                seen.append((gl.glGetIntegerv(gl.GL_LIST_INDEX), gl.glGetIntegerv(gl.GL_LIST_MODE)))
+                gl.glEndList()
+            seen.append((gl.glGetIntegerv(gl.GL_LIST_INDEX), gl.glGetIntegerv(gl.GL_LIST_MODE)))
+            assert seen == [(0, 0), (7, gl.GL_COMPILE), (9, gl.GL_COMPILE_AND_EXECUTE), (0, 0)], (
+                fixed_function
+            )
+            assert gl.glGetError() == 0
