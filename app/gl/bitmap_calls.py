@@ -53,4 +53,5 @@ class BitmapCalls:
             valid=True,
             color=raster.color,
             lit=raster.lit,
+            distance=raster.distance,
         )

@@ -61,12 +61,13 @@ class RasterCalls:
         eye = s.modelview.top.astype(f4) @ np.array([x, y, z, w], dtype=f4)
         clip = s.projection.top.astype(f4) @ eye
         cw = clip[3]
+        old = s.raster
         if not clip_planes.inside(s, eye):  # the user's planes clip the raster position too
-            s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)
+            s.raster = RasterPosition(window=old.window, valid=False, color=old.color, distance=old.distance)
             return
         # Mesa's clip test: -w <= x, y, z <= w (so w = 0 with x = y = z = 0 is inside).
         if not bool(np.all(np.abs(clip[:3]) <= cw)):
-            s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)
+            s.raster = RasterPosition(window=old.window, valid=False, color=old.color, distance=old.distance)
             return
         ndc = clip[:3] * (f4(1.0) / cw if cw != 0 else f4(1.0))
         vx, vy, vw, vh = s.viewport
@@ -79,7 +80,10 @@ class RasterCalls:
             float(ndc[2] * half_d + (f4(far) + f4(near)) / f4(2)),
         )
         lit = GL["GL_LIGHTING"] in s.enabled
-        s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit)
+        distance = float(np.sqrt(eye[:3] @ eye[:3]))  # in float32, as Mesa's
+        s.raster = RasterPosition(
+            window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit, distance=distance
+        )
 
     @command()
     def glWindowPos3d(self, x, y, z) -> None:

@@ -28,6 +28,7 @@ class RasterPosition:
     # Set by glRasterPos with GL_LIGHTING on: GL then lights the raster colour, which the emulation
     # does not compute, so what draws in it (glBitmap) refuses instead of using the unlit colour.
     lit: bool = False
+    distance: float = 0.0  # GL_CURRENT_RASTER_DISTANCE: the eye position's length (0 after glWindowPos)
 
 
 @dataclass

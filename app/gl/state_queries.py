@@ -46,6 +46,7 @@ NAMESPACE_QUERIES = {
     # The masks as far as the 8 stencil bits reach, as Mesa answers them.
     GL["GL_STENCIL_VALUE_MASK"]: lambda gl: gl.state.fragment.stencil_func[2] & 0xFF,
     GL["GL_STENCIL_WRITEMASK"]: lambda gl: gl.state.fragment.stencil_write_mask & 0xFF,
+    GL["GL_CURRENT_RASTER_DISTANCE"]: lambda gl: gl.state.raster.distance,
     GL["GL_LIST_BASE"]: lambda gl: gl.lists.base,
     GL["GL_LIST_INDEX"]: _list_being_compiled("name"),
     GL["GL_LIST_MODE"]: _list_being_compiled("mode"),

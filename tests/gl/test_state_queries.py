@@ -164,7 +164,7 @@ def test_unknown_pnames_of_the_getters():
             assert getattr(gl, getter)(0x1234) is None
             assert gl.glGetError() == gl.GL_INVALID_ENUM
         with pytest.raises(NotImplementedError, match="glGetIntegerv: pname"):
-            gl.glGetIntegerv(gl.GL_CURRENT_RASTER_DISTANCE)
+            gl.glGetIntegerv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
         gl.glEnable(gl.GL_LIGHTING)
         gl.glRasterPos2f(0.0, 0.0)  # GL lights the raster colour: not emulated, so not answered
         with pytest.raises(NotImplementedError, match="GL_CURRENT_RASTER_COLOR"):
@@ -242,3 +242,16 @@ def test_list_index_and_mode_while_compiling():
                 fixed_function
             )
             assert gl.glGetError() == 0
+
+
+def test_raster_distance_after_raster_pos_window_pos_and_bitmaps():
+    from tests.gl.attribute_scene import BITMAP
+
+    def program(gl):
+        gl.glTranslatef(0.3, 0.4, -0.5)
+        gl.glRasterPos3f(0.5, 0.0, 0.5)
+        gl.glBitmap(8, 8, 0.0, 0.0, 3.0, 1.0, BITMAP)  # moves the position, keeps the distance
+        gl.glRasterPos3f(0.0, 0.0, 9.0)  # clipped: invalid, the distance as it was
+
+    assert_queries_match(program)
+    assert_queries_match(lambda gl: (gl.glRasterPos2f(0.2, 0.1), gl.glWindowPos2f(3.0, 3.0)))
