@@ -337,3 +337,31 @@ def test_pop_in_a_list_compiled_and_executed():
         gl.glPopAttrib()
 
     assert_queries_match(program, SIZE)
+
+
+def test_texture_bit_restores_the_bound_objects_parameters():
+    """GL_TEXTURE_BIT saves the bound texture's parameters (filters, wraps), not only the binding:
+    a magnified texture drawn after the pop is sampled as before the push, on both pipelines."""
+
+    def program(gl):
+        scene.base(gl)
+        gl.glDisable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glPushAttrib(gl.GL_TEXTURE_BIT)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 2)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+        gl.glPopAttrib()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glColor3f(1.0, 1.0, 1.0)
+        gl.glBegin(gl.GL_QUADS)  # texture 1, nearest and repeating twice across: a sharp checker
+        for s, t, x, y in ((0, 0, -0.9, -0.9), (2, 0, 0.9, -0.9), (2, 2, 0.9, 0.9), (0, 2, -0.9, 0.9)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+
+    assert_matches(program, SIZE, at_least=1.0)
+    # Sharp: nearest sampling leaves the texture's two colours and the background (linear would
+    # blend the two).
+    assert len(np.unique(render(program, SIZE).reshape(-1, 4), axis=0)) == 3
