@@ -25,7 +25,6 @@ class AttributeCalls:
             self.lists.record(self, type(self)._pop_attrib, (), {}, False)
             self.lists.forget_current()
             return
-        self.batch.flush()
         self._pop_attrib()
 
     def _pop_attrib(self) -> None:
