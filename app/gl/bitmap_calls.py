@@ -54,4 +54,5 @@ class BitmapCalls:
             color=raster.color,
             lit=raster.lit,
             distance=raster.distance,
+            texcoord=raster.texcoord,
         )

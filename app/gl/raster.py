@@ -63,11 +63,11 @@ class RasterCalls:
         cw = clip[3]
         old = s.raster
         if not clip_planes.inside(s, eye):  # the user's planes clip the raster position too
-            s.raster = RasterPosition(window=old.window, valid=False, color=old.color, distance=old.distance)
+            s.raster = replace(old, valid=False)
             return
         # Mesa's clip test: -w <= x, y, z <= w (so w = 0 with x = y = z = 0 is inside).
         if not bool(np.all(np.abs(clip[:3]) <= cw)):
-            s.raster = RasterPosition(window=old.window, valid=False, color=old.color, distance=old.distance)
+            s.raster = replace(old, valid=False)
             return
         ndc = clip[:3] * (f4(1.0) / cw if cw != 0 else f4(1.0))
         vx, vy, vw, vh = s.viewport
@@ -81,8 +81,18 @@ class RasterCalls:
         )
         lit = GL["GL_LIGHTING"] in s.enabled
         distance = float(np.sqrt(eye[:3] @ eye[:3]))  # in float32, as Mesa's
+        texcoord = None
+        if GL["GL_TEXTURE_GEN_S"] not in s.enabled and GL["GL_TEXTURE_GEN_T"] not in s.enabled:
+            transformed = s.texture.top.astype(f4) @ np.array(s.current.texcoord, dtype=f4)
+            texcoord = tuple(float(v) for v in transformed)
         s.raster = RasterPosition(
-            window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit, distance=distance
+            window=window,
+            clip_w=float(cw),
+            valid=True,
+            color=s.current.color,
+            lit=lit,
+            distance=distance,
+            texcoord=texcoord,
         )
 
     @command()
@@ -90,7 +100,10 @@ class RasterCalls:
         near, far = self.state.depth_range
         depth = near + min(max(float(z), 0.0), 1.0) * (far - near)
         self.state.raster = RasterPosition(
-            window=(float(x), float(y), depth), valid=True, color=self.state.current.color
+            window=(float(x), float(y), depth),
+            valid=True,
+            color=self.state.current.color,
+            texcoord=tuple(float(v) for v in self.state.current.texcoord),  # untransformed (GL 1.4)
         )
 
     # --- glPixelStore, glPixelZoom -----------------------------------------------------

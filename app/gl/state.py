@@ -29,6 +29,9 @@ class RasterPosition:
     # does not compute, so what draws in it (glBitmap) refuses instead of using the unlit colour.
     lit: bool = False
     distance: float = 0.0  # GL_CURRENT_RASTER_DISTANCE: the eye position's length (0 after glWindowPos)
+    # GL_CURRENT_RASTER_TEXTURE_COORDS: the current one through the texture matrix; None where
+    # glTexGen would have generated it (not computed for the raster position).
+    texcoord: tuple | None = (0.0, 0.0, 0.0, 1.0)
 
 
 @dataclass

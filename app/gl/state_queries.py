@@ -15,6 +15,7 @@ import numpy as np
 from app.enums import GL
 from app.gl.attribute_stack import MAX_DEPTH
 from app.gl.client_arrays import COLOR_ARRAY, NORMAL_ARRAY, TEXTURE_COORD_ARRAY, VERTEX_ARRAY
+from app.gl.commands import unsupported
 from app.gl.display_lists import MAX_LIST_NESTING
 
 
@@ -34,6 +35,14 @@ def _list_being_compiled(attribute: str):
     return query
 
 
+def _raster_texcoord(raster) -> np.ndarray:
+    if raster.texcoord is None:
+        raise unsupported(
+            "glGet", "GL_CURRENT_RASTER_TEXTURE_COORDS of a raster position set with glTexGen on"
+        )
+    return np.array(raster.texcoord, dtype=np.float64)
+
+
 GL_FLOAT = GL["GL_FLOAT"]
 # pname -> the value, read from the namespace.
 NAMESPACE_QUERIES = {
@@ -47,6 +56,7 @@ NAMESPACE_QUERIES = {
     GL["GL_STENCIL_VALUE_MASK"]: lambda gl: gl.state.fragment.stencil_func[2] & 0xFF,
     GL["GL_STENCIL_WRITEMASK"]: lambda gl: gl.state.fragment.stencil_write_mask & 0xFF,
     GL["GL_CURRENT_RASTER_DISTANCE"]: lambda gl: gl.state.raster.distance,
+    GL["GL_CURRENT_RASTER_TEXTURE_COORDS"]: lambda gl: _raster_texcoord(gl.state.raster),
     GL["GL_LIST_BASE"]: lambda gl: gl.lists.base,
     GL["GL_LIST_INDEX"]: _list_being_compiled("name"),
     GL["GL_LIST_MODE"]: _list_being_compiled("mode"),

@@ -97,8 +97,10 @@ def _change(rng: np.random.Generator):
             gl.glLogicOp(gl.GL_XOR if k % 2 else gl.GL_AND),
             gl.glBlendEquation(gl.GL_FUNC_SUBTRACT),
         )
-    # Unlit: GL lights a raster colour set with lighting on, which the emulation refuses to answer.
-    return lambda gl: (gl.glDisable(gl.GL_LIGHTING), gl.glRasterPos2f(v[0] - 0.5, v[1] - 0.5))
+    # Unlit and without texgen: GL lights the raster colour and generates its texture coordinate,
+    # which the emulation refuses to answer.
+    return lambda gl: (gl.glDisable(gl.GL_LIGHTING), gl.glDisable(gl.GL_TEXTURE_GEN_S),
+                       gl.glRasterPos2f(v[0] - 0.5, v[1] - 0.5))  # fmt: skip
 
 
 def random_sequence(rng: np.random.Generator):

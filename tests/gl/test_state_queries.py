@@ -164,7 +164,7 @@ def test_unknown_pnames_of_the_getters():
             assert getattr(gl, getter)(0x1234) is None
             assert gl.glGetError() == gl.GL_INVALID_ENUM
         with pytest.raises(NotImplementedError, match="glGetIntegerv: pname"):
-            gl.glGetIntegerv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
+            gl.glGetIntegerv(gl.GL_CURRENT_INDEX)
         gl.glEnable(gl.GL_LIGHTING)
         gl.glRasterPos2f(0.0, 0.0)  # GL lights the raster colour: not emulated, so not answered
         with pytest.raises(NotImplementedError, match="GL_CURRENT_RASTER_COLOR"):
@@ -255,3 +255,22 @@ def test_raster_distance_after_raster_pos_window_pos_and_bitmaps():
 
     assert_queries_match(program)
     assert_queries_match(lambda gl: (gl.glRasterPos2f(0.2, 0.1), gl.glWindowPos2f(3.0, 3.0)))
+
+
+def test_raster_texture_coordinates_through_the_texture_matrix():
+    def program(gl):
+        gl.glTexCoord4f(0.2, 0.4, 0.6, 2.0)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glTranslatef(0.5, 0.0, 0.0)
+        gl.glScalef(2.0, 3.0, 1.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glRasterPos2f(0.0, 0.0)
+
+    assert_queries_match(program)
+    assert_queries_match(lambda gl: (program(gl), gl.glWindowPos2f(1.0, 1.0)))  # untransformed
+    assert_queries_match(lambda gl: (program(gl), gl.glRasterPos3f(0.0, 0.0, 9.0)))  # kept
+    with app.headless((8, 8), backend="auto") as gl:
+        gl.glEnable(gl.GL_TEXTURE_GEN_S)
+        gl.glRasterPos2f(0.0, 0.0)
+        with pytest.raises(NotImplementedError, match="GL_CURRENT_RASTER_TEXTURE_COORDS"):
+            gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS)
