@@ -132,6 +132,8 @@ class DisplayLists:
         self.compiling: Compiling | None = None
         self.base = 0
         self.depth = 0  # glCallList nesting
+        # The list being compiled while a command runs outside it (glGet's GL_LIST_INDEX sees it).
+        self.suspended: Compiling | None = None
 
     def release(self) -> None:
         """Every list's buffers and vertex arrays (the context is going away)."""
@@ -220,6 +222,12 @@ class DisplayLists:
         self._load(self._unknown_view())
         self.compiling.view = self._unknown_view()
 
+    def forget_current(self) -> None:
+        """While compiling: what is current after the command just recorded is unknown to the list
+        (a glPopAttrib may restore any of it), as after a nested glCallList."""
+        self._load(self._unknown_view())
+        self.compiling.view = self._unknown_view()
+
     @contextmanager
     def _outside(self, gl):
         """The state as it is outside the list being compiled (with GL_COMPILE_AND_EXECUTE, after
@@ -230,6 +238,7 @@ class DisplayLists:
         view = self._values()
         self._load(compiling.real)
         self.compiling = None
+        self.suspended = compiling
         self.assembly.sink = self.batch
         try:
             if compiling.mode == GL_COMPILE_AND_EXECUTE:
@@ -241,6 +250,7 @@ class DisplayLists:
             self.batch.flush()
             self._load(view)
             self.compiling = compiling
+            self.suspended = None
             self.assembly.sink = self
 
     def outside_list(self, gl, function, args, kwargs):

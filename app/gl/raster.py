@@ -19,6 +19,7 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import changes_fragments
 from app.gl.pixel_store import COMPONENTS, TYPES, readable_pointer, set_store, writable_pointer
 from app.gl.state import RasterPosition
+from app.gl.texturing import texture_inputs
 
 TEXTURE_KIND_BY_TYPE = {GL["GL_UNSIGNED_BYTE"]: "unorm8", GL["GL_BYTE"]: "snorm8"}
 # A signed byte (indexed by its bits) as the 8-bit colour buffer stores it: c/127, −128 as −1,
@@ -60,12 +61,13 @@ class RasterCalls:
         eye = s.modelview.top.astype(f4) @ np.array([x, y, z, w], dtype=f4)
         clip = s.projection.top.astype(f4) @ eye
         cw = clip[3]
+        old = s.raster
         if not clip_planes.inside(s, eye):  # the user's planes clip the raster position too
-            s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)
+            s.raster = replace(old, valid=False)
             return
         # Mesa's clip test: -w <= x, y, z <= w (so w = 0 with x = y = z = 0 is inside).
         if not bool(np.all(np.abs(clip[:3]) <= cw)):
-            s.raster = RasterPosition(window=s.raster.window, valid=False, color=s.raster.color)
+            s.raster = replace(old, valid=False)
             return
         ndc = clip[:3] * (f4(1.0) / cw if cw != 0 else f4(1.0))
         vx, vy, vw, vh = s.viewport
@@ -78,14 +80,30 @@ class RasterCalls:
             float(ndc[2] * half_d + (f4(far) + f4(near)) / f4(2)),
         )
         lit = GL["GL_LIGHTING"] in s.enabled
-        s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit)
+        distance = float(np.sqrt(eye[:3] @ eye[:3]))  # in float32, as Mesa's
+        texcoord = None
+        if GL["GL_TEXTURE_GEN_S"] not in s.enabled and GL["GL_TEXTURE_GEN_T"] not in s.enabled:
+            transformed = s.texture.top.astype(f4) @ np.array(s.current.texcoord, dtype=f4)
+            texcoord = tuple(float(v) for v in transformed)
+        s.raster = RasterPosition(
+            window=window,
+            clip_w=float(cw),
+            valid=True,
+            color=s.current.color,
+            lit=lit,
+            distance=distance,
+            texcoord=texcoord,
+        )
 
     @command()
     def glWindowPos3d(self, x, y, z) -> None:
         near, far = self.state.depth_range
         depth = near + min(max(float(z), 0.0), 1.0) * (far - near)
         self.state.raster = RasterPosition(
-            window=(float(x), float(y), depth), valid=True, color=self.state.current.color
+            window=(float(x), float(y), depth),
+            valid=True,
+            color=self.state.current.color,
+            texcoord=tuple(float(v) for v in self.state.current.texcoord),  # untransformed (GL 1.4)
         )
 
     # --- glPixelStore, glPixelZoom -----------------------------------------------------
@@ -157,11 +175,14 @@ class RasterCalls:
         self.pixels.draw_rectangle(texture, width, height)
 
     def _refuse_shaded_rectangles(self, function: str) -> None:
-        """GL fogs a pixel rectangle by the raster position's distance and alpha-tests it; the
-        pixel-rectangle program does neither, so those states are refused rather than ignored."""
+        """GL fogs a pixel rectangle by the raster position's distance, alpha-tests it and
+        textures it with the raster position's texture coordinate; the pixel-rectangle program
+        does none of it, so those states are refused rather than ignored."""
         for cap in ("GL_FOG", "GL_ALPHA_TEST"):
             if GL[cap] in self.state.enabled:
                 raise unsupported(function, f"{cap} enabled")
+        if texture_inputs(self.state) is not None:
+            raise unsupported(function, "GL_TEXTURE_2D enabled with a complete texture bound")
 
     def _draws_pixels_directly(self, fmt, gl_type) -> bool:
         """Whether the image can go straight into the colour buffer: unzoomed, each pixel lands on

@@ -29,6 +29,10 @@ class RasterPosition:
     # Set by glRasterPos with GL_LIGHTING on: GL then lights the raster colour, which the emulation
     # does not compute, so what draws in it (glBitmap) refuses instead of using the unlit colour.
     lit: bool = False
+    distance: float = 0.0  # GL_CURRENT_RASTER_DISTANCE: the eye position's length (0 after glWindowPos)
+    # GL_CURRENT_RASTER_TEXTURE_COORDS: the current one through the texture matrix; None where
+    # glTexGen would have generated it (not computed for the raster position).
+    texcoord: tuple | None = (0.0, 0.0, 0.0, 1.0)
 
 
 @dataclass
@@ -46,7 +50,8 @@ class State:
     shade_model: int = GL["GL_SMOOTH"]
     point_size: float = 1.0
     line_width: float = 1.0
-    enabled: set[int] = field(default_factory=set)
+    # GL_DITHER starts on (GL 2.1 §4.1.10) and changes nothing at 8 bits a channel, on Mesa too.
+    enabled: set[int] = field(default_factory=lambda: {GL["GL_DITHER"]})
     depth_func: int = GL["GL_LESS"]
     front_face: int = GL["GL_CCW"]
     cull_face: int = GL["GL_BACK"]

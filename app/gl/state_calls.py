@@ -12,6 +12,7 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.evaluator_state import EVALUATOR_CAPS, EVALUATOR_QUERIES
 from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
+from app.gl.state_queries import NAMESPACE_QUERIES, UNIMPLEMENTED_CAPS, to_integers
 from app.gl.texture_units import UNIT_QUERIES, enables_for
 
 # Capabilities the emulation implements.
@@ -22,6 +23,7 @@ CAPABILITIES = {
     GL["GL_TEXTURE_GEN_S"],
     GL["GL_TEXTURE_GEN_T"],
     GL["GL_FOG"],
+    GL["GL_DITHER"],  # kept for glIsEnabled and the attribute stacks; no effect on 8-bit colour
     *FRAGMENT_CAPS,
     *CLIP_PLANE_CAPS,
     *LIGHTING_CAPABILITIES,
@@ -32,6 +34,12 @@ POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
 DEPTH_FUNCS = {
     GL[f"GL_{n}"] for n in ("NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS")
 }
+
+
+def _raster_color(s) -> np.ndarray:
+    if s.raster.lit:  # GL lit it; the emulation keeps the unlit colour (app/gl/state.py)
+        raise unsupported("glGet", "GL_CURRENT_RASTER_COLOR of a raster position set with GL_LIGHTING on")
+    return np.array(s.raster.color)
 
 
 # glGet* answers: pname -> the value from the state (built once, not per call).
@@ -48,7 +56,7 @@ QUERIES = {
     GL["GL_DEPTH_CLEAR_VALUE"]: lambda s: s.clear_depth,
     GL["GL_CURRENT_RASTER_POSITION"]: lambda s: np.array(s.raster.window + (s.raster.clip_w,)),
     GL["GL_CURRENT_RASTER_POSITION_VALID"]: lambda s: float(s.raster.valid),
-    GL["GL_CURRENT_RASTER_COLOR"]: lambda s: np.array(s.raster.color),
+    GL["GL_CURRENT_RASTER_COLOR"]: lambda s: _raster_color(s),
     GL["GL_MATRIX_MODE"]: lambda s: s.matrix_mode,
     GL["GL_MODELVIEW_STACK_DEPTH"]: lambda s: s.modelview.depth,
     GL["GL_PROJECTION_STACK_DEPTH"]: lambda s: s.projection.depth,
@@ -213,7 +221,12 @@ class StateCalls:
     def glIsEnabled(self, cap) -> bool:
         if cap in CLIENT_ARRAYS:  # vertex arrays: client state (app/gl/client_arrays.py)
             return self.client_arrays.is_enabled(int(cap), self.state.textures.client_active)
-        return int(cap) in enables_for(self.state, cap)
+        if cap in self.capabilities:
+            return int(cap) in enables_for(self.state, cap)
+        if cap in UNIMPLEMENTED_CAPS:  # never changed: glEnable of one raises
+            return UNIMPLEMENTED_CAPS[cap]
+        self.errors.record("GL_INVALID_ENUM", f"glIsEnabled({cap})")
+        return False
 
     @command()
     def glDepthFunc(self, func) -> None:
@@ -257,29 +270,48 @@ class StateCalls:
         return self.errors.take()
 
     # --- glGet* ----------------------------------------------------------------------
-    def _query(self, pname) -> np.ndarray | float:
+    def _query(self, function: str, pname) -> np.ndarray | float | None:
+        """The value as glGetDoublev gives it; None (and GL_INVALID_ENUM) for a number that is no
+        GL enum; a GL enum the emulation does not answer raises NotImplementedError."""
         if pname in self.capabilities:
             return float(int(pname) in enables_for(self.state, pname))
+        if pname in CLIENT_ARRAYS:
+            return float(self.client_arrays.is_enabled(int(pname), self.state.textures.client_active))
         query = QUERIES.get(pname)
-        if query is None:
-            raise unsupported("glGet", f"pname {pname}")
-        return query(self.state)
+        if query is not None:
+            return query(self.state)
+        query = NAMESPACE_QUERIES.get(pname)
+        if query is not None:
+            return query(self)
+        if pname in UNIMPLEMENTED_CAPS:
+            return float(UNIMPLEMENTED_CAPS[pname])
+        if pname in GL.values():
+            raise unsupported(function, f"pname {pname}")
+        self.errors.record("GL_INVALID_ENUM", f"{function}({pname})")
+        return None
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetDoublev(self, pname):
-        return self._query(pname)
+        value = self._query("glGetDoublev", pname)
+        if value is None or isinstance(value, np.ndarray):
+            return value
+        return np.float64(value)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetFloatv(self, pname):
-        value = self._query(pname)
+        value = self._query("glGetFloatv", pname)
+        if value is None:
+            return None
         return value.astype(np.float32) if isinstance(value, np.ndarray) else np.float32(value)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetIntegerv(self, pname):
-        value = self._query(pname)
-        return np.rint(value).astype(np.int32) if isinstance(value, np.ndarray) else np.int32(round(value))
+        value = self._query("glGetIntegerv", pname)
+        return None if value is None else to_integers(int(pname), value)
 
     @command(flush=False, compiled=IMMEDIATE)
     def glGetBooleanv(self, pname):
-        value = self._query(pname)
+        value = self._query("glGetBooleanv", pname)
+        if value is None:
+            return None
         return (value != 0).astype(np.uint8) if isinstance(value, np.ndarray) else np.uint8(value != 0)

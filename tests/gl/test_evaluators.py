@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import app
-from tests.lighting_harness import assert_matches, camera
+from tests.lighting_harness import assert_matches, camera, render
 
 # The Red Book's bezcurve.c control points, and a 4x4 patch in the spirit of bezsurf.c.
 CURVE = [[-4.0, -4.0, 0.0], [-2.0, 4.0, 0.0], [2.0, -4.0, 0.0], [4.0, 4.0, 0.0]]
@@ -528,3 +528,26 @@ def test_auto_normal_on_a_map_of_order_one_is_refused_by_name():
         gl.glDisable(gl.GL_AUTO_NORMAL)
         gl.glEvalMesh2(gl.GL_LINE, 0, 1, 0, 1)  # a line, without the normal: drawn
         assert gl.glGetError() == 0
+
+
+def test_push_attrib_eval_bit_restores_the_grid_and_enables_not_the_maps():
+    """GL_EVAL_BIT saves the grid and the map and GL_AUTO_NORMAL enables, but not the maps' points
+    (GL 2.1's table 6.39 puts them in no group): after the pop the grid and enables are back and
+    the new map stays, as Mesa draws it."""
+
+    def program(gl, disturb):
+        bezsurf(gl, "GL_FILL")
+        if disturb:
+            gl.glPushAttrib(gl.GL_EVAL_BIT)
+            gl.glMapGrid2f(3, 0.0, 1.0, 2, 0.0, 1.0)
+            gl.glDisable(gl.GL_AUTO_NORMAL)
+            gl.glDisable(gl.GL_MAP2_VERTEX_3)
+        gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 0.0, 1.0, patch(3, 3))
+        if disturb:
+            gl.glPopAttrib()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEvalMesh2(gl.GL_FILL, 0, 8, 0, 8)
+
+    assert assert_matches(lambda gl: program(gl, True), (32, 32)) == 1.0
+    popped = render(lambda gl: program(gl, True), (32, 32))
+    assert np.array_equal(popped, render(lambda gl: program(gl, False), (32, 32)))

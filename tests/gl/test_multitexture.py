@@ -591,3 +591,52 @@ def test_every_spelling_sets_the_units_coordinate():
         gl.glMultiTexCoord2f(gl.GL_TEXTURE_2D, 0.1, 0.2)
         assert gl.glGetError() == gl.GL_INVALID_ENUM
         assert gl.glGetError() == 0
+
+
+def test_push_attrib_saves_and_restores_every_units_texture_state_and_enables():
+    """GL_TEXTURE_BIT saves each unit's binding, environment and the active unit, GL_ENABLE_BIT each
+    unit's enables (GL 1.3 §6.1.14): after the pop the quad is the one of never having changed
+    them, on both pipelines."""
+
+    def setup(gl):
+        unit_texture(gl, 0, "GL_MODULATE")
+        unit_texture(gl, 1, "GL_ADD")
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.1, 0.7, 0.4, 0.8))
+
+    def disturbed(gl):
+        setup(gl)
+        gl.glPushAttrib(gl.GL_TEXTURE_BIT | gl.GL_ENABLE_BIT)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 10)  # unit 1 now shows unit 0's texture
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL)
+        gl.glPopAttrib()
+        assert gl.glGetIntegerv(gl.GL_ACTIVE_TEXTURE) == gl.GL_TEXTURE1
+        quad(gl, units=(0,))  # unit 1 takes its current coordinate, which the pop put back
+
+    def undisturbed(gl):
+        setup(gl)
+        quad(gl, units=(0,))
+
+    emulated, _native = assert_exact(disturbed)
+    assert_images_equal(emulated.image, both(undisturbed, SIZE)[0].image)
+
+
+def test_push_attrib_current_bit_restores_every_units_current_coordinate():
+    """GL_CURRENT_BIT holds each unit's current texture coordinate: unit 1's, changed inside, is
+    back after the pop (nothing else changed between, where Mesa 22.3 would put the inner value
+    back: tests/gl/test_attribute_stacks.py pins that)."""
+
+    def program(gl, disturb):
+        unit_texture(gl, 0, "GL_MODULATE")
+        unit_texture(gl, 1, "GL_ADD")
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.3, 0.6)
+        if disturb:
+            gl.glPushAttrib(gl.GL_CURRENT_BIT)
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.9, 0.1)
+            gl.glPopAttrib()
+        quad(gl, units=(0,))
+
+    emulated, _native = assert_exact(lambda gl: program(gl, True))
+    assert_images_equal(emulated.image, both(lambda gl: program(gl, False), SIZE)[0].image)
