@@ -47,7 +47,9 @@ from app.gl.batch import (
 )
 from app.gl.draw_batch import SHAPES, takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES
+from app.gl.line_stipple import stipple_on
 from app.gl.polygon_edges import corner_flags
+from app.gl.primitives import LINES
 from app.models.materials import MaterialState
 
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
@@ -347,6 +349,9 @@ class DisplayLists:
         self.batch.flush()
         if run.inherited is not None:
             run.bring_up_to_date(self._current_row(run.layout))
+        if run.kind == LINES and stipple_on(self.state):
+            drawn = run.drawn if run.drawn is not None else run.vertices
+            return self.batch.draw_stippled(run.layout, drawn, run.indices)
         which, indices, flags = 0, run.indices, run.edge_flags
         if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
             which, (indices, flags) = 1, run.unclipped

@@ -17,6 +17,7 @@ import numpy as np
 from app.enums import GL
 from app.gl.batch import BASIC, BASIC_TEX, LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL, Batch
 from app.gl.clip_planes import enabled_planes
+from app.gl.line_stipple import stipple_lines, stipple_on
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
@@ -83,6 +84,8 @@ class DrawBatch:
         if taken is None:
             return
         (kind, layout), vertices, indices, edges = taken
+        if kind == LINES and stipple_on(self.state):
+            return self.draw_stippled(layout, vertices, indices)
         shape = SHAPES[kind, layout]
         program = self.draw.program(shape)
         index_size = self.stream.upload(vertices, indices, layout)
@@ -95,6 +98,18 @@ class DrawBatch:
 
         vao = self.stream.array_for(program, layout, index_size)
         self.draw.draw(kind, vao, len(indices), outlines)
+
+    def draw_stippled(self, layout: str, vertices: np.ndarray, indices: np.ndarray) -> None:
+        """Lines under GL_LINE_STIPPLE: their drawn pieces (app/gl/line_stipple.py) as plain lines;
+        display lists draw theirs through here too."""
+        pieces = stipple_lines(vertices, indices, self.state, layout)
+        if not len(pieces):
+            return
+        program = self.draw.program(SHAPES[LINES, layout])
+        order = np.arange(len(pieces), dtype=np.uint32)
+        index_size = self.stream.upload(pieces, order, layout)
+        vao = self.stream.array_for(program, layout, index_size)
+        self.draw.draw(LINES, vao, len(order), stippled=True)
 
     def release(self) -> None:
         self.stream.release()

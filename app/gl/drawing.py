@@ -19,7 +19,8 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.commands import unsupported
 from app.gl.fragment_ops import FragmentOpsDriver
 from app.gl.lighting_uniforms import UniformCache
-from app.gl.primitives import TRIANGLES
+from app.gl.line_stipple import stipple_on
+from app.gl.primitives import LINES, TRIANGLES
 from app.gl.program_selection import ProgramSelection
 from app.gl.shader_key import DrawShape
 from app.gl.texturing import prepare_draw
@@ -86,11 +87,22 @@ class Draw:
         vao = vertex_array(self.ctx, program, corners, layout, extra=[(flag_buffer, "1f", "in_edge_flag")])
         return Outlines(program, vao, len(flags), [vao, flag_buffer, corners])
 
-    def draw(self, kind: str, vao: moderngl.VertexArray, count: int, outlines=None) -> None:
+    def draw(
+        self, kind: str, vao: moderngl.VertexArray, count: int, outlines=None, stippled: bool = False
+    ) -> None:
         """`outlines() -> Outlines`, given where the triangles are polygons' (quads, quad
-        strips, polygons): what draws the line-mode faces without the triangulation's diagonals."""
+        strips, polygons): what draws the line-mode faces without the triangulation's diagonals.
+        `stippled`: the lines are already GL_LINE_STIPPLE's pieces (app/gl/line_stipple.py)."""
         s = self.state
         front, back = s.polygon_mode
+        if (
+            stipple_on(s)
+            and not stippled
+            and (kind == LINES or kind == TRIANGLES and GL_LINE in (front, back))
+        ):
+            # Lines reach here cut into pieces from the batch and display lists only.
+            what = "GLUT wire solids" if kind == LINES else "polygons in GL_LINE mode"
+            raise unsupported("glEnable", f"GL_LINE_STIPPLE on {what}")
         culling = GL_CULL_FACE in s.enabled
         if (
             kind == TRIANGLES

@@ -48,6 +48,7 @@ from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
+from app.gl.line_stipple_calls import LineStippleCalls
 from app.gl.matrix_calls import MatrixCalls
 from app.gl.meshes import MeshCache
 from app.gl.pixel_rectangles import PixelRectangles
@@ -78,6 +79,7 @@ class EmulatedGL(
     BitmapCalls,
     TextureCalls,
     TexGenCalls,
+    LineStippleCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core

@@ -12,6 +12,7 @@ from app.gl.current import CurrentAttributes
 from app.gl.fog_state import Fog
 from app.gl.fragment_ops_state import FragmentOps
 from app.gl.lighting_state import Lighting
+from app.gl.line_stipple import LineStipple
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
 from app.gl.texture_state import TextureState
@@ -46,6 +47,7 @@ class State:
     shade_model: int = GL["GL_SMOOTH"]
     point_size: float = 1.0
     line_width: float = 1.0
+    line_stipple: LineStipple = field(default_factory=LineStipple)
     enabled: set[int] = field(default_factory=set)
     depth_func: int = GL["GL_LESS"]
     front_face: int = GL["GL_CCW"]

@@ -11,6 +11,7 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
+from app.gl.line_stipple import LINE_STIPPLE_CAPS, LINE_STIPPLE_QUERIES
 
 # Capabilities the emulation implements.
 CAPABILITIES = {
@@ -23,6 +24,7 @@ CAPABILITIES = {
     *FRAGMENT_CAPS,
     *CLIP_PLANE_CAPS,
     *LIGHTING_CAPABILITIES,
+    *LINE_STIPPLE_CAPS,
 }
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
@@ -113,6 +115,8 @@ QUERIES.update(
         for name in ("PERSPECTIVE_CORRECTION", "POINT_SMOOTH", "LINE_SMOOTH", "POLYGON_SMOOTH", "FOG")
     }
 )
+
+QUERIES.update(LINE_STIPPLE_QUERIES)
 
 
 def _pixel_store_query(direction: str, name: str):

@@ -1,0 +1,159 @@
+"""glLineStipple as llvmpipe applies it: lines cut into their "on" pieces before they are drawn.
+
+Mesa's gallium draw module stipples in its primitive pipeline (draw_pipe_stipple.c, after the
+clip stage and before llvmpipe's line setup): each clipped line is measured in window
+coordinates (length = max(|dx|, |dy|), intlength = ceil(length)), the stipple counter walks
+0..intlength-1 from the line's first vertex, and every run of set pattern bits is drawn as a
+line of its own from t0 = start / length to t1 = end / length (1 for a run that reaches the
+end), every output interpolated linearly in t in window space. The counter is reset at a line
+the draw flags as a primitive's first (every GL_LINES segment, the first segment of a strip or
+loop) and otherwise grows by intlength per line.
+
+The emulation does the same on the CPU, with numpy, at a batch's flush: it clips the segments as
+draw_pipe_clip.c does (t0, t1 per plane, in clip space), measures them in float32 window
+coordinates, and hands the draw the pieces, as vertices of the same layout: the attributes at
+the window-space t (as Mesa interpolates them), the position at the object-space parameter that
+lands on the same window point (equal to t under an orthographic projection). The pieces are then
+drawn as plain lines by the same llvmpipe line setup as Mesa's own pieces, wide ones included, so
+no shader code is needed for the stipple.
+
+A batch does not keep which glBegin its lines came from; a segment whose first vertex is the
+previous segment's last (the same index) continues a strip or loop, any other starts a new one.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.batch import LIT, LIT_TEX
+from app.gl.clip_planes import CLIP_PLANE_CAPS
+from app.gl.commands import unsupported
+
+GL_LINE_STIPPLE, GL_FLAT, GL_LIGHTING = GL["GL_LINE_STIPPLE"], GL["GL_FLAT"], GL["GL_LIGHTING"]
+LINE_STIPPLE_CAPS = (GL_LINE_STIPPLE,)
+LINE_STIPPLE_QUERIES = {
+    GL["GL_LINE_STIPPLE_PATTERN"]: lambda s: s.line_stipple.pattern,
+    GL["GL_LINE_STIPPLE_REPEAT"]: lambda s: s.line_stipple.factor,
+}
+COLOR = slice(4, 8)  # the colour columns of the layouts that carry one (app/gl/batch.py)
+
+
+@dataclass
+class LineStipple:
+    """glLineStipple's factor (1..256) and 16-bit pattern, bit 0 first along the line."""
+
+    factor: int = 1
+    pattern: int = 0xFFFF
+
+
+def stipple_on(state) -> bool:
+    return GL_LINE_STIPPLE in state.enabled and state.line_stipple.pattern != 0xFFFF
+
+
+def check_stippled_lines(state, layout: str) -> None:
+    """Refuse what the CPU split cannot reproduce: Mesa lights the line's own vertices and
+    interpolates the colours, and clips against the user's planes before it stipples."""
+    if GL_LIGHTING in state.enabled:
+        raise unsupported("glEnable", "GL_LINE_STIPPLE on lines drawn with GL_LIGHTING")
+    if any(cap in state.enabled for cap in CLIP_PLANE_CAPS):
+        raise unsupported("glEnable", "GL_LINE_STIPPLE with a clip plane enabled")
+
+
+def stipple_lines(vertices: np.ndarray, indices: np.ndarray, state, layout: str) -> np.ndarray:
+    """The stippled pieces of the lines `indices` (pairs, provoking vertex last) draws from
+    `vertices`: (2 * pieces, floats of the layout) float32, to be drawn as consecutive pairs."""
+    check_stippled_lines(state, layout)
+    pairs = np.asarray(indices, dtype=np.int64).reshape(-1, 2)
+    if len(pairs) == 0:
+        return vertices[:0]
+    reset = np.ones(len(pairs), dtype=bool)
+    reset[1:] = pairs[1:, 0] != pairs[:-1, 1]
+    a = vertices[pairs[:, 0]].astype(np.float64)
+    b = vertices[pairs[:, 1]].astype(np.float64)
+    if state.shade_model == GL_FLAT and layout not in (LIT, LIT_TEX):
+        a[:, COLOR] = b[:, COLOR]  # Mesa's flatshade stage runs first: every piece has the last colour
+
+    mvp = state.clip_from_object().astype(np.float32)
+    clip_a = a[:, :4].astype(np.float32) @ mvp.T
+    clip_b = b[:, :4].astype(np.float32) @ mvp.T
+    kept, t0, t1 = _clip(clip_a, clip_b)
+    a, b, clip_a, clip_b, reset = a[kept], b[kept], clip_a[kept], clip_b[kept], reset[kept]
+    t0, t1 = t0[kept, None], t1[kept, None]
+    a, b = a + t0 * (b - a), b + t1 * (a - b)
+    clip_a, clip_b = (
+        (clip_a + t0.astype(np.float32) * (clip_b - clip_a)).astype(np.float32),
+        (clip_b + t1.astype(np.float32) * (clip_a - clip_b)).astype(np.float32),
+    )
+    win_a, win_b = _window(clip_a, state), _window(clip_b, state)
+    with np.errstate(invalid="ignore"):
+        length = np.maximum(np.abs(win_b[:, 0] - win_a[:, 0]), np.abs(win_b[:, 1] - win_a[:, 1]))
+    finite = np.isfinite(length)
+    intlength = np.where(finite, np.ceil(np.where(finite, length, 0)), 0).astype(np.int64)
+
+    # The counter at each line's start: the lengths before it since the last reset.
+    before = np.concatenate([[0], np.cumsum(intlength)[:-1]])
+    counter = before - np.maximum.accumulate(np.where(reset, before, 0))
+    line = np.repeat(np.arange(len(intlength)), intlength)
+    step = np.arange(len(line)) - np.repeat(before, intlength)
+    stip = state.line_stipple
+    on = ((stip.pattern >> (((counter[line] + step) // stip.factor) & 15)) & 1).astype(bool)
+    prev_on = np.zeros_like(on)
+    prev_on[1:] = on[:-1]
+    prev_on[step == 0] = False
+    next_on = np.zeros_like(on)
+    next_on[:-1] = on[1:]
+    next_on[np.append(step[1:] == 0, True)] = False
+    starts = np.flatnonzero(on & ~prev_on)
+    ends = np.flatnonzero(on & ~next_on)
+    piece_line = line[starts]
+    span = length[piece_line].astype(np.float32)
+    p0 = (step[starts].astype(np.float32) / span).astype(np.float32)
+    reaches_end = step[ends] == intlength[piece_line] - 1
+    p1 = np.where(reaches_end, np.float32(1.0), (step[ends] + 1).astype(np.float32) / span).astype(np.float32)
+
+    w_a, w_b = clip_a[piece_line, 3:4].astype(np.float64), clip_b[piece_line, 3:4].astype(np.float64)
+    pa, pb = a[piece_line], b[piece_line]
+    out = np.empty((2 * len(starts), vertices.shape[1]), dtype=np.float32)
+    out[0::2] = _at(pa, pb, w_a, w_b, p0.astype(np.float64)[:, None])
+    out[1::2] = _at(pa, pb, w_a, w_b, p1.astype(np.float64)[:, None])
+    return out
+
+
+def _at(a: np.ndarray, b: np.ndarray, w_a, w_b, t) -> np.ndarray:
+    """The vertex at window-space fraction t: attributes linear in t, as Mesa's screen_interp
+    makes them, the position at the object-space fraction whose projection is that point."""
+    out = a + t * (b - a)
+    s = t * w_a / ((1.0 - t) * w_b + t * w_a)
+    out[:, :4] = a[:, :4] + s * (b[:, :4] - a[:, :4])
+    return out
+
+
+def _clip(clip_a: np.ndarray, clip_b: np.ndarray):
+    """(kept, t0, t1) as draw_pipe_clip.c's do_clip_line computes them against the view volume:
+    t0 from the first vertex, t1 from the second; a line with t0 + t1 >= 1 is dropped."""
+    n = len(clip_a)
+    t0, t1 = np.zeros(n, np.float32), np.zeros(n, np.float32)
+    kept = np.ones(n, dtype=bool)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for axis in range(3):
+            for sign in (1.0, -1.0):
+                dp0 = (clip_a[:, 3] + sign * clip_a[:, axis]).astype(np.float32)
+                dp1 = (clip_b[:, 3] + sign * clip_b[:, axis]).astype(np.float32)
+                kept &= np.isfinite(dp0) & np.isfinite(dp1)
+                t1 = np.where(dp1 < 0, np.maximum(t1, dp1 / (dp1 - dp0)), t1).astype(np.float32)
+                t0 = np.where(dp0 < 0, np.maximum(t0, dp0 / (dp0 - dp1)), t0).astype(np.float32)
+                kept &= t0 + t1 < 1.0
+    return kept, t0, t1
+
+
+def _window(clip: np.ndarray, state) -> np.ndarray:
+    """Window x, y in float32, as the draw module's viewport transform makes them."""
+    x, y, w, h = state.viewport
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ndc = clip[:, :2] / clip[:, 3:4]
+    scale = np.array([w / 2, h / 2], dtype=np.float32)
+    translate = np.array([x + w / 2, y + h / 2], dtype=np.float32)
+    return (ndc * scale + translate).astype(np.float32)
