@@ -51,6 +51,8 @@ class DrawBatch:
     def layout_for(self, state) -> str:
         """LIT where the colour is read by no variant: lit, and no colour material; the _TEX
         variant where texturing is on, so the vertices carry their texture coordinates."""
+        if state.glsl_program is not None:
+            return BASIC_TEX  # a GLSL program may read gl_Color and gl_MultiTexCoord0 in any state
         enabled = state.enabled
         textured = GL_TEXTURE_2D in enabled
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:

@@ -18,6 +18,7 @@ from app.gl.batch import MODES, vertex_array
 from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.commands import unsupported
 from app.gl.fragment_ops import FragmentOpsDriver
+from app.gl.glsl_drawing import user_program
 from app.gl.lighting_uniforms import UniformCache
 from app.gl.line_stipple import stipple_on
 from app.gl.primitives import LINES, TRIANGLES
@@ -68,6 +69,8 @@ class Draw:
 
     def program(self, shape: DrawShape) -> moderngl.Program:
         """The program for `shape` in the current state, its uniforms brought up to date."""
+        if self.state.glsl_program is not None:  # glUseProgram: the program's, not ours
+            return user_program(self.ctx, self.state, shape)
         key, program = self.selection.select(self.state, shape)
         color = self.state.current.color if shape.color_uniform else None
         self.uniforms.upload(program, self.state, key.lighting, color)

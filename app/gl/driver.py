@@ -43,6 +43,13 @@ SIGNATURES = {
     "glClear": (None, [_u]),
     "glStencilFunc": (None, [_u, _i, _u]),
     "glStencilOp": (None, [_u, _u, _u]),
+    # GLSL shader objects: glCompileShader's status and info log are the driver's compiler's.
+    "glCreateShader": (_u, [_u]),
+    "glShaderSource": (None, [_u, _i, _p, _p]),
+    "glCompileShader": (None, [_u]),
+    "glGetShaderiv": (None, [_u, _u, _p]),
+    "glGetShaderInfoLog": (None, [_u, _i, _p, _p]),
+    "glDeleteShader": (None, [_u]),
 }
 
 

@@ -43,6 +43,7 @@ from app.gl.errors import ErrorFlag
 from app.gl.fog_calls import FogCalls
 from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
+from app.gl.glsl_calls import GlslCalls
 from app.gl.glu_calls import GluCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
@@ -80,6 +81,7 @@ class EmulatedGL(
     TextureCalls,
     TexGenCalls,
     LineStippleCalls,
+    GlslCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core
@@ -91,6 +93,9 @@ class EmulatedGL(
         self.current = self.state.current
         self.client_arrays = ClientArrays()  # vertex arrays' pointers and enables (client state)
         self.programs = ProgramCache(self.ctx)
+        self.glsl_objects: dict = {}  # GLSL shader and program objects by name (app/gl/glsl_calls.py)
+        self.glsl_next_name = 1
+        self.glsl_retired: list = []  # linked programs no longer an object's, freed at release
         # The pipeline, in a vertex's order.
         self.assembly = PrimitiveAssembly(self.state, self.current, self.errors)
         self.draw = Draw(self.ctx, self.driver, self.state, ProgramSelection(self.programs))
@@ -151,6 +156,11 @@ class EmulatedGL(
         self.state.textures.release()
         self.framebuffer.release()
         self.draw.release()  # the programs last
+        for owner in self.glsl_objects.values():
+            self.glsl_retired += owner.retire() if hasattr(owner, "retire") else []
+        for program in self.glsl_retired:
+            program.release()
+        self.glsl_retired.clear()
 
     # --- what `python -m app shader SCENE` prints ------------------------------------------
     def generated_shaders(self) -> list[tuple[str, str, str, str | None]]:

@@ -98,7 +98,8 @@ class MeshCache:
         buffers = self.buffers(mesh)
         for kind, (index_buffer, count) in buffers.indices.items():
             program = self.draw.program(MESH_SHAPES[kind])
-            if kind == TRIANGLES and self.hide_back_faces:
+            # A GLSL program may place the vertices elsewhere: the hidden faces are not known.
+            if kind == TRIANGLES and self.hide_back_faces and self.state.glsl_program is None:
                 visible = _visible_indices(buffers, self.state)
                 if visible is not None:
                     self.draw.draw(kind, self._visible_array(buffers, program, visible), visible.size)

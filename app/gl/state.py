@@ -48,6 +48,7 @@ class State:
     point_size: float = 1.0
     line_width: float = 1.0
     line_stipple: LineStipple = field(default_factory=LineStipple)
+    glsl_program: object = None  # the GLSL program in use (app/gl/glsl_objects.py), None: fixed function
     enabled: set[int] = field(default_factory=set)
     depth_func: int = GL["GL_LESS"]
     front_face: int = GL["GL_CCW"]
