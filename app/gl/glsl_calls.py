@@ -85,7 +85,9 @@ class GlslCalls:
         if owner is None or found is None:
             return
         if int(shader) in owner.shaders:
-            return self.errors.record("GL_INVALID_OPERATION", "glAttachShader: the shader is attached already")
+            return self.errors.record(
+                "GL_INVALID_OPERATION", "glAttachShader: the shader is attached already"
+            )
         owner.shaders.append(int(shader))
         found.attached_to += 1
 

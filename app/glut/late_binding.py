@@ -17,6 +17,7 @@ import sys
 import types
 from pathlib import Path
 
+from app.glut.shader_helpers import EMULATED_HELPERS
 from app.oracle.pyopengl_platform import choose_osmesa
 
 FUNCTION_NAME = re.compile(r"(glu?t?|gle)[A-Z]")
@@ -89,6 +90,9 @@ class HelperFunction:
         session = current()
         if session.native:
             return self.real(*args, **kwargs)
+        emulated = EMULATED_HELPERS.get(self.qualified)
+        if emulated is not None:
+            return emulated(session.gl, *args, **kwargs)
         raise NotImplementedError(session.missing_message(self.qualified))
 
 
