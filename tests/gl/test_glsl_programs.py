@@ -1,0 +1,203 @@
+"""GLSL program objects (app/gl/glsl_calls.py, the prelude of app/gl/glsl_source.py) against Mesa's
+compatibility context: the compatibility built-ins (gl_Vertex, gl_Normal, gl_Color,
+gl_MultiTexCoord0, the matrices, gl_NormalMatrix, gl_LightSource, gl_FrontMaterial, gl_FragColor,
+varying, texture2D) on immediate mode, GLUT solids and display lists, user uniforms, glUseProgram(0)
+back to fixed function, and compile and link failures reported as Mesa reports them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import app
+from tests.gl.glsl_harness import build_program, compile_shader
+from tests.lighting_harness import assert_matches, camera, sphere
+
+TOON_VERTEX = """
+varying vec3 normal;
+void main() {
+    normal = gl_NormalMatrix * gl_Normal;
+    gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex;
+}
+"""
+TOON_FRAGMENT = """
+varying vec3 normal;
+void main() {
+    vec3 n = normalize(normal);
+    vec3 l = normalize(gl_LightSource[0].position).xyz;
+    float intensity = (floor(dot(l, n) * 4.0) + 1.0) / 4.0;
+    gl_FragColor = vec4(intensity, intensity * 0.5, intensity * 0.5, intensity);
+}
+"""
+# Per-vertex diffuse lighting from the built-in light and material state, #version 120 source.
+LAMBERT_VERTEX = """#version 120
+attribute float unused;
+void main() {
+    vec3 n = normalize(gl_NormalMatrix * gl_Normal);
+    vec3 eye = vec3(gl_ModelViewMatrix * gl_Vertex);
+    vec3 l = normalize(gl_LightSource[0].position.xyz - eye);
+    vec4 diffuse = gl_FrontMaterial.diffuse * gl_LightSource[0].diffuse * max(dot(n, l), 0.0);
+    gl_FrontColor = gl_FrontLightModelProduct.sceneColor + gl_FrontLightProduct[0].ambient + diffuse;
+    gl_FrontColor.a = 1.0;
+    gl_Position = gl_ProjectionMatrix * gl_ModelViewMatrix * gl_Vertex;
+}
+"""
+PASS_FRAGMENT = """
+void main() { gl_FragColor = gl_Color; }
+"""
+COLOR_VERTEX = """
+uniform mat4 spin;
+uniform vec4 tint;
+uniform float scale;
+varying vec4 color;
+void main() {
+    color = gl_Color * tint;
+    gl_Position = gl_ModelViewProjectionMatrix * (spin * vec4(gl_Vertex.xyz * scale, 1.0));
+}
+"""
+COLOR_FRAGMENT = """
+varying vec4 color;
+uniform int invert;
+void main() { gl_FragColor = invert == 1 ? vec4(1.0) - color : color; }
+"""
+TEXTURE_VERTEX = """
+void main() {
+    gl_TexCoord[0] = gl_MultiTexCoord0;
+    gl_Position = ftransform();
+}
+"""
+TEXTURE_FRAGMENT = """
+uniform sampler2D image;
+void main() { gl_FragColor = texture2D(image, gl_TexCoord[0].st).bgra; }
+"""
+
+
+def light(gl) -> None:
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.1, 0.1, 0.2, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.5, 0.2, 1.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0.05, 0.0, 0.1, 1.0))
+
+
+def test_the_toon_shader_of_pyopengl_demo_on_glut_solids(xvfb):
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        camera(gl, 5.0)
+        gl.glUseProgram(build_program(gl, TOON_VERTEX, TOON_FRAGMENT))
+        gl.glutSolidSphere(1.0, 16, 16)
+        gl.glTranslatef(1.0, 0.0, 1.0)
+        gl.glutSolidCube(1.0)
+        gl.glUseProgram(0)
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
+
+
+@pytest.mark.parametrize("shade", ["GL_SMOOTH", "GL_FLAT"])
+def test_built_in_light_and_material_state_per_vertex(shade):
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glShadeModel(getattr(gl, shade))
+        camera(gl, 4.0)
+        light(gl)
+        gl.glUseProgram(build_program(gl, LAMBERT_VERTEX, PASS_FRAGMENT))
+        gl.glRotatef(30.0, 1.0, 0.5, 0.0)
+        sphere(gl, 1.3, slices=10, stacks=8)
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
+
+
+def test_uniforms_and_back_to_fixed_function():
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.0)
+        shaders = build_program(gl, COLOR_VERTEX, COLOR_FRAGMENT)
+        gl.glUseProgram(shaders)
+        angle = np.radians(25.0)
+        spin = np.identity(4, dtype=np.float32)
+        spin[:2, :2] = [[np.cos(angle), np.sin(angle)], [-np.sin(angle), np.cos(angle)]]
+        gl.glUniformMatrix4fv(gl.glGetUniformLocation(shaders, "spin"), 1, gl.GL_FALSE, spin)
+        gl.glUniform4f(gl.glGetUniformLocation(shaders, "tint"), 1.0, 0.5, 0.8, 1.0)
+        gl.glUniform1f(gl.glGetUniformLocation(shaders, "scale"), 0.7)
+        gl.glUniform1f(gl.glGetUniformLocation(shaders, "not_there"), 2.0)  # location -1: ignored
+        for invert, x in ((0, -0.5), (1, 0.5)):
+            gl.glUniform1i(gl.glGetUniformLocation(shaders, "invert"), invert)
+            gl.glBegin(gl.GL_TRIANGLES)
+            for color, vertex in (
+                ((1, 0, 0), (-0.6, -0.6)),
+                ((0, 1, 0), (0.6, -0.6)),
+                ((0, 0, 1), (0.0, 0.7)),
+            ):
+                gl.glColor3f(*color)
+                gl.glVertex3f(vertex[0] + x, vertex[1], 0.0)
+            gl.glEnd()
+        gl.glUseProgram(0)  # fixed function again
+        gl.glColor3f(1.0, 1.0, 0.0)
+        gl.glRectf(-0.2, -0.9, 0.2, -0.7)
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
+
+
+def test_a_texture_through_texture2d_and_a_display_list():
+    texels = (np.arange(4 * 4 * 4, dtype=np.uint32).reshape(4, 4, 4) * 37 % 256).astype(np.uint8)
+
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.0)
+        name = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, name)
+        for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
+        shaders = build_program(gl, TEXTURE_VERTEX, TEXTURE_FRAGMENT)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glUseProgram(shaders)  # recorded into the list, as GL 2.0 records it
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(1.6 * s - 0.8, 1.6 * t - 0.8)
+        gl.glEnd()
+        gl.glUseProgram(0)
+        gl.glEndList()
+        gl.glCallList(1)
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
+
+
+def test_compile_and_link_failures_as_mesa_reports_them():
+    logs = {}
+    for mode in ("emulated", "native"):
+        with app.headless(size=(8, 8), fixed_function=mode) as gl:
+            broken = "\nvoid main() {\n    gl_Position = gl_Vertex;\n    undeclared;\n}\n"
+            shader, ok, log = compile_shader(gl, gl.GL_VERTEX_SHADER, broken)
+            assert not ok
+            fragment, ok, _ = compile_shader(gl, gl.GL_FRAGMENT_SHADER, PASS_FRAGMENT)
+            assert ok
+            program = gl.glCreateProgram()
+            gl.glAttachShader(program, shader)
+            gl.glAttachShader(program, fragment)
+            gl.glLinkProgram(program)
+            assert not gl.glGetProgramiv(program, gl.GL_LINK_STATUS)
+            logs[mode] = (log, gl.glGetProgramInfoLog(program))
+            assert gl.glGetError() == gl.GL_NO_ERROR
+    assert logs["emulated"] == logs["native"]
+    assert logs["emulated"][0].startswith("0:4(")  # the user's own line number
+
+
+def test_queries_locations_and_deletion():
+    with app.headless(size=(8, 8), fixed_function="emulated") as gl:
+        program = build_program(gl, COLOR_VERTEX, COLOR_FRAGMENT)
+        assert gl.glIsProgram(program) and not gl.glIsShader(program)
+        assert gl.glGetProgramiv(program, gl.GL_ATTACHED_SHADERS) == 2
+        assert gl.glGetUniformLocation(program, "tint") >= 0
+        assert gl.glGetUniformLocation(program, "gl_ModelViewProjectionMatrix") == -1
+        assert gl.glGetAttribLocation(program, "gl_Vertex") == -1
+        gl.glUniform1f(0, 1.0)  # no program in use
+        assert gl.glGetError() == gl.GL_INVALID_OPERATION
+        broken = gl.glCreateProgram()
+        gl.glUseProgram(broken)  # never linked
+        assert gl.glGetError() == gl.GL_INVALID_OPERATION
+        gl.glDeleteProgram(program)
+        assert not gl.glIsProgram(program)
+        assert gl.glGetError() == gl.GL_NO_ERROR
