@@ -80,7 +80,7 @@ def test_pyopengls_constants_types_and_helpers_are_its_own(tmp_path):
     )
     assert names["GLfloat_4"] is real.GLfloat_4 and names["as_8_bit"] is real.as_8_bit
     assert names["GL_TRIANGLES"] is real.GL_TRIANGLES
-    assert names["clear_found"] is True and names["shaders_found"] is False  # the emulation has no shaders
+    assert names["clear_found"] is True and names["shaders_found"] is True  # GLSL program objects
 
 
 def test_a_module_beside_the_program_draws_with_the_stand_ins(tmp_path):
@@ -138,19 +138,33 @@ def test_a_package_beside_the_program_with_relative_imports_draws_with_the_stand
     assert "shapes" not in sys.modules  # another program's `shapes` is another package
 
 
-def test_a_shader_helper_is_refused_by_name_on_the_emulation(tmp_path):
-    with pytest.raises(NotImplementedError, match=r"shaders\.compileShader \(program\.py:7\)"):
-        run(
-            tmp_path,
-            """
-            from OpenGL.GL import *
-            from OpenGL.GLUT import *
-            from OpenGL.GL import shaders
+def test_the_shader_helpers_run_on_the_emulation_and_fail_as_pyopengls(tmp_path):
+    """OpenGL.GL.shaders' compileShader and compileProgram are the emulation's own there
+    (app/glut/shader_helpers.py); a compile error is PyOpenGL's ShaderCompilationError with the log."""
+    from OpenGL.GL.shaders import ShaderCompilationError
 
-            def display():
-                shaders.compileShader("void main() {}", GL_VERTEX_SHADER)
-            """,
-        )
+    _, names = run(
+        tmp_path,
+        """
+        from OpenGL.GL import *
+        from OpenGL.GLUT import *
+        from OpenGL.GL import shaders
+
+        def display():
+            global program, failure
+            program = shaders.compileProgram(
+                shaders.compileShader("void main() { gl_Position = gl_Vertex; }", GL_VERTEX_SHADER),
+                shaders.compileShader("void main() { gl_FragColor = vec4(1.0); }", GL_FRAGMENT_SHADER),
+            )
+            try:
+                shaders.compileShader("void main() { nothing; }", GL_FRAGMENT_SHADER)
+            except shaders.ShaderCompilationError as error:
+                failure = error
+        """,
+    )
+    assert int(names["program"]) > 0
+    assert isinstance(names["failure"], ShaderCompilationError)
+    assert "`nothing' undeclared" in names["failure"].args[0]
 
 
 def test_elapsed_time_and_time_follow_the_turns(tmp_path):
