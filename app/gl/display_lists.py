@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from app.enums import GL
 from app.gl.batch import (
     BASIC_TEX,
     MATERIAL_TEX,
@@ -52,6 +53,7 @@ from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES
 from app.models.materials import MaterialState
 
+GL_LINE = GL["GL_LINE"]
 GL_COMPILE, GL_COMPILE_AND_EXECUTE = 0x1300, 0x1301
 MAX_LIST_NESTING = 64  # GL_MAX_LIST_NESTING
 NAN = float("nan")
@@ -349,9 +351,10 @@ class DisplayLists:
         self.batch.flush()
         if run.inherited is not None:
             run.bring_up_to_date(self._current_row(run.layout))
-        if run.kind == LINES and stipple_on(self.state):
+        if stipple_on(self.state) and (run.kind == LINES or GL_LINE in self.state.polygon_mode):
             drawn = run.drawn if run.drawn is not None else run.vertices
-            return self.batch.draw_stippled(run.layout, drawn, run.indices)
+            outline = False if run.kind == LINES else run.edge_flags
+            return self.batch.draw_stippled(run.layout, drawn, run.indices, outline)
         which, indices, flags = 0, run.indices, run.edge_flags
         if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
             which, (indices, flags) = 1, run.unclipped

@@ -17,7 +17,7 @@ import numpy as np
 from app.enums import GL
 from app.gl.batch import BASIC, BASIC_TEX, LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL, Batch
 from app.gl.clip_planes import enabled_planes
-from app.gl.line_stipple import stipple_lines, stipple_on
+from app.gl.line_stipple import stipple_lines, stipple_on, stipple_outlines
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
@@ -88,6 +88,9 @@ class DrawBatch:
         (kind, layout), vertices, indices, edges = taken
         if kind == LINES and stipple_on(self.state):
             return self.draw_stippled(layout, vertices, indices)
+        if kind == TRIANGLES and stipple_on(self.state) and GL_LINE in self.state.polygon_mode:
+            flags = None if edges is None else corner_flags(edges)
+            return self.draw_stippled(layout, vertices, indices, flags)
         shape = SHAPES[kind, layout]
         program = self.draw.program(shape)
         index_size = self.stream.upload(vertices, indices, layout)
@@ -101,10 +104,14 @@ class DrawBatch:
         vao = self.stream.array_for(program, layout, index_size)
         self.draw.draw(kind, vao, len(indices), outlines)
 
-    def draw_stippled(self, layout: str, vertices: np.ndarray, indices: np.ndarray) -> None:
-        """Lines under GL_LINE_STIPPLE: their drawn pieces (app/gl/line_stipple.py) as plain lines;
-        display lists draw theirs through here too."""
-        pieces = stipple_lines(vertices, indices, self.state, layout)
+    def draw_stippled(self, layout: str, vertices: np.ndarray, indices: np.ndarray, outline=False) -> None:
+        """Lines under GL_LINE_STIPPLE, or with `outline` (its edge flags, one a corner, or None) the
+        outlines of triangles in GL_LINE mode: their drawn pieces (app/gl/line_stipple.py) as plain
+        lines; display lists draw theirs through here too."""
+        if outline is False:
+            pieces = stipple_lines(vertices, indices, self.state, layout)
+        else:
+            pieces = stipple_outlines(vertices, indices, outline, self.state, layout)
         if not len(pieces):
             return
         program = self.draw.program(SHAPES[LINES, layout])

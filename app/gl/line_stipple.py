@@ -33,6 +33,7 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.commands import unsupported
 
 GL_LINE_STIPPLE, GL_FLAT, GL_LIGHTING = GL["GL_LINE_STIPPLE"], GL["GL_FLAT"], GL["GL_LIGHTING"]
+GL_LINE = GL["GL_LINE"]
 LINE_STIPPLE_CAPS = (GL_LINE_STIPPLE,)
 LINE_STIPPLE_QUERIES = {
     GL["GL_LINE_STIPPLE_PATTERN"]: lambda s: s.line_stipple.pattern,
@@ -75,7 +76,67 @@ def stipple_lines(vertices: np.ndarray, indices: np.ndarray, state, layout: str)
     b = vertices[pairs[:, 1]].astype(np.float64)
     if state.shade_model == GL_FLAT and layout not in (LIT, LIT_TEX):
         a[:, COLOR] = b[:, COLOR]  # Mesa's flatshade stage runs first: every piece has the last colour
+    return _pieces(a, b, reset, state, vertices.shape[1])
 
+
+def stipple_outlines(vertices: np.ndarray, indices: np.ndarray, flags, state, layout: str) -> np.ndarray:
+    """The stippled pieces of the outlines of the triangles `indices` (triples, provoking vertex
+    last, Mesa's own triangulation: app/gl/primitives.py) with both faces in GL_LINE mode; `flags`:
+    one per corner, whether the edge from it to the next corner is the polygon's (None: all are).
+
+    As Mesa's pipeline does it: the cull stage drops zero-area and culled triangles, the flatshade
+    stage gives all three corners the provoking colour, and the unfilled stage (draw_pipe_unfilled.c)
+    emits the edges v2→v0, v0→v1, v1→v2 that are flagged, resetting the counter at a triangle
+    flagged as its primitive's first — which, in the draw module's decomposition
+    (draw_decompose_tmp.h), is exactly a triangle whose edge v2→v0 is a boundary edge: every
+    independent, strip and fan triangle, the first of a quad's two, a polygon's first."""
+    check_stippled_lines(state, layout)
+    if state.polygon_mode != (GL_LINE, GL_LINE):
+        raise unsupported("glPolygonMode", "front and back in different modes with GL_LINE_STIPPLE")
+    if any(GL[cap] in state.enabled for cap in ("GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT")):
+        raise unsupported("glEnable", "GL_LINE_STIPPLE with polygon offset on polygons in GL_LINE mode")
+    triangles = np.asarray(indices, dtype=np.int64).reshape(-1, 3)
+    edge = np.ones(triangles.shape, bool) if flags is None else np.asarray(flags).reshape(-1, 3) > 0.5
+    if len(triangles) == 0:
+        return vertices[:0]
+    corners = vertices[triangles].astype(np.float64)  # (m, 3, floats)
+    if _outside_view(vertices[np.unique(triangles)], state):
+        # Mesa clips the polygon before it turns it into lines: the clipped outline starts elsewhere.
+        raise unsupported("glEnable", "GL_LINE_STIPPLE on polygons in GL_LINE mode crossing the view volume")
+    if state.shade_model == GL_FLAT and layout not in (LIT, LIT_TEX):
+        corners[:, :2, COLOR] = corners[:, 2:3, COLOR]
+    mvp = state.clip_from_object().astype(np.float32)
+    window = _window(corners[:, :, :4].astype(np.float32).reshape(-1, 4) @ mvp.T, state).reshape(-1, 3, 2)
+    e, f = window[:, 0] - window[:, 2], window[:, 1] - window[:, 2]
+    det = e[:, 0] * f[:, 1] - e[:, 1] * f[:, 0]  # > 0: counter-clockwise in GL's window (y up)
+    front = (det > 0) == (state.front_face == GL["GL_CCW"])
+    kept = np.isfinite(det) & (det != 0)
+    if GL["GL_CULL_FACE"] in state.enabled:
+        culled = state.cull_face
+        kept &= ~((culled == GL["GL_FRONT_AND_BACK"]) | ((culled == GL["GL_FRONT"]) == front))
+    corners, edge = corners[kept], edge[kept]
+    resets = edge[:, 2].copy()
+    # Each triangle's edges in the unfilled stage's order; the reset goes with its first edge.
+    order = ((2, 0, 2), (0, 1, 0), (1, 2, 1))  # (from corner, to corner, flag)
+    starts = np.stack([corners[:, i] for i, _, _ in order], axis=1)  # (m, 3, floats)
+    ends = np.stack([corners[:, j] for _, j, _ in order], axis=1)
+    emitted = np.stack([edge[:, k] for _, _, k in order], axis=1)  # (m, 3)
+    pending = np.cumsum(resets)  # a reset reaches the next edge emitted at or after its triangle
+    seg_triangle = np.repeat(np.arange(len(corners)), 3).reshape(-1, 3)[emitted]
+    a, b = starts[emitted], ends[emitted]
+    reset = np.ones(len(a), dtype=bool)
+    if len(a):
+        seen = pending[seg_triangle]
+        reset[1:] = seen[1:] != seen[:-1]
+        reset[0] = seen[0] > 0
+    return _pieces(a, b, reset, state, vertices.shape[1])
+
+
+def _pieces(a: np.ndarray, b: np.ndarray, reset: np.ndarray, state, floats: int) -> np.ndarray:
+    """The stipple stage on the lines from rows `a` to rows `b` (float64, a layout's columns),
+    clipped first; `reset`: the counter restarts at that line."""
+    if len(a) == 0:
+        return np.zeros((0, floats), dtype=np.float32)
     mvp = state.clip_from_object().astype(np.float32)
     clip_a = a[:, :4].astype(np.float32) @ mvp.T
     clip_b = b[:, :4].astype(np.float32) @ mvp.T
@@ -116,7 +177,7 @@ def stipple_lines(vertices: np.ndarray, indices: np.ndarray, state, layout: str)
 
     w_a, w_b = clip_a[piece_line, 3:4].astype(np.float64), clip_b[piece_line, 3:4].astype(np.float64)
     pa, pb = a[piece_line], b[piece_line]
-    out = np.empty((2 * len(starts), vertices.shape[1]), dtype=np.float32)
+    out = np.empty((2 * len(starts), floats), dtype=np.float32)
     out[0::2] = _at(pa, pb, w_a, w_b, p0.astype(np.float64)[:, None])
     out[1::2] = _at(pa, pb, w_a, w_b, p1.astype(np.float64)[:, None])
     return out
@@ -129,6 +190,12 @@ def _at(a: np.ndarray, b: np.ndarray, w_a, w_b, t) -> np.ndarray:
     s = t * w_a / ((1.0 - t) * w_b + t * w_a)
     out[:, :4] = a[:, :4] + s * (b[:, :4] - a[:, :4])
     return out
+
+
+def _outside_view(vertices: np.ndarray, state) -> bool:
+    clip = vertices[:, :4].astype(np.float64) @ state.clip_from_object().T
+    w = clip[:, 3:4]
+    return bool(np.any(np.abs(clip[:, :3]) > w) or np.any(w <= 0))
 
 
 def _clip(clip_a: np.ndarray, clip_b: np.ndarray):

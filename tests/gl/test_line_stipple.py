@@ -132,8 +132,69 @@ def test_what_is_refused_is_named():
             gl.glEnd()
             gl.glFinish()
         gl.glDisable(gl.GL_LIGHTING)
-        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
-        with pytest.raises(NotImplementedError, match="GL_LINE_STIPPLE on polygons in GL_LINE mode"):
+        gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+        with pytest.raises(
+            NotImplementedError, match="front and back in different modes with GL_LINE_STIPPLE"
+        ):
             gl.glRectf(-0.5, -0.5, 0.5, 0.5)
             gl.glFinish()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        with pytest.raises(NotImplementedError, match="GL_LINE_STIPPLE on polygons in GL_LINE mode crossing"):
+            gl.glRectf(-2.0, -0.5, 0.5, 0.5)
+            gl.glFinish()
         gl.glGetError()
+
+
+@pytest.mark.parametrize("cull", [False, True])
+@pytest.mark.parametrize(
+    "mode",
+    ["GL_QUADS", "GL_POLYGON", "GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_QUAD_STRIP", "GL_TRIANGLE_FAN"],
+)
+def test_polygons_in_line_mode(mode, cull):
+    """Outlines stippled as Mesa's unfilled stage emits them: edge by edge, v2→v0 first, the counter
+    reset at each primitive's first triangle (every triangle of independent triangles, strips, fans)."""
+
+    def program(gl):
+        ortho(gl)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        if cull:
+            gl.glEnable(gl.GL_CULL_FACE)
+            if mode in ("GL_TRIANGLE_STRIP", "GL_QUAD_STRIP"):  # both strips below wind clockwise
+                gl.glCullFace(gl.GL_FRONT)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x1C47)
+        gl.glLineWidth(2.0)
+        for dx, dy, flip in ((0.3, 0.6, False), (15.6, 15.2, True)):
+            points = [(1.0, 1.0), (14.0, 2.5), (12.5, 13.0), (2.0, 14.0), (0.5, 7.0)]
+            if mode in ("GL_TRIANGLE_STRIP", "GL_QUAD_STRIP"):
+                points = [(1.0, 1.0), (1.5, 13.0), (7.0, 2.0), (7.5, 14.0), (13.0, 1.5), (14.0, 13.5)]
+            if flip:
+                points = points[::-1]
+            gl.glBegin(getattr(gl, mode))
+            for i, (x, y) in enumerate(points):
+                gl.glColor3f(1.0, 0.2 * i, 1.0 - 0.2 * i)
+                gl.glVertex2f(x + dx, y + dy)
+            gl.glEnd()
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
+
+
+def test_polygon_outlines_in_a_display_list_and_glrect():
+    def program(gl):
+        ortho(gl)
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(1, 0x0F0F)
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_POLYGON)
+        for i in range(6):
+            angle = 2 * math.pi * i / 6
+            gl.glColor3f(i / 5, 1.0, 0.3)
+            gl.glVertex2f(16.0 + 11.0 * math.cos(angle), 16.0 + 11.0 * math.sin(angle))
+        gl.glEnd()
+        gl.glEndList()
+        gl.glCallList(1)
+        gl.glRectf(3.3, 3.6, 28.6, 28.3)  # off the pixel centres, where Mesa breaks ties the other way
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
