@@ -201,3 +201,60 @@ def test_queries_locations_and_deletion():
         gl.glDeleteProgram(program)
         assert not gl.glIsProgram(program)
         assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+BUILT_INS = [
+    "gl_LightSource[0].halfVector * 0.5 + 0.5",
+    "gl_LightSource[1].position * 0.1 + 0.5",
+    "vec4(gl_LightSource[1].spotDirection * 0.5 + 0.5, gl_LightSource[1].spotCosCutoff)",
+    "vec4(gl_LightSource[1].spotExponent / 128.0, gl_LightSource[1].spotCutoff / 180.0,"
+    " gl_LightSource[1].linearAttenuation, gl_LightSource[1].quadraticAttenuation)",
+    "gl_FrontLightProduct[0].diffuse + gl_FrontLightProduct[1].specular * 0.5",
+    "gl_BackLightProduct[1].ambient + gl_FrontLightModelProduct.sceneColor * 0.5",
+    "gl_FrontMaterial.specular * 0.5 + vec4(gl_FrontMaterial.shininess / 128.0)",
+    "gl_BackMaterial.diffuse + gl_LightModel.ambient * 0.5",
+    "vec4(gl_NormalMatrix[0] * 0.5 + 0.5, 1.0)",
+    "gl_ModelViewMatrixInverse[3] * 0.2 + 0.5",
+    "gl_ModelViewProjectionMatrix[1] * 0.3 + 0.5",
+    "gl_ModelViewMatrixInverseTranspose[0] * 0.5 + 0.5",
+    "gl_TextureMatrix[0][3] * 0.5 + 0.5",
+    "vec4(gl_Fog.color.rgb, gl_Fog.scale * 0.1) + vec4(gl_Fog.density, 0.0, gl_Fog.start * 0.1, 0.0)",
+]
+
+
+@pytest.mark.parametrize("expression", BUILT_INS)
+def test_built_in_uniform_values_as_mesa_derives_them(expression):
+    """Each built-in (lights, materials, their products, matrices, fog) drawn as a colour."""
+
+    def program(gl):
+        gl.glClearColor(0.0, 0.0, 0.0, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.0)
+        gl.glRotatef(35.0, 0.3, 1.0, 0.2)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 1.0, 2.0, 0.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (1.0, -2.0, 1.5, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (0.0, 0.6, -0.8))
+        gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 40.0)
+        gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 12.0)
+        gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 0.3)
+        gl.glLightf(gl.GL_LIGHT1, gl.GL_QUADRATIC_ATTENUATION, 0.1)
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPECULAR, (0.4, 0.8, 0.2, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_AMBIENT, (0.3, 0.2, 0.1, 1.0))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.6, 0.5, 0.4, 1.0))
+        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 40.0)
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.2, 0.3, 0.6, 0.5))
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_AMBIENT, (0.5, 0.1, 0.3, 1.0))
+        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.1, 0.3, 0.2, 1.0))
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.3, 0.6, 0.9, 1.0))
+        gl.glFogf(gl.GL_FOG_START, 2.0)
+        gl.glFogf(gl.GL_FOG_END, 9.0)
+        gl.glFogf(gl.GL_FOG_DENSITY, 0.4)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glTranslatef(0.3, -0.2, 0.5)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        fragment = f"void main() {{ gl_FragColor = clamp({expression}, 0.0, 1.0); }}"
+        gl.glUseProgram(build_program(gl, "void main() { gl_Position = ftransform(); }", fragment))
+        gl.glRectf(-0.8, -0.8, 0.8, 0.8)
+        gl.glUseProgram(0)
+
+    assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
