@@ -15,7 +15,9 @@ from app.gl.glsl_builtins import builtin_names, write_builtins
 from app.gl.glsl_objects import link, write_uniforms
 from app.gl.glsl_source import Variant
 
-GL_FLAT = GL["GL_FLAT"]
+GL_FLAT, GL_COLOR_MATERIAL = GL["GL_FLAT"], GL["GL_COLOR_MATERIAL"]
+# The built-ins made from the material, which GL_COLOR_MATERIAL changes with the current colour.
+MATERIAL_READERS = ("dg_FrontMaterial", "dg_BackMaterial", "dg_FrontLight", "dg_BackLight")
 # Fixed-function fragment work that the emulation does in its generated fragment shader.
 IN_THE_FRAGMENT_SHADER = {
     GL["GL_ALPHA_TEST"]: "GL_ALPHA_TEST",
@@ -38,6 +40,9 @@ def user_program(ctx: moderngl.Context, state, shape) -> moderngl.Program:
     names = owner.builtins.get(program.glo)
     if names is None:
         names = owner.builtins[program.glo] = builtin_names(program)
+    if GL_COLOR_MATERIAL in state.enabled and any(name.startswith(MATERIAL_READERS) for name in names):
+        # GL's material follows every glColor, which reaches no command seam in the emulation.
+        raise unsupported("glUseProgram", "a GLSL program reading the material under GL_COLOR_MATERIAL")
     write_builtins(program, names, state)
     write_uniforms(owner, program)
     texture = state.textures.current.texture

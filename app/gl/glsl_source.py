@@ -134,8 +134,10 @@ uniform float dg_PointSize;
 VERTEX_WRAPPER = """
 #undef main
 void main() {
-    gl_PointSize = dg_PointSize;  // before the program's own main, which may write its own
     dg_main();
+    // glPointSize's, after the program's main: without GL_VERTEX_PROGRAM_POINT_SIZE (which the
+    // emulation does not offer) GL ignores a gl_PointSize the program writes.
+    gl_PointSize = dg_PointSize;
 }
 """
 

@@ -258,3 +258,34 @@ def test_built_in_uniform_values_as_mesa_derives_them(expression):
         gl.glUseProgram(0)
 
     assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
+
+
+def test_the_material_under_color_material_is_refused_by_name():
+    """GL's material follows each glColor under GL_COLOR_MATERIAL; the emulation batches glColor
+    without a seam, so a program reading the material there is refused rather than drawn wrong."""
+    with app.headless(size=(8, 8), fixed_function="emulated") as gl:
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        fragment = "void main() { gl_FragColor = gl_FrontMaterial.diffuse; }"
+        gl.glUseProgram(build_program(gl, "void main() { gl_Position = ftransform(); }", fragment))
+        with pytest.raises(NotImplementedError, match="reading the material under GL_COLOR_MATERIAL"):
+            gl.glRectf(-0.8, -0.8, 0.0, 0.8)
+            gl.glFinish()
+        gl.glUseProgram(0)
+        gl.glDisable(gl.GL_COLOR_MATERIAL)
+        assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_a_points_size_is_gl_point_sizes():
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.0)
+        gl.glPointSize(3.0)
+        vertex = "void main() { gl_Position = ftransform(); gl_PointSize = 9.0; gl_FrontColor = gl_Color; }"
+        gl.glUseProgram(build_program(gl, vertex, PASS_FRAGMENT))
+        gl.glBegin(gl.GL_POINTS)
+        gl.glColor3f(1.0, 0.5, 0.0)
+        gl.glVertex2f(0.13, 0.21)
+        gl.glEnd()
+        gl.glUseProgram(0)
+
+    assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
