@@ -140,15 +140,17 @@ class GlslCalls:
 
     @command()
     def glUseProgram(self, program) -> None:
-        if not program:
-            self.state.glsl_program = None
-            return
-        owner = self._glsl_object("glUseProgram", program, ProgramObject)
-        if owner is None:
-            return
-        if not owner.linked:
-            return self.errors.record("GL_INVALID_OPERATION", "glUseProgram: the program is not linked")
-        self.state.glsl_program = owner
+        owner = None
+        if program:
+            owner = self._glsl_object("glUseProgram", program, ProgramObject)
+            if owner is None:
+                return
+            if not owner.linked:
+                return self.errors.record("GL_INVALID_OPERATION", "glUseProgram: the program is not linked")
+        previous, self.state.glsl_program = self.state.glsl_program, owner
+        if previous is not None and previous is not owner and previous.delete_pending:
+            # glDeleteProgram of the program in use takes effect when it is no longer in use.
+            self._forget_program(next(n for n, o in self.glsl_objects.items() if o is previous))
 
     @command(compiled=IMMEDIATE)
     def glDeleteShader(self, shader) -> None:

@@ -289,3 +289,33 @@ def test_a_points_size_is_gl_point_sizes():
         gl.glUseProgram(0)
 
     assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
+
+
+def test_uniform_arrays_element_by_element_and_whole():
+    vertex = """
+    uniform vec4 colors[3];
+    uniform vec2 offsets[2];
+    varying vec4 color;
+    void main() {
+        color = colors[int(gl_MultiTexCoord0.s)];
+        gl_Position = gl_ModelViewProjectionMatrix * (gl_Vertex + vec4(offsets[1], 0.0, 0.0));
+    }
+    """
+    fragment = "varying vec4 color; void main() { gl_FragColor = color; }"
+
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.0)
+        shaders = build_program(gl, vertex, fragment)
+        gl.glUseProgram(shaders)
+        colors = np.array([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]], dtype=np.float32)
+        gl.glUniform4fv(gl.glGetUniformLocation(shaders, "colors"), 3, colors)
+        gl.glUniform4f(gl.glGetUniformLocation(shaders, "colors[1]"), 0.9, 0.8, 0.1, 1.0)
+        gl.glUniform2f(gl.glGetUniformLocation(shaders, "offsets[1]"), 0.2, -0.1)
+        for i in range(3):
+            gl.glTexCoord1f(float(i))
+            gl.glRectf(-0.9 + 0.6 * i, -0.5, -0.4 + 0.6 * i, 0.5)
+        gl.glUseProgram(0)
+        gl.glDeleteProgram(shaders)
+
+    assert assert_matches(program, (16, 16), at_least=1.0) == 1.0

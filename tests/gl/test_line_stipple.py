@@ -198,3 +198,20 @@ def test_polygon_outlines_in_a_display_list_and_glrect():
         gl.glRectf(3.3, 3.6, 28.6, 28.3)  # off the pixel centres, where Mesa breaks ties the other way
 
     assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
+
+
+def test_the_stipple_adds_no_shader_code():
+    """The pieces are plain lines: the same program draws them as draws the unstippled line."""
+    keys = []
+    for on in (False, True):
+        with app.headless(size=(16, 16), fixed_function="emulated") as gl:
+            ortho(gl, 16)
+            if on:
+                gl.glEnable(gl.GL_LINE_STIPPLE)
+                gl.glLineStipple(1, 0x0F0F)
+            gl.glBegin(gl.GL_LINES)
+            gl.glVertex2f(1.3, 2.2)
+            gl.glVertex2f(14.1, 12.7)
+            gl.glEnd()
+            keys.append([key for key, *_ in gl.generated_shaders()])
+    assert keys[0] == keys[1] and len(keys[0]) == 1
