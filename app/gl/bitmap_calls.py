@@ -34,6 +34,8 @@ class BitmapCalls:
         x, y, z = raster.window
         if mask.size and raster.lit:
             raise unsupported("glBitmap", "a raster position set with GL_LIGHTING on (its lit colour)")
+        if mask.size and self.state.glsl_program is not None:
+            raise unsupported("glBitmap", "a GLSL program in use (GL shades the bitmap's fragments with it)")
         if mask.size:
             x0 = math.floor(x + EPSILON - xorig)
             y0 = math.floor(y + EPSILON - yorig)

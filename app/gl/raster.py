@@ -56,6 +56,8 @@ class RasterCalls:
         """Every spelling of glRasterPos comes here (app/gl/entry_points.py). GL 2.13 in single precision, step by step as Mesa does it (object -> eye -> clip ->
         window), so that a position on a pixel boundary rounds the same way."""
         s = self.state
+        if s.glsl_program is not None:  # GL runs the position through the program's vertex shader
+            raise unsupported("glRasterPos", "a GLSL program in use")
         f4 = np.float32
         eye = s.modelview.top.astype(f4) @ np.array([x, y, z, w], dtype=f4)
         clip = s.projection.top.astype(f4) @ eye
@@ -158,7 +160,10 @@ class RasterCalls:
 
     def _refuse_shaded_rectangles(self, function: str) -> None:
         """GL fogs a pixel rectangle by the raster position's distance and alpha-tests it; the
-        pixel-rectangle program does neither, so those states are refused rather than ignored."""
+        pixel-rectangle program does neither, so those states are refused rather than ignored; so
+        is a GLSL program in use, whose fragment shader GL runs on the rectangle's fragments."""
+        if self.state.glsl_program is not None:
+            raise unsupported(function, "a GLSL program in use")
         for cap in ("GL_FOG", "GL_ALPHA_TEST"):
             if GL[cap] in self.state.enabled:
                 raise unsupported(function, f"{cap} enabled")

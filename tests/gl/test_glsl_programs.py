@@ -319,3 +319,19 @@ def test_uniform_arrays_element_by_element_and_whole():
         gl.glDeleteProgram(shaders)
 
     assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
+
+
+def test_raster_operations_under_a_program_are_refused_by_name():
+    """GL runs glRasterPos through the program's vertex shader and pixel rectangles' fragments through
+    its fragment shader; the emulation's raster path does neither, so it refuses."""
+    with app.headless(size=(8, 8), fixed_function="emulated") as gl:
+        gl.glUseProgram(build_program(gl, "void main() { gl_Position = ftransform(); }", PASS_FRAGMENT))
+        with pytest.raises(NotImplementedError, match="glRasterPos: a GLSL program in use"):
+            gl.glRasterPos2f(0.0, 0.0)
+        with pytest.raises(NotImplementedError, match="glDrawPixels: a GLSL program in use"):
+            gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4))
+        with pytest.raises(NotImplementedError, match="glBitmap: a GLSL program in use"):
+            gl.glBitmap(1, 1, 0.0, 0.0, 0.0, 0.0, bytes(1))
+        gl.glUseProgram(0)
+        gl.glRasterPos2f(0.0, 0.0)
+        assert gl.glGetError() == gl.GL_NO_ERROR
