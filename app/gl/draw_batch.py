@@ -104,12 +104,15 @@ class DrawBatch:
         vao = self.stream.array_for(program, layout, index_size)
         self.draw.draw(kind, vao, len(indices), outlines)
 
-    def draw_stippled(self, layout: str, vertices: np.ndarray, indices: np.ndarray, outline=False) -> None:
+    def draw_stippled(
+        self, layout: str, vertices: np.ndarray, indices: np.ndarray, outline=False, reset=None
+    ) -> None:
         """Lines under GL_LINE_STIPPLE, or with `outline` (its edge flags, one a corner, or None) the
         outlines of triangles in GL_LINE mode: their drawn pieces (app/gl/line_stipple.py) as plain
-        lines; display lists draw theirs through here too."""
+        lines; display lists and GLUT's wire solids draw theirs through here too (`reset`: where
+        the counter restarts, where the indices cannot tell)."""
         if outline is False:
-            pieces = stipple_lines(vertices, indices, self.state, layout)
+            pieces = stipple_lines(vertices, indices, self.state, layout, reset)
         else:
             pieces = stipple_outlines(vertices, indices, outline, self.state, layout)
         if not len(pieces):

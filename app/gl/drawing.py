@@ -103,8 +103,8 @@ class Draw:
             and not stippled
             and (kind == LINES or kind == TRIANGLES and GL_LINE in (front, back))
         ):
-            # Lines reach here cut into pieces from the batch and display lists only.
-            what = "GLUT wire solids" if kind == LINES else "polygons in GL_LINE mode"
+            # Lines and outlines reach here cut into pieces from the batch, lists and wire solids.
+            what = "these lines" if kind == LINES else "GLUT solids in GL_LINE mode"
             raise unsupported("glEnable", f"GL_LINE_STIPPLE on {what}")
         culling = GL_CULL_FACE in s.enabled
         if (

@@ -31,6 +31,7 @@ from app.enums import GL
 from app.gl.batch import LIT, LIT_TEX
 from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.commands import unsupported
+from app.gl.primitives import LINES, assemble
 
 GL_LINE_STIPPLE, GL_FLAT, GL_LIGHTING = GL["GL_LINE_STIPPLE"], GL["GL_FLAT"], GL["GL_LIGHTING"]
 GL_LINE = GL["GL_LINE"]
@@ -63,20 +64,43 @@ def check_stippled_lines(state, layout: str) -> None:
         raise unsupported("glEnable", "GL_LINE_STIPPLE with a clip plane enabled")
 
 
-def stipple_lines(vertices: np.ndarray, indices: np.ndarray, state, layout: str) -> np.ndarray:
+def stipple_lines(vertices: np.ndarray, indices: np.ndarray, state, layout: str, reset=None) -> np.ndarray:
     """The stippled pieces of the lines `indices` (pairs, provoking vertex last) draws from
-    `vertices`: (2 * pieces, floats of the layout) float32, to be drawn as consecutive pairs."""
+    `vertices`: (2 * pieces, floats of the layout) float32, to be drawn as consecutive pairs.
+    `reset`: where the counter restarts, one flag a line (by default from the indices, above)."""
     check_stippled_lines(state, layout)
     pairs = np.asarray(indices, dtype=np.int64).reshape(-1, 2)
     if len(pairs) == 0:
         return vertices[:0]
-    reset = np.ones(len(pairs), dtype=bool)
-    reset[1:] = pairs[1:, 0] != pairs[:-1, 1]
+    if reset is None:
+        reset = np.ones(len(pairs), dtype=bool)
+        reset[1:] = pairs[1:, 0] != pairs[:-1, 1]
     a = vertices[pairs[:, 0]].astype(np.float64)
     b = vertices[pairs[:, 1]].astype(np.float64)
     if state.shade_model == GL_FLAT and layout not in (LIT, LIT_TEX):
         a[:, COLOR] = b[:, COLOR]  # Mesa's flatshade stage runs first: every piece has the last colour
     return _pieces(a, b, reset, state, vertices.shape[1])
+
+
+def mesh_lines(mesh, color) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(vertices in the BASIC layout with `color`, line indices, resets) of a mesh's line draws
+    (GLUT's wire solids: app/models/mesh.py keeps freeglut's own draw calls): the counter restarts
+    at every GL_LINES segment and at each strip's or loop's first, one glDrawElements each."""
+    n = len(mesh.positions)
+    rows = np.zeros((n, 11), dtype=np.float32)
+    rows[:, :3], rows[:, 3], rows[:, 4:8], rows[:, 8:] = mesh.positions, 1.0, color, mesh.normals
+    pairs, resets = [], []
+    for mode, indices in mesh.draws:
+        kind, local = assemble(mode, len(indices))
+        if kind != LINES or not len(local):
+            continue
+        pairs.append(np.asarray(indices)[local.reshape(-1, 2)])
+        reset = np.full(len(local), mode == GL["GL_LINES"])
+        reset[0] = True
+        resets.append(reset)
+    if not pairs:
+        return rows, np.zeros((0, 2), np.int64), np.zeros(0, bool)
+    return rows, np.concatenate(pairs), np.concatenate(resets)
 
 
 def stipple_outlines(vertices: np.ndarray, indices: np.ndarray, flags, state, layout: str) -> np.ndarray:

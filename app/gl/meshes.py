@@ -16,6 +16,7 @@ import numpy as np
 
 from app.gl import hidden_faces
 from app.gl.batch import BASIC, index_dtype, vertex_array
+from app.gl.line_stipple import mesh_lines, stipple_on
 from app.gl.primitives import LINES, POINTS, TRIANGLES, assemble
 from app.gl.shader_key import DrawShape
 
@@ -70,10 +71,11 @@ def _visible_indices(buffers: MeshBuffers, state) -> np.ndarray | None:
 
 
 class MeshCache:
-    def __init__(self, ctx, state, draw) -> None:
+    def __init__(self, ctx, state, draw, stippled=None) -> None:
         self.ctx = ctx
         self.state = state
         self.draw = draw
+        self.stippled = stippled  # draws stippled lines' pieces (DrawBatch.draw_stippled)
         self.meshes: dict = {}  # Mesh -> MeshBuffers
         # Whether convex solids leave out the back faces the depth test must hide; tests and the
         # benchmark switch it off to show that nothing else changes.
@@ -97,6 +99,10 @@ class MeshCache:
     def draw_mesh(self, mesh) -> None:
         buffers = self.buffers(mesh)
         for kind, (index_buffer, count) in buffers.indices.items():
+            if kind == LINES and stipple_on(self.state) and self.stippled is not None:
+                rows, pairs, resets = mesh_lines(mesh, self.state.current.color)
+                self.stippled(BASIC, rows, pairs.reshape(-1), reset=resets)
+                continue
             program = self.draw.program(MESH_SHAPES[kind])
             # A GLSL program may place the vertices elsewhere: the hidden faces are not known.
             if kind == TRIANGLES and self.hide_back_faces and self.state.glsl_program is None:

@@ -215,3 +215,21 @@ def test_the_stipple_adds_no_shader_code():
             gl.glEnd()
             keys.append([key for key, *_ in gl.generated_shaders()])
     assert keys[0] == keys[1] and len(keys[0]) == 1
+
+
+@pytest.mark.parametrize("solid", ["glutWireCube", "glutWireSphere", "glutWireTorus", "glutWireOctahedron"])
+def test_glut_wire_solids(xvfb, solid):
+    """freeglut's own draw calls (app/models/mesh.py keeps them): each loop and strip restarts."""
+    args = {"glutWireCube": (1.2,), "glutWireSphere": (1.0, 8, 6), "glutWireTorus": (0.3, 0.8, 6, 8)}
+
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.2)
+        gl.glRotatef(30.0, 1.0, 0.7, 0.2)
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glColor3f(0.9, 0.8, 0.2)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(1, 0x3F3F)
+        getattr(gl, solid)(*args.get(solid, ()))
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
