@@ -76,7 +76,9 @@ class GlslCalls:
 
     @command(compiled=IMMEDIATE)
     def glCreateProgram(self) -> int:
-        return self._new_name(ProgramObject())
+        owner = ProgramObject()
+        owner.name = self._new_name(owner)
+        return owner.name
 
     @command(compiled=IMMEDIATE)
     def glAttachShader(self, program, shader) -> None:
@@ -150,7 +152,7 @@ class GlslCalls:
         previous, self.state.glsl_program = self.state.glsl_program, owner
         if previous is not None and previous is not owner and previous.delete_pending:
             # glDeleteProgram of the program in use takes effect when it is no longer in use.
-            self._forget_program(next(n for n, o in self.glsl_objects.items() if o is previous))
+            self._forget_program(previous.name)
 
     @command(compiled=IMMEDIATE)
     def glDeleteShader(self, shader) -> None:

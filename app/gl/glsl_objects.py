@@ -23,6 +23,8 @@ from app.gl.glsl_source import Variant, stage_source
 GL_VERTEX_SHADER, GL_FRAGMENT_SHADER = GL["GL_VERTEX_SHADER"], GL["GL_FRAGMENT_SHADER"]
 STAGES = {GL_VERTEX_SHADER: "vertex", GL_FRAGMENT_SHADER: "fragment"}
 GL_COMPILE_STATUS, GL_INFO_LOG_LENGTH = GL["GL_COMPILE_STATUS"], GL["GL_INFO_LOG_LENGTH"]
+# glGet* answers about the program in use (app/gl/state_calls.py's QUERIES).
+GLSL_QUERIES = {GL["GL_CURRENT_PROGRAM"]: lambda s: s.glsl_program.name if s.glsl_program is not None else 0}
 
 
 @dataclass
@@ -38,6 +40,7 @@ class ShaderObject:
 
 @dataclass
 class ProgramObject:
+    name: int = 0
     shaders: list[int] = field(default_factory=list)
     linked: bool = False
     validated: bool = False

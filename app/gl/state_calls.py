@@ -10,6 +10,7 @@ from app.gl.client_arrays import ARRAYS as CLIENT_ARRAYS
 from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import FRAGMENT_CAPS
+from app.gl.glsl_objects import GLSL_QUERIES
 from app.gl.lighting import LIGHTING_CAPABILITIES
 from app.gl.line_stipple import LINE_STIPPLE_CAPS, LINE_STIPPLE_QUERIES
 
@@ -117,6 +118,7 @@ QUERIES.update(
 )
 
 QUERIES.update(LINE_STIPPLE_QUERIES)
+QUERIES.update(GLSL_QUERIES)
 
 
 def _pixel_store_query(direction: str, name: str):

@@ -193,6 +193,10 @@ def test_queries_locations_and_deletion():
         assert gl.glGetUniformLocation(program, "tint") >= 0
         assert gl.glGetUniformLocation(program, "gl_ModelViewProjectionMatrix") == -1
         assert gl.glGetAttribLocation(program, "gl_Vertex") == -1
+        gl.glUseProgram(program)
+        assert int(gl.glGetIntegerv(gl.GL_CURRENT_PROGRAM)) == program
+        gl.glUseProgram(0)
+        assert int(gl.glGetIntegerv(gl.GL_CURRENT_PROGRAM)) == 0
         gl.glUniform1f(0, 1.0)  # no program in use
         assert gl.glGetError() == gl.GL_INVALID_OPERATION
         broken = gl.glCreateProgram()
