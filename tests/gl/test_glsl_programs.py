@@ -339,3 +339,29 @@ def test_raster_operations_under_a_program_are_refused_by_name():
         gl.glUseProgram(0)
         gl.glRasterPos2f(0.0, 0.0)
         assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_vertex_arrays_and_a_glu_quadric_under_a_program():
+    positions = np.array([[-0.9, -0.9, 0.0], [0.0, -0.9, 0.0], [-0.45, 0.2, 0.0]], dtype=np.float32)
+    colors = np.array([[1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=np.float32)
+    vertex = "void main() { gl_FrontColor = gl_Color * 0.8 + 0.1; gl_Position = ftransform(); }"
+
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.0)
+        gl.glUseProgram(build_program(gl, vertex, PASS_FRAGMENT))
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, positions)
+        gl.glColorPointer(3, gl.GL_FLOAT, 0, colors)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+        gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glColor3f(0.2, 0.5, 0.9)
+        gl.glTranslatef(0.5, 0.4, 0.0)
+        quadric = gl.gluNewQuadric()
+        gl.gluDisk(quadric, 0.1, 0.5, 12, 2)
+        gl.gluDeleteQuadric(quadric)
+        gl.glUseProgram(0)
+
+    assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
