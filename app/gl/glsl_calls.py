@@ -288,7 +288,8 @@ class GlslCalls:
         return -1 if attribute is None else attribute.location
 
     # --- uniforms ----------------------------------------------------------------------------
-    def _set_uniform(self, function: str, location, data: np.ndarray) -> None:
+    def _set_uniform(self, function: str, location, data: np.ndarray, components: int) -> None:
+        """`data`: whole elements of `components` values each (a matrix's all)."""
         owner = self.state.glsl_program
         if owner is None:
             return self.errors.record("GL_INVALID_OPERATION", f"{function}: no program is in use")
@@ -296,8 +297,15 @@ class GlslCalls:
             return  # GL ignores location -1
         if not 0 <= int(location) < len(owner.locations):
             return self.errors.record("GL_INVALID_OPERATION", f"{function}: location {location}")
+        name, element = owner.locations[int(location)]
+        uniform = owner.variants[Variant()][name]
+        if uniform.dimension != components or (data.size > components and uniform.array_length <= 1):
+            # GL: the call's size must be the uniform's, and only an array takes several elements.
+            return self.errors.record(
+                "GL_INVALID_OPERATION", f"{function} on {name}, a uniform of {uniform.dimension} components"
+            )
         owner.version += 1
-        owner.values[owner.locations[int(location)]] = (np.ascontiguousarray(data).tobytes(), owner.version)
+        owner.values[(name, element)] = (np.ascontiguousarray(data).tobytes(), owner.version)
 
 
 def _user_uniforms(program) -> dict:
@@ -338,11 +346,11 @@ def _install_uniform_setters() -> None:
             def scalar(self, location, *values, n=n, dtype=dtype, name=f"glUniform{n}{suffix}"):
                 if len(values) != n:
                     raise TypeError(f"{name} takes a location and {n} values, got {len(values)}")
-                self._set_uniform(name, location, np.array(values, dtype=dtype))
+                self._set_uniform(name, location, np.array(values, dtype=dtype), n)
 
             def vector(self, location, count, values, n=n, dtype=dtype, name=f"glUniform{n}{suffix}v"):
                 data = np.asarray(values, dtype=dtype).reshape(-1)[: int(count) * n]
-                self._set_uniform(name, location, data)
+                self._set_uniform(name, location, data, n)
 
             for fn, spelled in ((scalar, f"glUniform{n}{suffix}"), (vector, f"glUniform{n}{suffix}v")):
                 fn.__name__ = fn.__qualname__ = spelled
@@ -353,7 +361,7 @@ def _install_uniform_setters() -> None:
             data = np.asarray(values, dtype=np.float32).reshape(-1)[: int(count) * n * n]
             if transpose:
                 data = np.ascontiguousarray(data.reshape(-1, n, n).transpose(0, 2, 1)).reshape(-1)
-            self._set_uniform(name, location, data)
+            self._set_uniform(name, location, data, n * n)
 
         matrix.__name__ = matrix.__qualname__ = f"glUniformMatrix{n}fv"
         setattr(GlslCalls, f"glUniformMatrix{n}fv", command()(matrix))

@@ -199,6 +199,12 @@ def test_queries_locations_and_deletion():
         assert int(gl.glGetIntegerv(gl.GL_CURRENT_PROGRAM)) == 0
         gl.glUniform1f(0, 1.0)  # no program in use
         assert gl.glGetError() == gl.GL_INVALID_OPERATION
+        gl.glUseProgram(program)
+        gl.glUniform3f(gl.glGetUniformLocation(program, "tint"), 1.0, 0.5, 0.2)  # tint is a vec4
+        assert gl.glGetError() == gl.GL_INVALID_OPERATION
+        gl.glUniform4fv(gl.glGetUniformLocation(program, "tint"), 2, np.zeros(8, np.float32))  # not an array
+        assert gl.glGetError() == gl.GL_INVALID_OPERATION
+        gl.glUseProgram(0)
         broken = gl.glCreateProgram()
         gl.glUseProgram(broken)  # never linked
         assert gl.glGetError() == gl.GL_INVALID_OPERATION
