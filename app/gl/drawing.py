@@ -167,6 +167,10 @@ class Draw:
         s, ctx = self.state, self.ctx
         ctx.viewport = s.viewport if polygons else (0, 0, s.width, s.height)
         flags = moderngl.PROGRAM_POINT_SIZE
+        if s.glsl_program is not None and polygons:
+            # A GLSL program's points have glPointSize's size: GL ignores the program's gl_PointSize
+            # without GL_VERTEX_PROGRAM_POINT_SIZE (which the emulation does not offer).
+            flags, ctx.point_size = 0, s.point_size
         if GL["GL_DEPTH_TEST"] in s.enabled:
             flags |= moderngl.DEPTH_TEST
             ctx.depth_func = DEPTH_FUNC_BY_ENUM[s.depth_func]

@@ -48,7 +48,6 @@ def _matrices(state) -> dict:
         # The upper 3×3 of the inverse transpose: its column-major bytes are the inverse's rows.
         "dg_NormalMatrix": lambda: np.ascontiguousarray(np.linalg.inv(mv)[:3, :3], np.float32).tobytes(),
         "dg_NormalScale": lambda: _vec(1.0 / max(np.linalg.norm(np.linalg.inv(mv)[2, :3]), 1e-30)),
-        "dg_PointSize": lambda: _vec(state.point_size),
         **{name: (lambda f=f: _mat4(f())) for name, f in inv.items()},
     }
 

@@ -3,12 +3,13 @@ that declares the emulation's own inputs, outputs and uniforms and `#define`s th
 built-ins (gl_Vertex, gl_ModelViewMatrix, gl_LightSource, gl_FragColor, varying, texture2D, ...)
 onto them, then `#line 1` and the user's source with its own `#version` line blanked — so the
 GLSL preprocessor does the renaming (no text is rewritten) and the compiler's messages carry the
-user's own line numbers.
+user's own line numbers (columns shift where a name's stand-in is longer or shorter than it:
+the `dg_` uniforms keep the `gl_` names' lengths).
 
 The built-in uniforms get their values from the emulated state at each draw
-(app/gl/glsl_builtins.py); the vertex inputs are the batch layouts' (app/gl/batch.py). A vertex
-stage's `main` is renamed so that a wrapper can also write gl_PointSize from glPointSize, which a
-core profile leaves to the program.
+(app/gl/glsl_builtins.py); the vertex inputs are the batch layouts' (app/gl/batch.py). Points
+take glPointSize's size (app/gl/drawing.py turns the program's own gl_PointSize off, as GL does
+without GL_VERTEX_PROGRAM_POINT_SIZE).
 
 Variants (`Variant`): the current colour or texture coordinate as a uniform where the vertices
 carry none (GLUT solids, display lists), and flat colour varyings under glShadeModel(GL_FLAT), as
@@ -118,7 +119,6 @@ DG_SHADE out vec4 dg_FrontColor;
 vec4 dg_BackColor, dg_FrontSecondaryColor, dg_BackSecondaryColor, dg_ClipVertex;
 out vec4 dg_TexCoord[gl_MaxTextureCoords];
 out float dg_FogFragCoord;
-uniform float dg_PointSize;
 #define gl_FrontColor dg_FrontColor
 #define gl_BackColor dg_BackColor
 #define gl_FrontSecondaryColor dg_FrontSecondaryColor
@@ -128,17 +128,6 @@ uniform float dg_PointSize;
 #define gl_FogFragCoord dg_FogFragCoord
 #define ftransform() (dg_ModelViewProjectionMatrix * in_position)
 #define varying out
-#define main dg_main
-"""
-
-VERTEX_WRAPPER = """
-#undef main
-void main() {
-    dg_main();
-    // glPointSize's, after the program's main: without GL_VERTEX_PROGRAM_POINT_SIZE (which the
-    // emulation does not offer) GL ignores a gl_PointSize the program writes.
-    gl_PointSize = dg_PointSize;
-}
 """
 
 FRAGMENT = """
@@ -169,5 +158,4 @@ def stage_source(stage: str, user_source: str, variant: Variant = BASE) -> str:
     prelude = "\n".join(defines) + COMMON + (VERTEX if stage == "vertex" else FRAGMENT)
     # The user's #version would have to be first; it is blanked, keeping the lines' numbers.
     body = VERSION.sub("", user_source, count=1)
-    tail = VERTEX_WRAPPER if stage == "vertex" else ""
-    return f"{prelude}#line 1\n{body}\n{tail}"
+    return f"{prelude}#line 1\n{body}\n"
