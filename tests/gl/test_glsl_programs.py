@@ -371,3 +371,25 @@ def test_vertex_arrays_and_a_glu_quadric_under_a_program():
         gl.glUseProgram(0)
 
     assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
+
+
+def test_frag_coord_and_front_facing():
+    fragment = """
+    void main() {
+        gl_FragColor = vec4(gl_FragCoord.xy / 16.0, gl_FrontFacing ? 1.0 : 0.25, 1.0);
+    }
+    """
+
+    def program(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        camera(gl, 3.0)
+        gl.glUseProgram(build_program(gl, "void main() { gl_Position = ftransform(); }", fragment))
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-1.0, -1.0), (0.0, -1.0), (-0.5, 0.8)):  # counter-clockwise: front
+            gl.glVertex2f(x, y)
+        for x, y in ((0.1, -1.0), (0.6, 0.8), (1.1, -1.0)):  # clockwise: back
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glUseProgram(0)
+
+    assert assert_matches(program, (16, 16), at_least=1.0) == 1.0

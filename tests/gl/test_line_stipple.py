@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 import app
@@ -231,5 +232,26 @@ def test_glut_wire_solids(xvfb, solid):
         gl.glEnable(gl.GL_LINE_STIPPLE)
         gl.glLineStipple(1, 0x3F3F)
         getattr(gl, solid)(*args.get(solid, ()))
+
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
+
+
+@pytest.mark.parametrize("mode", ["GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"])
+def test_vertex_arrays_with_shared_indices(mode):
+    """glDrawElements naming one vertex twice: GL_LINES still restarts the pattern at every segment."""
+    points = np.array([[2.2, 3.1], [29.4, 6.3], [25.2, 28.7], [4.6, 22.9]], dtype=np.float32)
+    indices = np.array([0, 1, 1, 2, 2, 3, 3, 0], dtype=np.uint32)
+
+    def program(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(2, 0x0F3F)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, points)
+        count = 8 if mode == "GL_LINES" else 4
+        gl.glDrawElements(
+            getattr(gl, mode), count, gl.GL_UNSIGNED_INT, indices if count == 8 else indices[::2]
+        )
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
     assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
