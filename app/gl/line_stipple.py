@@ -199,20 +199,16 @@ def _pieces(a: np.ndarray, b: np.ndarray, reset: np.ndarray, state, floats: int)
     reaches_end = step[ends] == intlength[piece_line] - 1
     p1 = np.where(reaches_end, np.float32(1.0), (step[ends] + 1).astype(np.float32) / span).astype(np.float32)
 
+    # Each piece's ends: attributes linear in the window-space t, as Mesa's screen_interp makes
+    # them; the position at the object-space fraction whose projection is that window point.
     w_a, w_b = clip_a[piece_line, 3:4].astype(np.float64), clip_b[piece_line, 3:4].astype(np.float64)
-    pa, pb = a[piece_line], b[piece_line]
+    pa = a[piece_line]
+    d = b[piece_line] - pa
     out = np.empty((2 * len(starts), floats), dtype=np.float32)
-    out[0::2] = _at(pa, pb, w_a, w_b, p0.astype(np.float64)[:, None])
-    out[1::2] = _at(pa, pb, w_a, w_b, p1.astype(np.float64)[:, None])
-    return out
-
-
-def _at(a: np.ndarray, b: np.ndarray, w_a, w_b, t) -> np.ndarray:
-    """The vertex at window-space fraction t: attributes linear in t, as Mesa's screen_interp
-    makes them, the position at the object-space fraction whose projection is that point."""
-    out = a + t * (b - a)
-    s = t * w_a / ((1.0 - t) * w_b + t * w_a)
-    out[:, :4] = a[:, :4] + s * (b[:, :4] - a[:, :4])
+    for half, t in ((out[0::2], p0), (out[1::2], p1)):
+        t = t.astype(np.float64)[:, None]
+        half[:] = pa + t * d
+        half[:, :4] = pa[:, :4] + (t * w_a / ((1.0 - t) * w_b + t * w_a)) * d[:, :4]
     return out
 
 
