@@ -44,6 +44,7 @@ from app.gl.fog_calls import FogCalls
 from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
 from app.gl.glsl_calls import GlslCalls
+from app.gl.glsl_source import stage_source as glsl_stage_source
 from app.gl.glu_calls import GluCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
@@ -179,11 +180,24 @@ class EmulatedGL(
                     stage_source(variant, "GEOMETRY_SHADER") if variant.geometry else None,
                 )
             )
+        for owner in self.glsl_objects.values():  # GLSL programs, as compiled behind their prelude
+            for variant in sorted(getattr(owner, "drawn", ())):
+                sources = owner.sources
+                out.append(
+                    (
+                        f"GLSL program {owner.name} {variant}",
+                        glsl_stage_source("vertex", sources["vertex"], variant),
+                        glsl_stage_source("fragment", sources["fragment"], variant),
+                        None,
+                    )
+                )
         return out
 
     def reset_generated_shaders(self) -> None:
         self.batch.flush()
         self.draw.selection.forget_keys_used()
+        for owner in self.glsl_objects.values():
+            getattr(owner, "drawn", set()).clear()
 
 
 for _name, _value in GL.items():

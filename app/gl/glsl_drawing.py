@@ -37,6 +37,7 @@ def user_program(ctx: moderngl.Context, state, shape) -> moderngl.Program:
     program = owner.variants.get(variant)
     if program is None:
         program = owner.variants[variant] = link(ctx, owner.sources, variant)
+    owner.drawn.add(variant)
     names = owner.builtins.get(program.glo)
     if names is None:
         names = owner.builtins[program.glo] = builtin_names(program)

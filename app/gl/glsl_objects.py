@@ -51,6 +51,7 @@ class ProgramObject:
     values: dict[tuple[str, int], tuple] = field(default_factory=dict)  # location's -> (bytes, version)
     written: dict[int, dict] = field(default_factory=dict)  # variant glo -> location's -> version
     builtins: dict[int, tuple] = field(default_factory=dict)  # variant glo -> built-ins it uses
+    drawn: set = field(default_factory=set)  # the variants drawn with (`python -m app shader` lists them)
     version: int = 0
     delete_pending: bool = False
 

@@ -393,3 +393,17 @@ def test_frag_coord_and_front_facing():
         gl.glUseProgram(0)
 
     assert assert_matches(program, (16, 16), at_least=1.0) == 1.0
+
+
+def test_the_shader_listing_shows_the_program_behind_its_prelude():
+    with app.headless(size=(8, 8), fixed_function="emulated") as gl:
+        gl.glUseProgram(build_program(gl, TOON_VERTEX, TOON_FRAGMENT))
+        gl.glRectf(-0.5, -0.5, 0.5, 0.5)
+        gl.glUseProgram(0)
+        listed = [entry for entry in gl.generated_shaders() if entry[0].startswith("GLSL program")]
+        assert len(listed) == 1
+        _, vertex, fragment, geometry = listed[0]
+        assert "#define gl_NormalMatrix dg_NormalMatrix" in vertex and TOON_VERTEX in vertex
+        assert "#define gl_FragColor dg_FragColor" in fragment and geometry is None
+        gl.reset_generated_shaders()
+        assert not gl.generated_shaders()
