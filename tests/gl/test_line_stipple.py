@@ -89,10 +89,10 @@ def test_perspective_and_clipped_lines():
             gl.glVertex3f(-2.5 + i * 0.6, math.sin(i) * 1.5, math.cos(i) * 1.2)
         gl.glEnd()
 
-    assert_matches(program, (32, 32))
+    assert assert_matches(program, (32, 32), at_least=1.0) == 1.0
 
 
-def test_in_a_display_list_and_with_vertex_arrays():
+def test_in_a_display_list():
     def program(gl):
         ortho(gl)
         gl.glEnable(gl.GL_LINE_STIPPLE)
