@@ -206,7 +206,7 @@ SAVED: tuple = (
     # GL_CURRENT_BIT: the current colour, normal, texture coordinate and raster position.
     Custom(B["GL_CURRENT_BIT"], _current_snapshot, _current_restore),
     Fields(B["GL_POINT_BIT"], _state, ("point_size",)),
-    Fields(B["GL_LINE_BIT"], _state, ("line_width",)),
+    Fields(B["GL_LINE_BIT"], _state, ("line_width", "line_stipple")),
     Fields(B["GL_POLYGON_BIT"], _state, ("cull_face", "front_face", "polygon_mode")),
     Fields(B["GL_POLYGON_BIT"], _fragment, ("polygon_offset",)),
     Fields(B["GL_POLYGON_STIPPLE_BIT"], _fragment, ("polygon_stipple",)),

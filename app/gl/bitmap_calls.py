@@ -38,6 +38,8 @@ class BitmapCalls:
         x, y, z = raster.window
         if mask.size and raster.lit:
             raise unsupported("glBitmap", "a raster position set with GL_LIGHTING on (its lit colour)")
+        if mask.size and self.state.glsl_program is not None:
+            raise unsupported("glBitmap", "a GLSL program in use (GL shades the bitmap's fragments with it)")
         if mask.size:  # GL alpha-tests and textures a bitmap's fragments; its quad does neither
             if GL_ALPHA_TEST in self.state.enabled:
                 raise unsupported("glBitmap", "GL_ALPHA_TEST enabled")

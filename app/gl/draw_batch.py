@@ -28,6 +28,7 @@ from app.gl.batch import (
     Batch,
 )
 from app.gl.clip_planes import enabled_planes
+from app.gl.line_stipple import stipple_lines, stipple_on, stipple_outlines
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
 from app.gl.shader_key import DrawShape
@@ -62,6 +63,8 @@ class DrawBatch:
     def layout_for(self, state) -> str:
         """LIT where the colour is read by no variant: lit, and no colour material; the _TEX
         variant where texturing is on on unit 0 alone, _MULTI on another unit too, so the vertices carry their texture coordinates."""
+        if state.glsl_program is not None:
+            return BASIC_TEX  # a GLSL program may read gl_Color and gl_MultiTexCoord0 in any state
         enabled = state.enabled
         units = 2 if any_unit_textured(state) else 1 if GL_TEXTURE_2D in enabled else 0
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:
@@ -95,6 +98,11 @@ class DrawBatch:
         if taken is None:
             return
         (kind, layout), vertices, indices, edges = taken
+        if kind == LINES and stipple_on(self.state):
+            return self.draw_stippled(layout, vertices, indices)
+        if kind == TRIANGLES and stipple_on(self.state) and GL_LINE in self.state.polygon_mode:
+            flags = None if edges is None else corner_flags(edges)
+            return self.draw_stippled(layout, vertices, indices, flags)
         shape = SHAPES[kind, layout]
         program = self.draw.program(shape)
         index_size = self.stream.upload(vertices, indices, layout)
@@ -107,6 +115,25 @@ class DrawBatch:
 
         vao = self.stream.array_for(program, layout, index_size)
         self.draw.draw(kind, vao, len(indices), outlines)
+
+    def draw_stippled(
+        self, layout: str, vertices: np.ndarray, indices: np.ndarray, outline=False, reset=None
+    ) -> None:
+        """Lines under GL_LINE_STIPPLE, or with `outline` (its edge flags, one a corner, or None) the
+        outlines of triangles in GL_LINE mode: their drawn pieces (app/gl/line_stipple.py) as plain
+        lines; display lists and GLUT's wire solids draw theirs through here too (`reset`: where
+        the counter restarts, where the indices cannot tell)."""
+        if outline is False:
+            pieces = stipple_lines(vertices, indices, self.state, layout, reset)
+        else:
+            pieces = stipple_outlines(vertices, indices, outline, self.state, layout)
+        if not len(pieces):
+            return
+        program = self.draw.program(SHAPES[LINES, layout])
+        order = np.arange(len(pieces), dtype=np.uint32)
+        index_size = self.stream.upload(pieces, order, layout)
+        vao = self.stream.array_for(program, layout, index_size)
+        self.draw.draw(LINES, vao, len(order), stippled=True)
 
     def release(self) -> None:
         self.stream.release()

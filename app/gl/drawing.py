@@ -18,8 +18,10 @@ from app.gl.batch import MODES, vertex_array
 from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.commands import unsupported
 from app.gl.fragment_ops import FragmentOpsDriver
+from app.gl.glsl_drawing import user_program
 from app.gl.lighting_uniforms import UniformCache
-from app.gl.primitives import TRIANGLES
+from app.gl.line_stipple import stipple_on
+from app.gl.primitives import LINES, TRIANGLES
 from app.gl.program_selection import ProgramSelection
 from app.gl.shader_key import DrawShape
 from app.gl.texturing import prepare_draw
@@ -67,6 +69,8 @@ class Draw:
 
     def program(self, shape: DrawShape) -> moderngl.Program:
         """The program for `shape` in the current state, its uniforms brought up to date."""
+        if self.state.glsl_program is not None:  # glUseProgram: the program's, not ours
+            return user_program(self.ctx, self.state, shape)
         key, program = self.selection.select(self.state, shape)
         color = self.state.current.color if shape.color_uniform else None
         self.uniforms.upload(program, self.state, key.lighting, color)
@@ -86,11 +90,22 @@ class Draw:
         vao = vertex_array(self.ctx, program, corners, layout, extra=[(flag_buffer, "1f", "in_edge_flag")])
         return Outlines(program, vao, len(flags), [vao, flag_buffer, corners])
 
-    def draw(self, kind: str, vao: moderngl.VertexArray, count: int, outlines=None) -> None:
+    def draw(
+        self, kind: str, vao: moderngl.VertexArray, count: int, outlines=None, stippled: bool = False
+    ) -> None:
         """`outlines() -> Outlines`, given where the triangles are polygons' (quads, quad
-        strips, polygons): what draws the line-mode faces without the triangulation's diagonals."""
+        strips, polygons): what draws the line-mode faces without the triangulation's diagonals.
+        `stippled`: the lines are already GL_LINE_STIPPLE's pieces (app/gl/line_stipple.py)."""
         s = self.state
         front, back = s.polygon_mode
+        if (
+            stipple_on(s)
+            and not stippled
+            and (kind == LINES or kind == TRIANGLES and GL_LINE in (front, back))
+        ):
+            # Lines and outlines reach here cut into pieces from the batch, lists and wire solids.
+            what = "these lines" if kind == LINES else "GLUT solids in GL_LINE mode"
+            raise unsupported("glEnable", f"GL_LINE_STIPPLE on {what}")
         culling = GL_CULL_FACE in s.enabled
         if (
             kind == TRIANGLES
@@ -152,6 +167,10 @@ class Draw:
         s, ctx = self.state, self.ctx
         ctx.viewport = s.viewport if polygons else (0, 0, s.width, s.height)
         flags = moderngl.PROGRAM_POINT_SIZE
+        if s.glsl_program is not None and polygons:
+            # A GLSL program's points have glPointSize's size: GL ignores the program's gl_PointSize
+            # without GL_VERTEX_PROGRAM_POINT_SIZE (which the emulation does not offer).
+            flags, ctx.point_size = 0, s.point_size
         if GL["GL_DEPTH_TEST"] in s.enabled:
             flags |= moderngl.DEPTH_TEST
             ctx.depth_func = DEPTH_FUNC_BY_ENUM[s.depth_func]

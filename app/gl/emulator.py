@@ -47,11 +47,14 @@ from app.gl.evaluator_calls import EvaluatorCalls
 from app.gl.fog_calls import FogCalls
 from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
+from app.gl.glsl_calls import GlslCalls
+from app.gl.glsl_source import stage_source as glsl_stage_source
 from app.gl.glu_calls import GluCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
+from app.gl.line_stipple_calls import LineStippleCalls
 from app.gl.matrix_calls import MatrixCalls
 from app.gl.meshes import MeshCache
 from app.gl.multitexture_calls import MultitextureCalls
@@ -92,6 +95,8 @@ class EmulatedGL(
     EvaluatorCalls,
     MultitextureCalls,
     TextureEnvQueries,
+    LineStippleCalls,
+    GlslCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core
@@ -103,13 +108,16 @@ class EmulatedGL(
         self.current = self.state.current
         self.client_arrays = ClientArrays()  # vertex arrays' pointers and enables (client state)
         self.programs = ProgramCache(self.ctx)
+        self.glsl_objects: dict = {}  # GLSL shader and program objects by name (app/gl/glsl_calls.py)
+        self.glsl_next_name = 1
+        self.glsl_retired: list = []  # linked programs no longer an object's, freed at release
         # The pipeline, in a vertex's order.
         self.assembly = PrimitiveAssembly(self.state, self.current, self.errors)
         self.draw = Draw(self.ctx, self.driver, self.state, ProgramSelection(self.programs))
         self.batch = DrawBatch(self.ctx, self.driver, self.state, self.draw)
         self.assembly.sink = self.batch  # display lists take its place while they compile
         self.lists = DisplayLists(self.ctx, self.state, self.assembly, self.batch, self.draw)
-        self.meshes = MeshCache(self.ctx, self.state, self.draw)
+        self.meshes = MeshCache(self.ctx, self.state, self.draw, self.batch.draw_stippled)
         self.framebuffer = Framebuffer(self.ctx, size, self.driver)
         self.pixels = PixelRectangles(
             self.ctx, self.driver, self.state, self.programs, self.draw, self.framebuffer
@@ -166,6 +174,11 @@ class EmulatedGL(
         self.state.textures.release()
         self.framebuffer.release()
         self.draw.release()  # the programs last
+        for owner in self.glsl_objects.values():
+            self.glsl_retired += owner.retire() if hasattr(owner, "retire") else []
+        for program in self.glsl_retired:
+            program.release()
+        self.glsl_retired.clear()
 
     # --- what `python -m app shader SCENE` prints ------------------------------------------
     def generated_shaders(self) -> list[tuple[str, str, str, str | None]]:
@@ -184,11 +197,24 @@ class EmulatedGL(
                     stage_source(variant, "GEOMETRY_SHADER") if variant.geometry else None,
                 )
             )
+        for owner in self.glsl_objects.values():  # GLSL programs, as compiled behind their prelude
+            for variant in sorted(getattr(owner, "drawn", ())):
+                sources = owner.sources
+                out.append(
+                    (
+                        f"GLSL program {owner.name} {variant}",
+                        glsl_stage_source("vertex", sources["vertex"], variant),
+                        glsl_stage_source("fragment", sources["fragment"], variant),
+                        None,
+                    )
+                )
         return out
 
     def reset_generated_shaders(self) -> None:
         self.batch.flush()
         self.draw.selection.forget_keys_used()
+        for owner in self.glsl_objects.values():
+            getattr(owner, "drawn", set()).clear()
 
 
 for _name, _value in GL.items():

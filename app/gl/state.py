@@ -13,6 +13,7 @@ from app.gl.evaluator_state import Evaluators
 from app.gl.fog_state import Fog
 from app.gl.fragment_ops_state import FragmentOps
 from app.gl.lighting_state import Lighting
+from app.gl.line_stipple import LineStipple
 from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
 from app.gl.texture_state import TextureState
@@ -50,6 +51,8 @@ class State:
     shade_model: int = GL["GL_SMOOTH"]
     point_size: float = 1.0
     line_width: float = 1.0
+    line_stipple: LineStipple = field(default_factory=LineStipple)
+    glsl_program: object = None  # the GLSL program in use (app/gl/glsl_objects.py), None: fixed function
     # GL_DITHER starts on (GL 2.1 §4.1.10) and changes nothing at 8 bits a channel, on Mesa too.
     enabled: set[int] = field(default_factory=lambda: {GL["GL_DITHER"]})
     depth_func: int = GL["GL_LESS"]

@@ -11,7 +11,9 @@ from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.evaluator_state import EVALUATOR_CAPS, EVALUATOR_QUERIES
 from app.gl.fragment_ops import FRAGMENT_CAPS
+from app.gl.glsl_objects import GLSL_QUERIES
 from app.gl.lighting import LIGHTING_CAPABILITIES
+from app.gl.line_stipple import LINE_STIPPLE_CAPS, LINE_STIPPLE_QUERIES
 from app.gl.state_queries import NAMESPACE_QUERIES, UNIMPLEMENTED_CAPS, to_integers
 from app.gl.texture_units import UNIT_QUERIES, enables_for
 
@@ -28,6 +30,7 @@ CAPABILITIES = {
     *CLIP_PLANE_CAPS,
     *LIGHTING_CAPABILITIES,
     *EVALUATOR_CAPS,
+    *LINE_STIPPLE_CAPS,
 }
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
@@ -126,6 +129,9 @@ QUERIES.update(
     }
 )
 QUERIES.update(EVALUATOR_QUERIES)
+
+QUERIES.update(LINE_STIPPLE_QUERIES)
+QUERIES.update(GLSL_QUERIES)
 
 
 def _pixel_store_query(direction: str, name: str):

@@ -1,7 +1,8 @@
-"""The getters of single state tables: glGetTexEnv, glGetTexGen and glGetPolygonStipple (glGetLight,
-glGetMaterial and glGetClipPlane are their stages' own). Answers have PyOpenGL's shapes — one
+"""The getters of single state tables: glGetTexGen and glGetPolygonStipple (glGetLight,
+glGetMaterial, glGetClipPlane and glGetTexEnv, app/gl/texture_env_queries.py, are their stages'
+own). Answers have PyOpenGL's shapes — one
 value as a numpy scalar, several as an array — and integers convert as glGetIntegerv's do
-(app/gl/state_queries.py): the environment colour onto the int range; glGetTexGeniv truncates."""
+(app/gl/state_queries.py): glGetTexGeniv truncates."""
 
 from __future__ import annotations
 
@@ -19,33 +20,6 @@ GL_OBJECT_PLANE, GL_EYE_PLANE = GL["GL_OBJECT_PLANE"], GL["GL_EYE_PLANE"]
 
 
 class StateGetterCalls:
-    def _tex_env(self, function: str, target, pname):
-        """(value as float64, normalised colour) or None after recording the error."""
-        if target != GL_TEXTURE_ENV or pname not in (GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR):
-            if target == GL_TEXTURE_ENV and pname in GL.values():
-                raise unsupported(function, f"pname {pname}")
-            self.errors.record("GL_INVALID_ENUM", f"{function}({target}, {pname})")
-            return None
-        textures = self.state.textures
-        if pname == GL_TEXTURE_ENV_MODE:
-            return np.float64(textures.env_mode), False
-        return np.array(textures.env_color, dtype=np.float64), True
-
-    @command(flush=False, compiled=IMMEDIATE)
-    def glGetTexEnvfv(self, target, pname):
-        found = self._tex_env("glGetTexEnvfv", target, pname)
-        return None if found is None else np.asarray(found[0], dtype=np.float32)[()]
-
-    @command(flush=False, compiled=IMMEDIATE)
-    def glGetTexEnviv(self, target, pname):
-        found = self._tex_env("glGetTexEnviv", target, pname)
-        if found is None:
-            return None
-        value, colour = found
-        if colour:  # GL's colour conversion (Mesa: FLOAT_TO_INT, truncating)
-            return np.trunc(value * 2147483647.0).astype(np.int32)
-        return np.int32(value)
-
     def _tex_gen(self, function: str, coord, pname):
         if coord in (GL["GL_R"], GL["GL_Q"]):
             raise unsupported(function, "coordinate GL_R or GL_Q (GL_S and GL_T are)")

@@ -6,8 +6,8 @@ the highest version the emulation implements in full (GL 1.2 adds 3D textures an
 packed pixel formats, which it does not have). GL_EXTENSIONS lists only extensions whose every
 name the emulation accepts under the core spelling it uses (enum-only extensions whose features
 are emulated), plus the project's own (app/enums/extensions.py). A feature that brings an
-extension adds its name to `EXTENSIONS`. GL_SHADING_LANGUAGE_VERSION is answered once program
-objects exist (`SHADING_LANGUAGE_VERSION`); until then it is GL 1.x's GL_INVALID_ENUM."""
+extension adds its name to `EXTENSIONS`. GL_SHADING_LANGUAGE_VERSION is the GLSL that program objects
+(app/gl/glsl_calls.py) take: 1.20, the compatibility language behind the prelude."""
 
 from __future__ import annotations
 
@@ -17,6 +17,9 @@ from app.gl.commands import IMMEDIATE, command
 VERSION_NUMBER = "1.1"
 VENDOR = "Datorgrafik"
 EXTENSIONS = (
+    "GL_ARB_multitexture",  # glActiveTextureARB, glMultiTexCoord*ARB: 2 units (app/gl/texture_units.py)
+    "GL_ARB_texture_env_combine",  # GL_COMBINE (app/gl/texture_combine.py)
+    "GL_ARB_texture_env_dot3",  # GL_DOT3_RGB(A)
     "GL_ARB_texture_mirrored_repeat",  # GL_MIRRORED_REPEAT (app/gl/texture_calls.py)
     "GL_EXT_rescale_normal",  # GL_RESCALE_NORMAL
     "GL_EXT_separate_specular_color",  # GL_LIGHT_MODEL_COLOR_CONTROL
@@ -25,7 +28,8 @@ EXTENSIONS = (
     "GL_DATORGRAFIK_phong_shading",  # glShadeModel(PHONG): lighting per fragment
     "GL_DATORGRAFIK_reflect_specular",  # glLightModeli(LIGHT_MODEL_SPECULAR, SPECULAR_REFLECT)
 )
-SHADING_LANGUAGE_VERSION: str | None = None  # set where program objects (glUseProgram) are emulated
+# GLSL 1.10/1.20 compatibility source runs behind the emulation's prelude (app/gl/glsl_source.py).
+SHADING_LANGUAGE_VERSION: str | None = "1.20"
 
 
 def strings(driver_info: dict) -> dict[int, bytes]:

@@ -104,6 +104,7 @@ def _point(gl) -> None:
 
 def _line(gl) -> None:
     gl.glLineWidth(3.0)
+    gl.glLineStipple(3, 0x0F0F)
 
 
 def _polygon(gl) -> None:

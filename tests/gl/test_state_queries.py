@@ -124,13 +124,13 @@ def test_get_string_names_version_and_extensions():
         assert gl.ctx.info["GL_RENDERER"].encode() in gl.glGetString(gl.GL_RENDERER)
         extensions = gl.glGetString(gl.GL_EXTENSIONS).split()
         assert b"GL_EXT_rescale_normal" in extensions and b"GL_DATORGRAFIK_phong_shading" in extensions
-        # Not implemented, so not listed: what lesson45 of pyopengl-demo looks for, multitexture.
+        # Not implemented, so not listed: what lesson45 of pyopengl-demo looks for.
         assert b"GL_ARB_vertex_buffer_object" not in extensions
-        assert b"GL_ARB_multitexture" not in extensions
+        assert b"GL_ARB_multitexture" in extensions  # lesson6-multi's test (app/gl/texture_units.py)
         assert gl.glGetError() == 0
-        # No program objects: GL 1.x has no GL_SHADING_LANGUAGE_VERSION.
-        assert gl.glGetString(gl.GL_SHADING_LANGUAGE_VERSION) is None
-        assert gl.glGetError() == gl.GL_INVALID_ENUM
+        # The GLSL that program objects take (app/gl/glsl_source.py's prelude).
+        assert gl.glGetString(gl.GL_SHADING_LANGUAGE_VERSION) == b"1.20"
+        assert gl.glGetError() == 0
 
 
 def test_listed_extensions_are_ones_mesa_has_too():
