@@ -35,6 +35,7 @@ class PrimitiveAssembly:
         self.indices = IndexCache()
         self.sink = None  # set by the composition (app/gl/emulator.py), switched by display lists
         self.mode: int | None = None  # the glBegin mode while a primitive is open
+        self.last_mode: int | None = None  # the glBegin mode of the primitive last handed to the sink
         self.layout = BASIC  # the primitive's vertex layout, chosen at glBegin
         self._material_start: int | None = None  # where the first vertex after a glMaterial starts
         self._material_pad: tuple = ()
@@ -58,6 +59,7 @@ class PrimitiveAssembly:
         if self.mode is None:
             return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
         mode, taken = self.mode, self.current.take()
+        self.last_mode = mode
         if vertices is None:
             vertices = taken
         self.mode = None

@@ -9,6 +9,7 @@ import math
 
 from app.gl.bitmap import unpack_bits
 from app.gl.commands import command, unsupported
+from app.gl.render_mode import BITMAP_TOKEN, GL_RENDER
 from app.gl.state import RasterPosition
 
 # Mesa adds this before flooring the corner (main/drawpix.c), so a raster position a rounding error
@@ -32,6 +33,9 @@ class BitmapCalls:
         if not raster.valid:
             return
         x, y, z = raster.window
+        if self.render_mode.mode != GL_RENDER:  # a token in feedback, nothing in selection
+            self.render_mode_pipeline.raster_token(BITMAP_TOKEN)
+            mask = mask[:0]
         if mask.size and raster.lit:
             raise unsupported("glBitmap", "a raster position set with GL_LIGHTING on (its lit colour)")
         if mask.size:

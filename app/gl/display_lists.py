@@ -131,6 +131,7 @@ class DisplayLists:
         self.compiling: Compiling | None = None
         self.base = 0
         self.depth = 0  # glCallList nesting
+        self.divert = None  # the render-mode pipeline outside GL_RENDER (app/gl/render_mode_pipeline.py)
 
     def release(self) -> None:
         """Every list's buffers and vertex arrays (the context is going away)."""
@@ -348,6 +349,9 @@ class DisplayLists:
         if run.inherited is not None:
             run.bring_up_to_date(self._current_row(run.layout))
         which, indices, flags = 0, run.indices, run.edge_flags
+        if self.divert is not None:  # the run's glBegin modes are not kept: units are not known
+            edges = None if flags is None else flags.reshape(-1, 3) > 0.5
+            return self.divert.primitives(run.kind, run.layout, run.drawn, indices, edges, None)
         if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
             which, (indices, flags) = 1, run.unclipped
         shape = SHAPES[run.kind, run.layout]

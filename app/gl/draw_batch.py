@@ -33,7 +33,7 @@ SHAPES = {
 }
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
 GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
-GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
+GL_FILL, GL_LINE, GL_POINT = GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"]
 GL_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
 
@@ -45,6 +45,7 @@ class DrawBatch:
         self.draw = draw
         self.batch = Batch()
         self.stream = VertexStream(ctx)
+        self.divert = None  # the render-mode pipeline outside GL_RENDER (app/gl/render_mode_pipeline.py)
 
     # --- the sink's side: what primitive assembly asks and hands over ---------------------
     def layout_for(self, state) -> str:
@@ -57,7 +58,10 @@ class DrawBatch:
         return BASIC_TEX if textured else BASIC
 
     def wants_edge_flags(self, state) -> bool:
-        """Line mode on either face: polygons are then drawn as their outlines."""
+        """Line mode on either face: polygons are then drawn as their outlines (or, outside
+        GL_RENDER, reported as their outlines or corners)."""
+        if self.divert is not None:
+            return GL_LINE in state.polygon_mode or GL_POINT in state.polygon_mode
         return GL_LINE in state.polygon_mode
 
     def add(
@@ -66,6 +70,8 @@ class DrawBatch:
         """One primitive's vertices (a flat list of floats) and its indices into them, provoking vertex
         last; `clipped`: other indices for when Mesa would clip the draw (smooth GL_QUADS); `edges`:
         the polygon's edge flags for both (app/gl/polygon_edges.py), where line mode needs them."""
+        if self.divert is not None:
+            return self.divert.add(kind, layout, vertices, indices, clipped, edges)
         batch = self.batch
         if not batch.add((kind, layout), vertices, indices, clipped, edges):
             self.flush()

@@ -17,6 +17,7 @@ below composes them in the order a vertex goes through them (docs/emulation.md d
     uniforms            values of the state, written when they changed           lighting_uniforms.py
   pixels              the pixel-rectangle path of raster operations              pixel_rectangles.py
   framebuffer         the colour and depth buffers drawn into                    framebuffer.py
+  render mode         GL_SELECT / GL_FEEDBACK: primitives reported, not drawn    render_mode.py
 
 Everything is drawn into an offscreen framebuffer (colour texture + depth), which headless runs read
 back and the window blits to its screen.
@@ -54,6 +55,9 @@ from app.gl.pixel_rectangles import PixelRectangles
 from app.gl.program_selection import ProgramSelection
 from app.gl.programs import ProgramCache, stage_source
 from app.gl.raster import RasterCalls
+from app.gl.render_mode import RenderMode
+from app.gl.render_mode_calls import RenderModeCalls
+from app.gl.render_mode_pipeline import RenderModePipeline
 from app.gl.state import State
 from app.gl.state_calls import StateCalls
 from app.gl.texgen_calls import TexGenCalls
@@ -78,6 +82,7 @@ class EmulatedGL(
     BitmapCalls,
     TextureCalls,
     TexGenCalls,
+    RenderModeCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
         self.core = core
@@ -100,6 +105,11 @@ class EmulatedGL(
         self.pixels = PixelRectangles(
             self.ctx, self.driver, self.state, self.programs, self.draw, self.framebuffer
         )
+        # GL_SELECT and GL_FEEDBACK: the stages that draw send their primitives to the CPU
+        # pipeline instead (app/gl/render_mode_pipeline.py) while the mode is not GL_RENDER.
+        self.render_mode = self.state.render_mode = RenderMode(self.errors)
+        self.render_mode_pipeline = RenderModePipeline(self.state, self.render_mode, self.assembly)
+        self.render_mode.diverted = [self.batch, self.lists, self.meshes]
         install_on_namespace(self)
         self.ctx.enable_only(moderngl.PROGRAM_POINT_SIZE)
 

@@ -24,6 +24,23 @@ class GluCalls:
         # GL_INVALID_VALUE, recorded, not an exception
         self.glOrtho(left, right, bottom, top, -1.0, 1.0)
 
+    def gluPickMatrix(self, x, y, width, height, viewport=None) -> None:
+        """libGLU's: the picking region scaled to fill the view, as a glTranslatef and a glScalef
+        (float arguments, computed in double) on the current matrix; nothing for an empty region."""
+        vx, vy, vw, vh = (
+            self.state.viewport
+            if viewport is None
+            else tuple(int(v) for v in np.asarray(viewport).reshape(-1)[:4])
+        )
+        width, height = float(width), float(height)
+        if width <= 0 or height <= 0:
+            return
+        f4 = np.float32
+        self.glTranslatef(
+            float(f4((vw - 2 * (float(x) - vx)) / width)), float(f4((vh - 2 * (float(y) - vy)) / height)), 0.0
+        )
+        self.glScalef(float(f4(vw / width)), float(f4(vh / height)), 1.0)
+
     def _glu_matrices(self, model, proj, view):
         s = self.state
         mv = s.modelview.top if model is None else transforms.from_gl(model)

@@ -78,6 +78,7 @@ class MeshCache:
         # Whether convex solids leave out the back faces the depth test must hide; tests and the
         # benchmark switch it off to show that nothing else changes.
         self.hide_back_faces = True
+        self.divert = None  # the render-mode pipeline outside GL_RENDER (app/gl/render_mode_pipeline.py)
 
     def buffers(self, mesh) -> MeshBuffers:
         found = self.meshes.get(mesh)
@@ -95,6 +96,8 @@ class MeshCache:
         return 1.0 - len(visible) / len(buffers.solid.triangles)
 
     def draw_mesh(self, mesh) -> None:
+        if self.divert is not None:
+            return self.divert.mesh(mesh)
         buffers = self.buffers(mesh)
         for kind, (index_buffer, count) in buffers.indices.items():
             program = self.draw.program(MESH_SHAPES[kind])

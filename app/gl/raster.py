@@ -79,6 +79,8 @@ class RasterCalls:
         )
         lit = GL["GL_LIGHTING"] in s.enabled
         s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit)
+        if self.render_mode.mode == GL["GL_SELECT"]:  # a valid raster position is a hit (main/rastpos.c)
+            self.render_mode.hit(window[2], window[2])
 
     @command()
     def glWindowPos3d(self, x, y, z) -> None:
@@ -87,6 +89,8 @@ class RasterCalls:
         self.state.raster = RasterPosition(
             window=(float(x), float(y), depth), valid=True, color=self.state.current.color
         )
+        if self.render_mode.mode == GL["GL_SELECT"]:
+            self.render_mode.hit(depth, depth)
 
     # --- glPixelStore, glPixelZoom -----------------------------------------------------
     @command(flush=False, compiled=IMMEDIATE)
@@ -138,6 +142,8 @@ class RasterCalls:
         self._refuse_shaded_rectangles("glDrawPixels")
         needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
         pointer, keep_alive = readable_pointer(data, gl_type, needed, "glDrawPixels")
+        if self.render_mode.mode != GL["GL_RENDER"]:  # a token in feedback, nothing in selection
+            return self.render_mode_pipeline.raster_token(GL["GL_DRAW_PIXEL_TOKEN"])
         if not self.state.raster.valid or width == 0 or height == 0:
             return
         if self._draws_pixels_directly(fmt, gl_type):
@@ -188,6 +194,8 @@ class RasterCalls:
         if width < 0 or height < 0:
             return self.errors.record("GL_INVALID_VALUE", "glCopyPixels with a negative size")
         s = self.state
+        if self.render_mode.mode != GL["GL_RENDER"]:  # a token in feedback, nothing in selection
+            return self.render_mode_pipeline.raster_token(GL["GL_COPY_PIXEL_TOKEN"])
         self._refuse_shaded_rectangles("glCopyPixels")
         if not s.raster.valid or width == 0 or height == 0:
             return

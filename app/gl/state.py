@@ -55,6 +55,9 @@ class State:
     unpack: PixelStore = field(default_factory=lambda: PixelStore("UNPACK"))
     zoom: tuple[float, float] = (1.0, 1.0)
     raster: RasterPosition = field(default_factory=RasterPosition)
+    render_mode: object = (
+        None  # GL_RENDER / GL_SELECT / GL_FEEDBACK (app/gl/render_mode.py), set by the composition
+    )
     lighting: Lighting = field(default_factory=Lighting)
     textures: TextureState = field(default_factory=TextureState)
     fog: Fog = field(default_factory=Fog)

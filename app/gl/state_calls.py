@@ -147,6 +147,8 @@ class StateCalls:
         color, depth = bool(mask & GL["GL_COLOR_BUFFER_BIT"]), bool(mask & GL["GL_DEPTH_BUFFER_BIT"])
         if mask & ~(GL["GL_COLOR_BUFFER_BIT"] | GL["GL_DEPTH_BUFFER_BIT"] | GL["GL_STENCIL_BUFFER_BIT"]):
             return self.errors.record("GL_INVALID_VALUE", f"glClear mask {mask:#x}")
+        if self.render_mode.mode != GL["GL_RENDER"]:  # Mesa clears in GL_RENDER only (main/clear.c)
+            return
         ops = self.state.fragment
         if mask & GL["GL_STENCIL_BUFFER_BIT"]:
             scissor = (

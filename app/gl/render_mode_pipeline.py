@@ -1,0 +1,351 @@
+"""The primitives' way through GL_SELECT and GL_FEEDBACK (app/gl/render_mode.py): transformed,
+clipped, culled and turned into outlines or points by the polygon mode on the CPU, in float32 as
+Mesa's draw module does it (llvmpipe's selection and feedback run through that module, with its
+own last stage in place of the rasteriser: state_tracker/st_cb_feedback.c), then reported as hits
+or as feedback tokens.
+
+While the mode is not GL_RENDER the stages that draw send their primitives here instead (their
+`divert`): the draw batch (immediate mode, vertex arrays, glRect, GLU quadrics), display-list
+playback and the GLUT meshes.
+
+The draw module's order, which the feedback buffer shows:
+- a triangle is clipped first, plane by plane (the six of the view volume, then the user's), as a
+  Sutherland–Hodgman polygon starting at its first corner, and the clipped polygon is sent on as the
+  fan (p[i-1], p[i], p[0]); a triangle inside every plane goes on as it is;
+- then culling, by the sign of its window-space area (a zero area is culled too);
+- then the polygon mode: a line-mode triangle sends its edges c→a, a→b, b→c where their edge flags
+  say they are the polygon's own (edges the view volume cuts are not, a user plane's are); a
+  point-mode one its corners a, b, c likewise; the first triangle of each glBegin unit (each
+  triangle of GL_TRIANGLES, each quad, the first of a strip, fan or polygon) resets the line
+  stipple, which the feedback shows as the next line's GL_LINE_RESET_TOKEN;
+- a line is clipped by moving its ends along it; a point outside any plane is dropped.
+A feedback vertex is the window x, y, z (the viewport transform of x/w, y/w, z/w, in float32), the
+clip w, the colour and the texture coordinate (the current one where texturing is off).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.batch import LIT, LIT_TEX, TEXTURED, to_array
+from app.gl.clip_planes import enabled_planes
+from app.gl.commands import unsupported
+from app.gl.primitives import LINES, POINTS, TRIANGLES, assemble
+from app.gl.render_mode import (
+    GL_FEEDBACK,
+    GL_SELECT,
+    LINE_RESET_TOKEN,
+    LINE_TOKEN,
+    POINT_TOKEN,
+    POLYGON_TOKEN,
+)
+
+f4 = np.float32
+# The view volume's planes as the draw module numbers them: x <= w, -w <= x, y <= w, -w <= y,
+# -w <= z, z <= w.
+VOLUME = np.array(
+    [(-1, 0, 0, 1), (1, 0, 0, 1), (0, -1, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (0, 0, -1, 1)], dtype=f4
+)
+GL_LINE, GL_POINT = GL["GL_LINE"], GL["GL_POINT"]
+GL_TRIANGLES, GL_QUADS, GL_QUAD_STRIP = GL["GL_TRIANGLES"], GL["GL_QUADS"], GL["GL_QUAD_STRIP"]
+REFUSED_CAPS = ("GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT")
+
+
+def product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a @ b for float32 4×4 matrices, each element summed left to right as Mesa's C does it."""
+    a, b = a.astype(f4), b.astype(f4)
+    out = a[:, 0:1] * b[0:1, :]
+    for k in range(1, 4):
+        out = out + a[:, k : k + 1] * b[k : k + 1, :]
+    return out
+
+
+def transformed(m: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """(n, 4) points by the float32 matrix `m`, as the vertex program's MUL and three MADs."""
+    p = points.astype(f4)
+    out = p[:, 0:1] * m[:, 0]
+    for k in range(1, 4):
+        out = p[:, k : k + 1] * m[:, k] + out
+    return out
+
+
+def unit_starts(mode: int | None, triangles: int) -> np.ndarray:
+    """Which of a primitive's triangles start a unit of its glBegin mode (the stipple reset)."""
+    first = np.zeros(triangles, dtype=bool)
+    if mode == GL_TRIANGLES:
+        first[:] = True
+    elif mode in (GL_QUADS, GL_QUAD_STRIP):
+        first[::2] = True
+    elif triangles:
+        first[0] = True
+    return first
+
+
+class RenderModePipeline:
+    def __init__(self, state, render_mode, assembly) -> None:
+        self.state = state
+        self.assembly = assembly  # the glBegin mode of the primitive handed over
+        self.render_mode = render_mode
+        self.reset_pending = False  # a stipple reset waiting for the next line (st_cb_feedback.c)
+
+    # --- what the diverted stages hand over -----------------------------------------------------
+    def add(self, kind, layout, vertices, indices, clipped=None, edges=None) -> None:
+        """The draw batch's `add` (app/gl/draw_batch.py): one primitive as assembly made it."""
+        rows = vertices if isinstance(vertices, np.ndarray) else to_array([vertices], layout)
+        # Mesa's draw module splits smooth quads as the clipped draw does (app/gl/primitives.py).
+        chosen = indices if clipped is None else clipped
+        flags = None if edges is None else edges[0 if clipped is None else 1]
+        self.primitives(kind, layout, rows, chosen, flags, self.assembly.last_mode)
+
+    def mesh(self, mesh) -> None:
+        """A GLUT solid (app/gl/meshes.py): its draws in the order freeglut makes them."""
+        rows = np.zeros((len(mesh.positions), 11), dtype=f4)
+        rows[:, :3], rows[:, 3] = mesh.positions, 1.0
+        rows[:, 4:8] = self.state.current.color
+        rows[:, 8:] = mesh.normals
+        for mode, indices in mesh.draws:
+            kind, local = assemble(mode, len(indices))
+            self.primitives(kind, "basic", rows, np.asarray(indices)[local], None, mode)
+
+    def primitives(self, kind, layout, rows, indices, flags, mode) -> None:
+        s, rm = self.state, self.render_mode
+        for cap in REFUSED_CAPS:
+            if GL[cap] in s.enabled:
+                raise unsupported("glRenderMode", f"{cap} enabled in GL_SELECT or GL_FEEDBACK mode")
+        indices = np.asarray(indices, dtype=np.int64)
+        if kind == TRIANGLES:
+            indices = indices.reshape(-1, 3)
+        elif kind == LINES:
+            indices = indices.reshape(-1, 2)
+        else:
+            indices = indices.reshape(-1, 1)
+        if not len(indices):
+            return
+        attributes = self._attributes(layout, rows)
+        if rm.mode == GL_SELECT and kind == TRIANGLES and flags is None:
+            return self._select_triangles(attributes, indices)
+        self._one_by_one(kind, attributes, indices, flags, mode)
+
+    # --- vertices ---------------------------------------------------------------------------------
+    def _attributes(self, layout: str, rows: np.ndarray) -> np.ndarray:
+        """(n, 12 + user planes) float32: clip position, colour, texture coordinate, and the
+        distances to the enabled user clip planes (eye space, as Mesa's vertex program has them)."""
+        s, rm = self.state, self.render_mode
+        positions = rows[:, :4].astype(f4)
+        modelview = s.modelview.top.astype(f4)
+        clip = transformed(product(s.projection.top.astype(f4), modelview), positions)
+        n = len(rows)
+        out = np.empty((n, 12 + len(enabled_planes(s.enabled))), dtype=f4)
+        out[:, :4] = clip
+        lit = GL["GL_LIGHTING"] in s.enabled
+        if rm.wants_color and lit:
+            raise unsupported(
+                "glRenderMode", "GL_FEEDBACK with colour while GL_LIGHTING is on (the lit colour)"
+            )
+        out[:, 4:8] = np.clip(rows[:, 4:8], 0.0, 1.0) if layout not in (LIT, LIT_TEX) else s.current.color
+        textured = GL["GL_TEXTURE_2D"] in s.enabled and layout in TEXTURED
+        if rm.wants_texture and textured:
+            if GL["GL_TEXTURE_GEN_S"] in s.enabled or GL["GL_TEXTURE_GEN_T"] in s.enabled:
+                raise unsupported("glRenderMode", "GL_FEEDBACK texture coordinates with GL_TEXTURE_GEN on")
+            out[:, 8:12] = transformed(s.texture.top.astype(f4), rows[:, -4:])
+        else:
+            out[:, 8:12] = s.current.texcoord
+        planes = enabled_planes(s.enabled)
+        if planes:
+            eye = transformed(modelview, positions)
+            eye_planes = np.array([s.clip_planes.eye[i] for i in planes], dtype=f4)
+            out[:, 12:] = transformed(eye_planes, eye)
+        return out
+
+    def _distances(self, attributes: np.ndarray) -> np.ndarray:
+        """(n, 6 + user planes): each vertex's distance to each plane, negative outside."""
+        clip = attributes[:, :4]
+        volume = transformed(VOLUME, clip)
+        return np.concatenate([volume, attributes[:, 12:]], axis=1)
+
+    def _window(self, attributes: np.ndarray) -> np.ndarray:
+        """(n, 4) window x, y, z and clip w, as the draw module computes them in float32."""
+        vx, vy, vw, vh = self.state.viewport
+        near, far = self.state.depth_range
+        scale = np.array([f4(vw) * f4(0.5), f4(vh) * f4(0.5), (f4(far) - f4(near)) * f4(0.5)], dtype=f4)
+        trans = np.array([scale[0] + f4(vx), scale[1] + f4(vy), f4(near) + scale[2]], dtype=f4)
+        clip = attributes[:, :4]
+        oow = f4(1.0) / clip[:, 3:4]
+        out = np.empty((len(clip), 4), dtype=f4)
+        out[:, :3] = clip[:, :3] * oow * scale + trans
+        out[:, 3] = f4(1.0) / oow[:, 0]
+        return out
+
+    # --- selection of unclipped, filled triangles, all at once --------------------------------------
+    def _select_triangles(self, attributes: np.ndarray, triangles: np.ndarray) -> None:
+        inside = ~np.any(self._distances(attributes) < 0, axis=1)
+        whole = np.all(inside[triangles], axis=1)
+        window = self._window(attributes)
+        kept = triangles[whole]
+        if len(kept):
+            kept = kept[~self._culled(window[kept[:, 0]], window[kept[:, 1]], window[kept[:, 2]])]
+        if len(kept):
+            z = window[kept.reshape(-1), 2]
+            self.render_mode.hit(z.min(), z.max())
+        rest = triangles[~whole]
+        if len(rest):
+            self._one_by_one(TRIANGLES, attributes, rest, None, None)
+
+    def _culled(self, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Which triangles culling removes (all False with GL_CULL_FACE off)."""
+        if GL["GL_CULL_FACE"] not in self.state.enabled:
+            return np.zeros(len(a), dtype=bool)
+        front = self._front(a, b, c)
+        det = self._det(a, b, c)
+        cull = self.state.cull_face
+        removed = (
+            np.ones(len(a), dtype=bool)
+            if cull == GL["GL_FRONT_AND_BACK"]
+            else (front if cull == GL["GL_FRONT"] else ~front)
+        )
+        return removed | (det == 0)
+
+    @staticmethod
+    def _det(a, b, c):
+        ex, ey = a[..., 0] - c[..., 0], a[..., 1] - c[..., 1]
+        fx, fy = b[..., 0] - c[..., 0], b[..., 1] - c[..., 1]
+        return ex * fy - ey * fx
+
+    def _front(self, a, b, c):
+        counter_clockwise = self._det(a, b, c) >= 0
+        return counter_clockwise if self.state.front_face == GL["GL_CCW"] else ~counter_clockwise
+
+    # --- everything else, primitive by primitive --------------------------------------------------
+    def _one_by_one(self, kind, attributes, indices, flags, mode) -> None:
+        distances = self._distances(attributes)
+        self._rows = list(attributes)
+        self._dists = list(distances)
+        self._edge_out: dict[int, bool] = {}
+        user_start = 6
+        if kind == POINTS:
+            for (i,) in indices:
+                if not np.any(distances[i] < 0):
+                    self._emit(POINT_TOKEN, [i])
+        elif kind == LINES:
+            for i, j in indices:
+                self._line(i, j)
+        else:
+            starts = unit_starts(mode, len(indices))
+            for t, corners in enumerate(indices):
+                edge = (True, True, True) if flags is None else tuple(bool(f) for f in flags[t])
+                self._triangle(list(corners), list(edge), bool(starts[t]), user_start)
+        self._rows = self._dists = None
+
+    def _new_vertex(self, t, out: int, inside: int) -> int:
+        """The point a fraction `t` of the way from `out` to `inside` (draw_pipe_clip.c's interp)."""
+        a, b = self._rows[out], self._rows[inside]
+        row = a + f4(t) * (b - a)
+        self._rows.append(row)
+        self._dists.append(self._distances(row[None, :])[0])
+        return len(self._rows) - 1
+
+    def _line(self, i: int, j: int) -> None:
+        d0, d1 = self._dists[i], self._dists[j]
+        t0 = t1 = f4(0.0)
+        for k in range(len(d0)):
+            if d1[k] < 0:
+                t1 = max(t1, f4(d1[k] / (d1[k] - d0[k])))
+            if d0[k] < 0:
+                t0 = max(t0, f4(d0[k] / (d0[k] - d1[k])))
+            if t0 + t1 >= 1.0:
+                return
+        a = self._new_vertex(t0, i, j) if np.any(d0 < 0) else i
+        b = self._new_vertex(t1, j, i) if np.any(d1 < 0) else j
+        self._emit_line(a, b)
+
+    def _emit_line(self, a: int, b: int) -> None:
+        token = LINE_RESET_TOKEN if self.reset_pending else LINE_TOKEN
+        self.reset_pending = False
+        self._emit(token, [a, b])
+
+    def _triangle(self, corners: list, edges: list, starts_unit: bool, user_start: int) -> None:
+        outside = [np.flatnonzero(self._dists[c] < 0) for c in corners]
+        planes = sorted(set(np.concatenate(outside).tolist()))
+        if not planes:
+            return self._after_clip(corners, edges, starts_unit)
+        polygon, polygon_edges = corners, edges
+        for k in planes:
+            if len(polygon) < 3:
+                return
+            out, out_edges = [], []
+            n = len(polygon)
+            prev, d_prev = polygon[0], self._dists[polygon[0]][k]
+            for i in range(1, n + 1):
+                vert = polygon[i % n]
+                d = self._dists[vert][k]
+                if d_prev >= 0:
+                    out.append(prev)
+                    out_edges.append(polygon_edges[i - 1])
+                if (d < 0) != (d_prev < 0):
+                    if d < 0:  # going out: the new edge runs along the plane
+                        new = self._new_vertex(d / (d - d_prev), vert, prev)
+                        out_edges.append(k >= user_start)
+                    else:  # coming back in: the rest of the edge that went out
+                        new = self._new_vertex(d_prev / (d_prev - d), prev, vert)
+                        out_edges.append(polygon_edges[i - 1])
+                    out.append(new)
+                prev, d_prev = vert, d
+            polygon, polygon_edges = out, out_edges
+        n = len(polygon)
+        for i in range(2, n):
+            fan = [polygon[i - 1], polygon[i], polygon[0]]
+            fan_edges = [
+                polygon_edges[i - 1],
+                i == n - 1 and polygon_edges[n - 1],
+                i == 2 and polygon_edges[0],
+            ]
+            self._after_clip(fan, fan_edges, starts_unit and i == 2)
+
+    def _after_clip(self, corners: list, edges: list, starts_unit: bool) -> None:
+        """Culling, then the polygon mode, then the report."""
+        window = self._window(np.array([self._rows[c] for c in corners], dtype=f4))
+        a, b, c = window[0:1], window[1:2], window[2:3]
+        if self._culled(a, b, c)[0]:
+            return
+        front = bool(self._front(a, b, c)[0])
+        polygon_mode = self.state.polygon_mode[0 if front else 1]
+        if polygon_mode == GL_LINE:
+            if starts_unit:
+                self.reset_pending = True
+            for start, end, flag in ((2, 0, edges[2]), (0, 1, edges[0]), (1, 2, edges[1])):
+                if flag:
+                    self._emit_line(corners[start], corners[end])
+        elif polygon_mode == GL_POINT:
+            for corner, flag in zip(corners, edges, strict=True):
+                if flag:
+                    self._emit(POINT_TOKEN, [corner])
+        else:
+            self._emit(POLYGON_TOKEN, corners)
+
+    def _emit(self, token: int, corners: list) -> None:
+        rm = self.render_mode
+        rows = np.array([self._rows[c] for c in corners], dtype=f4)
+        window = self._window(rows)
+        if rm.mode == GL_SELECT:
+            return rm.hit(window[:, 2].min(), window[:, 2].max())
+        if rm.mode != GL_FEEDBACK:
+            return
+        head = [token, len(corners)] if token == POLYGON_TOKEN else [token]
+        rm.tokens(head)
+        rm.tokens(rm.vertex_floats(window, rows[:, 4:8], rows[:, 8:12]))
+
+    # --- the raster position's tokens -------------------------------------------------------------
+    def raster_token(self, token: int) -> None:
+        """GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN, GL_COPY_PIXEL_TOKEN: the raster position as a
+        feedback vertex, where it is valid (main/drawpix.c, main/bitmap.c)."""
+        raster = self.state.raster
+        if self.render_mode.mode != GL_FEEDBACK or not raster.valid:
+            return
+        if raster.lit and self.render_mode.wants_color:
+            raise unsupported("glRenderMode", "GL_FEEDBACK of a raster position set with GL_LIGHTING on")
+        window = np.array([[*raster.window, raster.clip_w]], dtype=f4)
+        color = np.array([raster.color], dtype=f4)
+        texcoord = np.array([self.state.current.texcoord], dtype=f4)
+        self.render_mode.tokens([token])
+        self.render_mode.tokens(self.render_mode.vertex_floats(window, color, texcoord))
