@@ -20,7 +20,8 @@ The draw module's order, which the feedback buffer shows:
   stipple, which the feedback shows as the next line's GL_LINE_RESET_TOKEN;
 - a line is clipped by moving its ends along it; a point outside any plane is dropped.
 A feedback vertex is the window x, y, z (the viewport transform of x/w, y/w, z/w, in float32), the
-clip w, the colour and the texture coordinate (the current one where texturing is off).
+clip w, the colour (per vertex under GL_FLAT too) and the texture coordinate (as given, not through
+the texture matrix, as measured on Mesa; the current one where texturing is off).
 """
 
 from __future__ import annotations
@@ -48,7 +49,7 @@ VOLUME = np.array(
     [(-1, 0, 0, 1), (1, 0, 0, 1), (0, -1, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (0, 0, -1, 1)], dtype=f4
 )
 GL_LINE, GL_POINT = GL["GL_LINE"], GL["GL_POINT"]
-GL_TRIANGLES, GL_QUADS, GL_QUAD_STRIP = GL["GL_TRIANGLES"], GL["GL_QUADS"], GL["GL_QUAD_STRIP"]
+GL_POLYGON, GL_QUADS, GL_QUAD_STRIP = GL["GL_POLYGON"], GL["GL_QUADS"], GL["GL_QUAD_STRIP"]
 REFUSED_CAPS = ("GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT")
 
 
@@ -73,12 +74,12 @@ def transformed(m: np.ndarray, points: np.ndarray) -> np.ndarray:
 def unit_starts(mode: int | None, triangles: int) -> np.ndarray:
     """Which of a primitive's triangles start a unit of its glBegin mode (the stipple reset)."""
     first = np.zeros(triangles, dtype=bool)
-    if mode == GL_TRIANGLES:
-        first[:] = True
-    elif mode in (GL_QUADS, GL_QUAD_STRIP):
+    if mode in (GL_QUADS, GL_QUAD_STRIP):
         first[::2] = True
-    elif triangles:
-        first[0] = True
+    elif mode == GL_POLYGON or mode is None:
+        first[:1] = True
+    else:
+        first[:] = True
     return first
 
 
@@ -148,7 +149,9 @@ class RenderModePipeline:
         if rm.wants_texture and textured:
             if GL["GL_TEXTURE_GEN_S"] in s.enabled or GL["GL_TEXTURE_GEN_T"] in s.enabled:
                 raise unsupported("glRenderMode", "GL_FEEDBACK texture coordinates with GL_TEXTURE_GEN on")
-            out[:, 8:12] = transformed(s.texture.top.astype(f4), rows[:, -4:])
+            # untransformed by the texture matrix, as Mesa's feedback measures (st_cb_feedback.c
+            # reads the vertex's coordinate before it)
+            out[:, 8:12] = rows[:, -4:]
         else:
             out[:, 8:12] = s.current.texcoord
         planes = enabled_planes(s.enabled)
@@ -300,7 +303,7 @@ class RenderModePipeline:
                 i == n - 1 and polygon_edges[n - 1],
                 i == 2 and polygon_edges[0],
             ]
-            self._after_clip(fan, fan_edges, starts_unit and i == 2)
+            self._after_clip(fan, fan_edges, i == 2)
 
     def _after_clip(self, corners: list, edges: list, starts_unit: bool) -> None:
         """Culling, then the polygon mode, then the report."""

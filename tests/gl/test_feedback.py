@@ -1,0 +1,173 @@
+"""GL_FEEDBACK (app/gl/render_mode.py, app/gl/render_mode_pipeline.py) against Mesa: every feedback
+type, every token, clipping by the view volume and the user's planes, culling, the polygon modes
+and their stipple resets, and every way of drawing (immediate mode, display lists, vertex arrays,
+glRect, GLU quadrics, GLUT solids, the raster position's bitmaps and pixel rectangles)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tests.render_mode_harness import assert_feedback_matches
+
+TYPES = ["GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE"]
+
+
+def shapes(gl) -> None:
+    """One of each primitive, some crossing the view volume's sides."""
+    rng = np.random.default_rng(7)
+    gl.glTexCoord4f(0.5, 0.25, 0.0, 1.0)
+    for mode in (
+        "GL_TRIANGLES",
+        "GL_TRIANGLE_STRIP",
+        "GL_TRIANGLE_FAN",
+        "GL_QUADS",
+        "GL_QUAD_STRIP",
+        "GL_POLYGON",
+    ):
+        gl.glBegin(getattr(gl, mode))
+        for v in rng.uniform(-1.0, 1.0, (6, 3)):
+            gl.glColor4f(*np.abs(v), 0.5)
+            gl.glVertex3f(v[0] * 2.2, v[1] * 2.2, v[2])
+        gl.glEnd()
+        gl.glPassThrough(float(len(mode)))
+    for mode in ("GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_POINTS"):
+        gl.glBegin(getattr(gl, mode))
+        for v in rng.uniform(-1.0, 1.0, (5, 3)):
+            gl.glColor3f(*np.abs(v))
+            gl.glVertex3f(v[0] * 2.5, v[1] * 2.5, v[2] * 2.0)
+        gl.glEnd()
+
+
+@pytest.mark.parametrize("kind", TYPES)
+def test_every_type_and_primitive_with_clipping_matches_mesa(kind):
+    def program(gl):
+        shapes(gl)
+
+    records = assert_feedback_matches(program, _enum(kind))
+    assert len(records) > 20
+
+
+def _enum(name: str) -> int:
+    from app.enums import GL
+
+    return GL[name]
+
+
+@pytest.mark.parametrize("mode", ["GL_LINE", "GL_POINT"])
+def test_polygon_modes_send_outlines_and_corners_with_their_resets(mode):
+    def program(gl):
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        shapes(gl)
+
+    records = assert_feedback_matches(program, _enum("GL_3D_COLOR"))
+    if mode == "GL_LINE":
+        assert any(token == _enum("GL_LINE_RESET_TOKEN") for token, _ in records)
+
+
+def test_culling_and_front_faces_and_a_mode_per_face():
+    def program(gl):
+        gl.glEnable(gl.GL_CULL_FACE)
+        gl.glCullFace(gl.GL_FRONT)
+        shapes(gl)
+        gl.glFrontFace(gl.GL_CW)
+        gl.glCullFace(gl.GL_BACK)
+        shapes(gl)
+        gl.glDisable(gl.GL_CULL_FACE)
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+        shapes(gl)
+
+    assert_feedback_matches(program, _enum("GL_3D"))
+
+
+def test_user_clip_planes_clip_and_their_edges_are_outlined():
+    def program(gl):
+        gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 0.3, 0.0, 0.2))
+        gl.glEnable(gl.GL_CLIP_PLANE0)
+        gl.glClipPlane(gl.GL_CLIP_PLANE2, (0.0, -1.0, 0.2, 0.5))
+        gl.glEnable(gl.GL_CLIP_PLANE2)
+        shapes(gl)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        shapes(gl)
+
+    assert_feedback_matches(program, _enum("GL_4D_COLOR_TEXTURE"))
+
+
+def test_flat_shading_and_texture_coordinates_which_skip_the_texture_matrix():
+    def program(gl):
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glRotatef(30.0, 0.0, 0.0, 1.0)
+        gl.glScalef(2.0, 1.0, 1.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        tex = np.full((2, 2, 4), 200, np.uint8)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, tex)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for i, (x, y) in enumerate(((-1, -1), (1, -1), (0, 1))):
+            gl.glColor3f(0.2 * i, 0.5, 1.0 - 0.3 * i)
+            gl.glTexCoord2f(x * 0.5, y)
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        # Flat shading on clipped vertices: Mesa's clipper leaves their colour unset (read as
+        # garbage), so the shapes that cross the view volume are smooth.
+        gl.glShadeModel(gl.GL_SMOOTH)
+        shapes(gl)
+
+    assert_feedback_matches(program, _enum("GL_3D_COLOR_TEXTURE"))
+
+
+def test_display_lists_vertex_arrays_rects_quadrics_and_solids(xvfb):
+    def program(gl):
+        # One primitive a list: Mesa 22.3's feedback of a list holding several glBegin/glEnd
+        # drops or crashes on some of them (measured), so each list holds one.
+        for name, (mode, corners) in enumerate(
+            ((gl.GL_TRIANGLE_FAN, 5), (gl.GL_QUADS, 8), (gl.GL_LINE_STRIP, 4))
+        ):
+            gl.glNewList(name + 1, gl.GL_COMPILE)
+            gl.glBegin(mode)
+            for i in range(corners):
+                gl.glColor3f(0.1 * i, 0.5, 0.9 - 0.1 * i)
+                gl.glVertex3f(2.4 * np.cos(i * 1.3), 1.5 * np.sin(i * 1.3), 0.3 * i - 1.0)
+            gl.glEnd()
+            gl.glEndList()
+        gl.glColor3f(0.3, 0.6, 0.9)
+        for name in (1, 2, 3):
+            gl.glCallList(name)
+        points = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], np.float32)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, points)
+        gl.glDrawArrays(gl.GL_QUADS, 0, 4)
+        gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT, np.array([0, 2, 3], np.uint32))
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glRectf(-0.5, -0.5, 0.5, 0.25)
+        quadric = gl.gluNewQuadric()
+        gl.gluSphere(quadric, 0.8, 6, 4)
+        gl.gluDeleteQuadric(quadric)
+        gl.glTranslatef(0.5, 0.0, 0.0)
+        gl.glutSolidCube(0.7)
+        gl.glutWireCube(1.2)
+
+    assert_feedback_matches(program, _enum("GL_3D_COLOR"))
+
+
+def test_raster_position_tokens_and_pass_through():
+    def program(gl):
+        gl.glColor3f(0.1, 0.2, 0.3)
+        gl.glRasterPos3f(0.25, 0.0, 0.5)
+        gl.glBitmap(0, 0, 0.0, 0.0, 3.0, 1.0, None)
+        gl.glBitmap(8, 1, 0.0, 0.0, 1.0, 0.0, np.full(1, 0xFF, np.uint8))
+        gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4))
+        gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
+        gl.glPassThrough(42.0)
+        gl.glRasterPos3f(0.25, 0.0, 9.0)  # behind the eye: invalid, no tokens
+        gl.glBitmap(0, 0, 0.0, 0.0, 3.0, 1.0, None)
+        gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4))
+
+    records = assert_feedback_matches(program, _enum("GL_4D_COLOR_TEXTURE"))
+    assert [t for t, _ in records] == [_enum(n) for n in ("GL_BITMAP_TOKEN",) * 2] + [
+        _enum("GL_DRAW_PIXEL_TOKEN"),
+        _enum("GL_COPY_PIXEL_TOKEN"),
+        _enum("GL_PASS_THROUGH_TOKEN"),
+    ]
