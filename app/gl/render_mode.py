@@ -56,7 +56,7 @@ class SelectRecord:
 
     __slots__ = ("near", "far", "names")
 
-    def __init__(self, near: int, far: int, names: list[int]) -> None:
+    def __init__(self, near, far, names: list) -> None:
         self.near, self.far, self.names = near / DISTANCE_DIVISOR, far / DISTANCE_DIVISOR, names
 
     def __getitem__(self, key):
@@ -249,8 +249,9 @@ def select_records(buffer, hits: int) -> list[SelectRecord]:
         if index + 2 >= length:
             break
         count = int(buffer[index])
-        names = [int(v) for v in buffer[index + 3 : index + 3 + count]]
-        out.append(SelectRecord(int(buffer[index + 1]), int(buffer[index + 2]), names))
+        # numpy scalars, as PyOpenGL hands them out (a program printing them prints the same)
+        names = [np.uint32(v) for v in buffer[index + 3 : index + 3 + count]]
+        out.append(SelectRecord(np.uint32(buffer[index + 1]), np.uint32(buffer[index + 2]), names))
         index += 3 + count
     return out
 
