@@ -29,7 +29,8 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT, LIT_TEX, TEXTURED, to_array
+from app.gl import feedback_lighting
+from app.gl.batch import LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL, to_array
 from app.gl.clip_planes import enabled_planes
 from app.gl.commands import unsupported
 from app.gl.primitives import LINES, POINTS, TRIANGLES, assemble
@@ -139,12 +140,12 @@ class RenderModePipeline:
         n = len(rows)
         out = np.empty((n, 12 + len(enabled_planes(s.enabled))), dtype=f4)
         out[:, :4] = clip
-        lit = GL["GL_LIGHTING"] in s.enabled
-        if rm.wants_color and lit:
-            raise unsupported(
-                "glRenderMode", "GL_FEEDBACK with colour while GL_LIGHTING is on (the lit colour)"
-            )
-        out[:, 4:8] = np.clip(rows[:, 4:8], 0.0, 1.0) if layout not in (LIT, LIT_TEX) else s.current.color
+        colored = layout not in (LIT, LIT_TEX)  # the layouts that carry a colour (app/gl/batch.py)
+        out[:, 4:8] = np.clip(rows[:, 4:8], 0.0, 1.0) if colored else s.current.color
+        if rm.wants_color and GL["GL_LIGHTING"] in s.enabled:
+            feedback_lighting.refuse_unlit_cases(s, layout in (WITH_MATERIAL, MATERIAL_TEX))
+            normals = rows[:, 8:11] if colored else rows[:, 4:7]
+            out[:, 4:8] = feedback_lighting.lit_colors(s, positions, normals, out[:, 4:8])
         textured = GL["GL_TEXTURE_2D"] in s.enabled and layout in TEXTURED
         if rm.wants_texture and textured:
             if GL["GL_TEXTURE_GEN_S"] in s.enabled or GL["GL_TEXTURE_GEN_T"] in s.enabled:

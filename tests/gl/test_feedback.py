@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import app
 from tests.render_mode_harness import assert_feedback_matches
 
 TYPES = ["GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE"]
@@ -171,3 +172,52 @@ def test_raster_position_tokens_and_pass_through():
         _enum("GL_COPY_PIXEL_TOKEN"),
         _enum("GL_PASS_THROUGH_TOKEN"),
     ]
+
+
+@pytest.mark.parametrize("local_viewer", [False, True])
+def test_lit_colours_are_the_lighting_equation(local_viewer, xvfb):
+    def program(gl):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+        gl.glEnable(gl.GL_LIGHT1)
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (-1.0, 0.5, 1.0, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.3, 0.8, 0.2, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1.0))
+        gl.glLightf(gl.GL_LIGHT1, gl.GL_LINEAR_ATTENUATION, 0.3)
+        gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 50.0)
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_SPOT_DIRECTION, (1.0, -0.2, -1.0))
+        gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_EXPONENT, 3.0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_LOCAL_VIEWER, int(local_viewer))
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (0.8, 0.8, 0.8, 1.0))
+        gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 20.0)
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.7, 0.5, 0.3, 0.6))
+        gl.glRotatef(25.0, 1.0, 0.5, 0.0)
+        gl.glutSolidSphere(0.9, 8, 6)
+        gl.glEnable(gl.GL_NORMALIZE)
+        gl.glScalef(1.5, 1.0, 1.0)
+        gl.glutSolidTorus(0.2, 0.6, 6, 8)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glColor3f(0.2, 0.9, 0.4)
+        gl.glBegin(gl.GL_QUADS)
+        gl.glNormal3f(0.0, 0.3, 1.0)
+        for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            gl.glVertex3f(x, y, 0.2)
+        gl.glEnd()
+
+    records = assert_feedback_matches(program, _enum("GL_3D_COLOR"))
+    assert len(records) > 50
+
+
+def test_lighting_cases_the_feedback_does_not_light_are_refused():
+    with app.headless(size=(8, 8)) as gl:
+        gl.glFeedbackBuffer(100, gl.GL_3D_COLOR)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((0, 0), (1, 0), (0, 1)):
+            gl.glVertex3f(x, y, 0.0)
+        with pytest.raises(NotImplementedError, match="GL_LIGHT_MODEL_TWO_SIDE"):
+            gl.glEnd()
+        gl.glRenderMode(gl.GL_RENDER)
