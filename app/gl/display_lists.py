@@ -81,6 +81,7 @@ class ListDraw:
     index_buffers: tuple = ()  # the indices' buffer, and the unclipped ones' where they differ
     written: bytes | None = None  # the current values the buffer last received for `inherited`
     drawn: np.ndarray | None = None  # the vertices as the buffer holds them
+    modes: tuple = ()  # per primitive: (its glBegin mode, its primitives), for selection and feedback
 
     def bring_up_to_date(self, row: np.ndarray) -> None:
         """Write `row` (the current values, a whole vertex's worth) into the inherited entries, if it
@@ -117,6 +118,7 @@ class Compiling:
     geometry_key: tuple | None = None
     geometry: list = field(default_factory=list)
     edge_flags: list = field(default_factory=list)  # per primitive: (corners, flags or None)
+    modes: list = field(default_factory=list)  # per primitive: (its glBegin mode, its primitives)
     played: int = 0  # GL_COMPILE_AND_EXECUTE: how many ops have run
 
 
@@ -271,6 +273,7 @@ class DisplayLists:
         flags = None if edges is None else edges[0 if clipped is None else 1]
         unclipped_flags = None if edges is None else edges[0]
         compiling.edge_flags.append((len(chosen), flags, unclipped_flags))
+        compiling.modes.append((self.assembly.last_mode, len(chosen)))
 
     def _close_geometry(self) -> None:
         compiling = self.compiling
@@ -297,6 +300,7 @@ class DisplayLists:
         if _in_part(inherited) and not np.array_equal(indices, unclipped):
             run.unclipped = (unclipped, unclipped_flags)
         run.drawn = vertices
+        run.modes = tuple(compiling.modes)
         target = compiling.target
         run.buffer = self.ctx.buffer(vertices.tobytes())
         run.index_buffers = (self.ctx.buffer(indices.tobytes()),)
@@ -305,6 +309,7 @@ class DisplayLists:
         target.buffers += [run.buffer, *run.index_buffers]
         target.ops.append(("draw", run))
         compiling.geometry, compiling.geometry_key, compiling.edge_flags = [], None, []
+        compiling.modes = []
 
     # --- playback -------------------------------------------------------------------------
     def play(self, gl, name: int) -> None:
@@ -349,9 +354,9 @@ class DisplayLists:
         if run.inherited is not None:
             run.bring_up_to_date(self._current_row(run.layout))
         which, indices, flags = 0, run.indices, run.edge_flags
-        if self.divert is not None:  # the run's glBegin modes are not kept: units are not known
+        if self.divert is not None:
             edges = None if flags is None else flags.reshape(-1, 3) > 0.5
-            return self.divert.primitives(run.kind, run.layout, run.drawn, indices, edges, None)
+            return self.divert.primitives(run.kind, run.layout, run.drawn, indices, edges, run.modes)
         if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
             which, (indices, flags) = 1, run.unclipped
         shape = SHAPES[run.kind, run.layout]

@@ -72,8 +72,12 @@ def transformed(m: np.ndarray, points: np.ndarray) -> np.ndarray:
     return out
 
 
-def unit_starts(mode: int | None, triangles: int) -> np.ndarray:
-    """Which of a primitive's triangles start a unit of its glBegin mode (the stipple reset)."""
+def unit_starts(mode, triangles: int) -> np.ndarray:
+    """Which of a primitive's triangles start a unit of its glBegin mode (the stipple reset);
+    `mode` may also be a display list run's (mode, index count) per primitive."""
+    if isinstance(mode, tuple):
+        parts = [unit_starts(m, count // 3) for m, count in mode]
+        return np.concatenate(parts) if parts else np.zeros(triangles, dtype=bool)
     first = np.zeros(triangles, dtype=bool)
     if mode in (GL_QUADS, GL_QUAD_STRIP):
         first[::2] = True

@@ -221,3 +221,27 @@ def test_lighting_cases_the_feedback_does_not_light_are_refused():
         with pytest.raises(NotImplementedError, match="GL_LIGHT_MODEL_TWO_SIDE"):
             gl.glEnd()
         gl.glRenderMode(gl.GL_RENDER)
+
+
+def test_a_list_played_in_line_mode_resets_per_triangle_and_wide_points_stay_points():
+    def program(gl):
+        gl.glPointSize(5.0)
+        gl.glLineWidth(3.0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex3f(0.2, 0.1, 0.0)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex3f(0.2, 0.1, 0.0)
+        gl.glVertex3f(-0.5, 0.3, 0.2)
+        gl.glEnd()
+        gl.glNewList(1, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-1, -1), (1, -1), (0, 1), (-1, 0), (1, 0), (0, 0.5)):
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glCallList(1)
+
+    records = assert_feedback_matches(program, _enum("GL_2D"))
+    assert [t for t, _ in records].count(_enum("GL_LINE_RESET_TOKEN")) == 2
