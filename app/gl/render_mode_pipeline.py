@@ -88,6 +88,12 @@ def unit_starts(mode, triangles: int) -> np.ndarray:
     return first
 
 
+def rejected(outside: np.ndarray, primitives: np.ndarray) -> np.ndarray:
+    """Which primitives lie wholly outside one plane: (m,) bool from each vertex's (n, planes) bool
+    of the planes it is outside and the (m, k) vertex indices."""
+    return np.any(np.all(outside[primitives], axis=1), axis=1)
+
+
 class RenderModePipeline:
     def __init__(self, state, render_mode, assembly) -> None:
         self.state = state
@@ -110,9 +116,16 @@ class RenderModePipeline:
         rows[:, :3], rows[:, 3] = mesh.positions, 1.0
         rows[:, 4:8] = self.state.current.color
         rows[:, 8:] = mesh.normals
+        runs: list = []  # consecutive draws of one kind: (kind, [indices], [(mode, count)])
         for mode, indices in mesh.draws:
             kind, local = assemble(mode, len(indices))
-            self.primitives(kind, "basic", rows, np.asarray(indices)[local], None, mode)
+            chosen = np.asarray(indices)[local].reshape(-1)
+            if not runs or runs[-1][0] != kind:
+                runs.append((kind, [], []))
+            runs[-1][1].append(chosen)
+            runs[-1][2].append((mode, len(chosen)))
+        for kind, parts, modes in runs:  # the mesh's vertices transformed once a run, not a draw
+            self.primitives(kind, "basic", rows, np.concatenate(parts), None, tuple(modes))
 
     def primitives(self, kind, layout, rows, indices, flags, mode) -> None:
         s, rm = self.state, self.render_mode
@@ -135,14 +148,14 @@ class RenderModePipeline:
 
     # --- vertices ---------------------------------------------------------------------------------
     def _attributes(self, layout: str, rows: np.ndarray) -> np.ndarray:
-        """(n, 12 + user planes) float32: clip position, colour, texture coordinate, and the
-        distances to the enabled user clip planes (eye space, as Mesa's vertex program has them)."""
+        """(n, 12) float32: clip position, colour, texture coordinate; and the planes that clip
+        them (`_planes`: the view volume's, then the user's taken to clip space)."""
         s, rm = self.state, self.render_mode
         positions = rows[:, :4].astype(f4)
         modelview = s.modelview.top.astype(f4)
         clip = transformed(product(s.projection.top.astype(f4), modelview), positions)
         n = len(rows)
-        out = np.empty((n, 12 + len(enabled_planes(s.enabled))), dtype=f4)
+        out = np.empty((n, 12), dtype=f4)
         out[:, :4] = clip
         colored = layout not in (LIT, LIT_TEX)  # the layouts that carry a colour (app/gl/batch.py)
         out[:, 4:8] = np.clip(rows[:, 4:8], 0.0, 1.0) if colored else s.current.color
@@ -159,18 +172,18 @@ class RenderModePipeline:
             out[:, 8:12] = rows[:, -4:]
         else:
             out[:, 8:12] = s.current.texcoord
+        # The user's planes clip in clip space, as Mesa hands them to the draw module: the eye-space
+        # plane times the inverse projection (main/clip.c's _ClipUserPlane), in float32.
         planes = enabled_planes(s.enabled)
-        if planes:
-            eye = transformed(modelview, positions)
-            eye_planes = np.array([s.clip_planes.eye[i] for i in planes], dtype=f4)
-            out[:, 12:] = transformed(eye_planes, eye)
+        inverse = np.linalg.inv(s.projection.top.astype(f4).astype(np.float64)).astype(f4)
+        user = [transformed(inverse.T, np.array([s.clip_planes.eye[i]], dtype=f4))[0] for i in planes]
+        self._planes = np.concatenate([VOLUME, np.array(user, dtype=f4).reshape(-1, 4)])
         return out
 
     def _distances(self, attributes: np.ndarray) -> np.ndarray:
-        """(n, 6 + user planes): each vertex's distance to each plane, negative outside."""
-        clip = attributes[:, :4]
-        volume = transformed(VOLUME, clip)
-        return np.concatenate([volume, attributes[:, 12:]], axis=1)
+        """(n, 6 + user planes): each vertex's distance to each plane (a float32 dot product with its
+        clip position, as draw_pipe_clip.c's), negative outside."""
+        return transformed(self._planes, attributes[:, :4])
 
     def _window(self, attributes: np.ndarray) -> np.ndarray:
         """(n, 4) window x, y, z and clip w, as the draw module computes them in float32."""
@@ -187,7 +200,9 @@ class RenderModePipeline:
 
     # --- selection of unclipped, filled triangles, all at once --------------------------------------
     def _select_triangles(self, attributes: np.ndarray, triangles: np.ndarray) -> None:
-        inside = ~np.any(self._distances(attributes) < 0, axis=1)
+        outside = self._distances(attributes) < 0
+        triangles = triangles[~rejected(outside, triangles)]
+        inside = ~np.any(outside, axis=1)
         whole = np.all(inside[triangles], axis=1)
         window = self._window(attributes)
         kept = triangles[whole]
@@ -198,17 +213,67 @@ class RenderModePipeline:
             self.render_mode.hit(z.min(), z.max())
         rest = triangles[~whole]
         if len(rest):
-            self._one_by_one(TRIANGLES, attributes, rest, None, None)
+            self._select_clipped(attributes[rest])
+
+    def _select_clipped(self, corners: np.ndarray) -> None:
+        """The triangles that cross a plane, (m, 3, attributes): clipped all at once, plane by plane,
+        with the same float32 steps as `_triangle` (a plane no corner is outside changes nothing,
+        so every triangle goes through every plane), then culled as fans, their depths a hit."""
+        polygons, counts = corners, np.full(len(corners), 3)
+        with np.errstate(all="ignore"):  # the slots past a polygon's count hold no vertex
+            for k in range(self._distances(corners[0]).shape[1]):
+                polygons, counts = self._clip_all(polygons, counts, k)
+                keep = counts >= 3
+                polygons, counts = polygons[keep], counts[keep]
+                if not len(polygons):
+                    return
+                polygons = polygons[:, : counts.max()]
+            window = self._window(polygons.reshape(-1, polygons.shape[2])).reshape(len(polygons), -1, 4)
+        width = polygons.shape[1]
+        i = np.arange(2, width)
+        a, b, c = window[:, i - 1], window[:, i], window[:, :1].repeat(len(i), axis=1)
+        fans = (i[None, :] < counts[:, None]) & ~self._culled(a, b, c)  # (m, fans)
+        used = np.zeros(window.shape[:2], dtype=bool)
+        rows = np.nonzero(fans)
+        for offset in (-1, 0):
+            used[rows[0], i[rows[1]] + offset] = True
+        used[np.any(fans, axis=1), 0] = True
+        if used.any():
+            z = window[..., 2][used]
+            self.render_mode.hit(z.min(), z.max())
+
+    def _clip_all(self, polygons: np.ndarray, counts: np.ndarray, k: int):
+        """Every polygon against plane k: Sutherland–Hodgman as draw_pipe_clip.c walks it."""
+        m, width, size = polygons.shape
+        d = self._distances(polygons.reshape(-1, size))[:, k].reshape(m, width)
+        j = np.arange(width)
+        following = np.where(j[None, :] + 1 < counts[:, None], j[None, :] + 1, 0)
+        prev, vert = polygons, np.take_along_axis(polygons, following[:, :, None], axis=1)
+        d_prev, d_vert = d, np.take_along_axis(d, following, axis=1)
+        valid = j[None, :] < counts[:, None]
+        going_out = d_vert < 0
+        t_out = d_vert / (d_vert - d_prev)
+        t_in = d_prev / (d_prev - d_vert)
+        from_out = vert + t_out[..., None] * (prev - vert)
+        from_in = prev + t_in[..., None] * (vert - prev)
+        new = np.where(going_out[..., None], from_out, from_in)
+        candidates = np.stack([prev, new], axis=2).reshape(m, 2 * width, size)
+        keep = np.stack([valid & (d_prev >= 0), valid & ((d_vert < 0) != (d_prev < 0))], axis=2).reshape(
+            m, -1
+        )
+        order = np.argsort(~keep, axis=1, kind="stable")
+        out = np.take_along_axis(candidates, order[:, :, None], axis=1)
+        return out, keep.sum(axis=1)
 
     def _culled(self, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
         """Which triangles culling removes (all False with GL_CULL_FACE off)."""
         if GL["GL_CULL_FACE"] not in self.state.enabled:
-            return np.zeros(len(a), dtype=bool)
+            return np.zeros(a.shape[:-1], dtype=bool)
         front = self._front(a, b, c)
         det = self._det(a, b, c)
         cull = self.state.cull_face
         removed = (
-            np.ones(len(a), dtype=bool)
+            np.ones(a.shape[:-1], dtype=bool)
             if cull == GL["GL_FRONT_AND_BACK"]
             else (front if cull == GL["GL_FRONT"] else ~front)
         )
@@ -240,7 +305,11 @@ class RenderModePipeline:
                 self._line(i, j)
         else:
             starts = unit_starts(mode, len(indices))
+            # the draw module drops a triangle outside one plane without clipping it (draw_pipe_clip.c)
+            gone = rejected(distances < 0, indices)
             for t, corners in enumerate(indices):
+                if gone[t]:
+                    continue
                 edge = (True, True, True) if flags is None else tuple(bool(f) for f in flags[t])
                 self._triangle(list(corners), list(edge), bool(starts[t]), user_start)
         self._rows = self._dists = None

@@ -12,9 +12,10 @@ from app.enums import GL
 from app.enums.gl_error import GLError
 from tests.render_mode_harness import assert_selection_matches
 
-# A depth that clipping makes may differ from Mesa's in a float32's last two bits: 2 × 256 once
-# written as 0..2^32 - 1 (near 1.0 a float32 step is 2^-24, 256 units).
-CLIPPED_DEPTH_SLACK = 512
+# A depth that clipping makes may differ from Mesa's by a few float32 steps (GL leaves the rounding
+# of clipped vertices open): near 1.0 a step is 2^-24, 256 once written as 0..2^32 - 1; measured up
+# to 4 steps with a user clip plane, 1.5 without.
+CLIPPED_DEPTH_SLACK = 1024
 
 
 def triangle(gl, x1, y1, x2, y2, x3, y3, z) -> None:
@@ -173,3 +174,43 @@ def _raises_or_records(gl, call, args, error) -> None:
         assert raised.err == GL[error]
         return
     assert gl.glGetError() == GL[error]
+
+
+def test_the_clipper_for_many_triangles_at_once_equals_the_one_for_each(xvfb, monkeypatch):
+    """Selection clips the triangles that cross a plane all at once (`_select_clipped`); the
+    per-triangle clipper that feedback uses gives the very same hit records."""
+    from app.gl import render_mode_pipeline
+    from app.gl.primitives import TRIANGLES
+    from tests.render_mode_harness import selection
+
+    def program(gl):
+        rng = np.random.default_rng(5)
+        gl.glPushName(0)
+        gl.glClipPlane(gl.GL_CLIP_PLANE0, (1.0, 0.3, 0.0, 0.2))
+        gl.glEnable(gl.GL_CLIP_PLANE0)
+        for k in range(200):
+            gl.glLoadName(k)
+            if k == 100:
+                gl.glEnable(gl.GL_CULL_FACE)
+            triangle_corners = rng.uniform(-3.0, 3.0, (3, 3))
+            gl.glBegin(gl.GL_TRIANGLES)
+            for v in triangle_corners:
+                gl.glVertex3f(*v)
+            gl.glEnd()
+        gl.glLoadName(999)
+        gl.glutSolidSphere(1.0, 16, 8)
+
+    at_once = selection(program, "emulated", pick=(12, 14, 6, 6))
+
+    def one_by_one(self, corners):
+        n = len(corners)
+        rows = corners.reshape(-1, corners.shape[2])
+        self._one_by_one(TRIANGLES, rows, np.arange(3 * n).reshape(n, 3), None, None)
+
+    monkeypatch.setattr(render_mode_pipeline.RenderModePipeline, "_select_clipped", one_by_one)
+    each = selection(program, "emulated", pick=(12, 14, 6, 6))
+    assert at_once[0] == each[0] and len(at_once[0]) > 20
+    assert np.array_equal(at_once[1], each[1])
+    names, written = selection(program, "native", pick=(12, 14, 6, 6))
+    assert names == at_once[0]
+    assert np.max(np.abs(written - at_once[1])) <= CLIPPED_DEPTH_SLACK
