@@ -133,6 +133,8 @@ class RenderMode:
         if result < 0:
             which = "glSelectBuffer" if old == GL_SELECT else "glFeedbackBuffer"
             raise GLError(GL["GL_STACK_OVERFLOW"], "glRenderMode", f"{which} too small to hold the results")
+        if written is None:  # the mode was entered without a buffer (GL_INVALID_OPERATION then)
+            return []
         if old == GL_SELECT:
             return select_records(written, result)
         return parse_feedback(written, result, self.feedback_type)

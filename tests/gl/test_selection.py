@@ -214,3 +214,34 @@ def test_the_clipper_for_many_triangles_at_once_equals_the_one_for_each(xvfb, mo
     names, written = selection(program, "native", pick=(12, 14, 6, 6))
     assert names == at_once[0]
     assert np.max(np.abs(written - at_once[1])) <= CLIPPED_DEPTH_SLACK
+
+
+def test_raster_positions_hit_and_clears_do_nothing_outside_render_mode():
+    def run(fixed_function):
+        with app.headless(size=(16, 16), fixed_function=fixed_function) as gl:
+            gl.glClearColor(1.0, 0.0, 0.0, 1.0)
+            gl.glSelectBuffer(32)
+            gl.glRenderMode(gl.GL_SELECT)
+            gl.glPushName(5)
+            gl.glWindowPos2f(3.0, 4.0)
+            gl.glLoadName(6)
+            gl.glRasterPos3f(0.5, 0.5, 0.25)
+            gl.glLoadName(7)
+            gl.glRasterPos3f(0.5, 0.5, 3.0)  # outside the view volume: no hit
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT)  # Mesa clears in GL_RENDER only
+            hits = [([int(n) for n in r.names], r.near, r.far) for r in gl.glRenderMode(gl.GL_RENDER)]
+            return hits, gl.read_image()[0, 0].tolist()
+
+    ours, mesa = run("emulated"), run("native")
+    assert ours == mesa
+    assert [names for names, _, _ in mesa[0]] == [[5], [6]] and mesa[1] == [0, 0, 0, 0]
+
+
+def test_entering_a_mode_without_its_buffer_is_an_invalid_operation():
+    with app.headless(size=(8, 8)) as gl:
+        gl.glRenderMode(gl.GL_SELECT)
+        assert gl.glGetError() == GL["GL_INVALID_OPERATION"]
+        assert gl.glGetIntegerv(gl.GL_RENDER_MODE) == GL["GL_SELECT"]  # entered all the same, as in Mesa
+        assert gl.glRenderMode(gl.GL_RENDER) == []
+        gl.glRenderMode(0x1234)
+        assert gl.glGetError() == GL["GL_INVALID_ENUM"]
