@@ -245,3 +245,38 @@ def test_a_list_played_in_line_mode_resets_per_triangle_and_wide_points_stay_poi
 
     records = assert_feedback_matches(program, _enum("GL_2D"))
     assert [t for t, _ in records].count(_enum("GL_LINE_RESET_TOKEN")) == 2
+
+
+def test_the_red_book_feedback_c_program():
+    """feedback.c: a lit line strip, a point clipped away and a lit point, with pass-through markers,
+    in GL_3D_COLOR under glOrtho(0, 100, 0, 100, 0, 1) on a 100×100 window."""
+
+    def program(gl):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0.0, 100.0, 0.0, 100.0, 0.0, 1.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glBegin(gl.GL_LINE_STRIP)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        gl.glVertex3f(30.0, 30.0, 0.0)
+        gl.glVertex3f(50.0, 60.0, 0.0)
+        gl.glVertex3f(70.0, 40.0, 0.0)
+        gl.glEnd()
+        gl.glPassThrough(1.0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex3f(-100.0, -100.0, -100.0)  # clipped
+        gl.glEnd()
+        gl.glPassThrough(2.0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        gl.glVertex3f(50.0, 50.0, 0.0)
+        gl.glEnd()
+
+    records = assert_feedback_matches(program, _enum("GL_3D_COLOR"), size=(100, 100))
+    tokens = [_enum(n) for n in ("GL_LINE_TOKEN", "GL_LINE_TOKEN", "GL_PASS_THROUGH_TOKEN")]
+    tokens += [_enum(n) for n in ("GL_PASS_THROUGH_TOKEN", "GL_POINT_TOKEN")]
+    assert [t for t, _ in records] == tokens
+    assert records[-1][1][:3].tolist() == [50.0, 50.0, 0.0]
