@@ -50,6 +50,7 @@ VOLUME = np.array(
     [(-1, 0, 0, 1), (1, 0, 0, 1), (0, -1, 0, 1), (0, 1, 0, 1), (0, 0, 1, 1), (0, 0, -1, 1)], dtype=f4
 )
 GL_LINE, GL_POINT = GL["GL_LINE"], GL["GL_POINT"]
+FILLED = (GL["GL_FILL"], GL["GL_FILL"])
 GL_POLYGON, GL_QUADS, GL_QUAD_STRIP = GL["GL_POLYGON"], GL["GL_QUADS"], GL["GL_QUAD_STRIP"]
 REFUSED_CAPS = ("GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT")
 
@@ -307,12 +308,39 @@ class RenderModePipeline:
             starts = unit_starts(mode, len(indices))
             # the draw module drops a triangle outside one plane without clipping it (draw_pipe_clip.c)
             gone = rejected(distances < 0, indices)
-            for t, corners in enumerate(indices):
-                if gone[t]:
+            # Filled triangles inside every plane go to the feedback buffer in runs, all at once.
+            simple = ~np.any(np.any(distances < 0, axis=1)[indices], axis=1)
+            if self.render_mode.mode != GL_FEEDBACK or self.state.polygon_mode != FILLED:
+                simple[:] = False
+            t = 0
+            while t < len(indices):
+                if simple[t]:
+                    end = t + int(np.argmin(simple[t:])) if not simple[t:].all() else len(indices)
+                    self._filled_at_once(attributes, indices[t:end])
+                    t = end
                     continue
-                edge = (True, True, True) if flags is None else tuple(bool(f) for f in flags[t])
-                self._triangle(list(corners), list(edge), bool(starts[t]), user_start)
+                corners = indices[t]
+                t += 1
+                if gone[t - 1]:
+                    continue
+                edge = (True, True, True) if flags is None else tuple(bool(f) for f in flags[t - 1])
+                self._triangle(list(corners), list(edge), bool(starts[t - 1]), user_start)
         self._rows = self._dists = None
+
+    def _filled_at_once(self, attributes: np.ndarray, triangles: np.ndarray) -> None:
+        """Unclipped, filled triangles in feedback: culled, then one GL_POLYGON_TOKEN record each."""
+        window = self._window(attributes)
+        kept = triangles[
+            ~self._culled(window[triangles[:, 0]], window[triangles[:, 1]], window[triangles[:, 2]])
+        ]
+        if not len(kept):
+            return
+        corners = kept.reshape(-1)
+        floats = self.render_mode.vertex_floats(
+            window[corners], attributes[corners, 4:8], attributes[corners, 8:12]
+        )
+        head = np.tile(np.array([POLYGON_TOKEN, 3], dtype=f4), (len(kept), 1))
+        self.render_mode.tokens(np.concatenate([head, floats.reshape(len(kept), -1)], axis=1))
 
     def _new_vertex(self, t, out: int, inside: int) -> int:
         """The point a fraction `t` of the way from `out` to `inside` (draw_pipe_clip.c's interp)."""
