@@ -161,9 +161,16 @@ class RenderModePipeline:
         colored = layout not in (LIT, LIT_TEX)  # the layouts that carry a colour (app/gl/batch.py)
         out[:, 4:8] = np.clip(rows[:, 4:8], 0.0, 1.0) if colored else s.current.color
         if rm.wants_color and GL["GL_LIGHTING"] in s.enabled:
-            feedback_lighting.refuse_unlit_cases(s, layout in (WITH_MATERIAL, MATERIAL_TEX))
+            feedback_lighting.refuse_unlit_cases(s)
             normals = rows[:, 8:11] if colored else rows[:, 4:7]
-            out[:, 4:8] = feedback_lighting.lit_colors(s, positions, normals, out[:, 4:8])
+            per_vertex = rows[:, 11:45] if layout in (WITH_MATERIAL, MATERIAL_TEX) else None
+            vertex_colors = out[:, 4:8].copy()
+            out[:, 4:8] = feedback_lighting.lit_colors(s, positions, normals, vertex_colors, per_vertex)
+            if s.lighting.two_side:  # the back face's colour, for the faces that turn out back-facing
+                back = feedback_lighting.lit_colors(
+                    s, positions, normals, vertex_colors, per_vertex, back=True
+                )
+                out = np.concatenate([out, back.astype(f4)], axis=1)
         textured = GL["GL_TEXTURE_2D"] in s.enabled and layout in TEXTURED
         if rm.wants_texture and textured:
             if GL["GL_TEXTURE_GEN_S"] in s.enabled or GL["GL_TEXTURE_GEN_T"] in s.enabled:
@@ -336,9 +343,12 @@ class RenderModePipeline:
         if not len(kept):
             return
         corners = kept.reshape(-1)
-        floats = self.render_mode.vertex_floats(
-            window[corners], attributes[corners, 4:8], attributes[corners, 8:12]
-        )
+        colors = attributes[corners, 4:8]
+        if attributes.shape[1] > 12:  # two-sided lighting: back faces take the back colour
+            a, b, c = (window[kept[:, k]] for k in range(3))
+            back = np.repeat(~self._front(a, b, c), 3)
+            colors = np.where(back[:, None], attributes[corners, 12:16], colors)
+        floats = self.render_mode.vertex_floats(window[corners], colors, attributes[corners, 8:12])
         head = np.tile(np.array([POLYGON_TOKEN, 3], dtype=f4), (len(kept), 1))
         self.render_mode.tokens(np.concatenate([head, floats.reshape(len(kept), -1)], axis=1))
 
@@ -364,10 +374,10 @@ class RenderModePipeline:
         b = self._new_vertex(t1, j, i) if np.any(d1 < 0) else j
         self._emit_line(a, b)
 
-    def _emit_line(self, a: int, b: int) -> None:
+    def _emit_line(self, a: int, b: int, back: bool = False) -> None:
         token = LINE_RESET_TOKEN if self.reset_pending else LINE_TOKEN
         self.reset_pending = False
-        self._emit(token, [a, b])
+        self._emit(token, [a, b], back)
 
     def _triangle(self, corners: list, edges: list, starts_unit: bool, user_start: int) -> None:
         outside = [np.flatnonzero(self._dists[c] < 0) for c in corners]
@@ -415,20 +425,21 @@ class RenderModePipeline:
             return
         front = bool(self._front(a, b, c)[0])
         polygon_mode = self.state.polygon_mode[0 if front else 1]
+        back = not front  # the back colour where two-sided lighting computed one (`_emit`)
         if polygon_mode == GL_LINE:
             if starts_unit:
                 self.reset_pending = True
             for start, end, flag in ((2, 0, edges[2]), (0, 1, edges[0]), (1, 2, edges[1])):
                 if flag:
-                    self._emit_line(corners[start], corners[end])
+                    self._emit_line(corners[start], corners[end], back)
         elif polygon_mode == GL_POINT:
             for corner, flag in zip(corners, edges, strict=True):
                 if flag:
-                    self._emit(POINT_TOKEN, [corner])
+                    self._emit(POINT_TOKEN, [corner], back)
         else:
-            self._emit(POLYGON_TOKEN, corners)
+            self._emit(POLYGON_TOKEN, corners, back)
 
-    def _emit(self, token: int, corners: list) -> None:
+    def _emit(self, token: int, corners: list, back: bool = False) -> None:
         rm = self.render_mode
         rows = np.array([self._rows[c] for c in corners], dtype=f4)
         window = self._window(rows)
@@ -438,7 +449,8 @@ class RenderModePipeline:
             return
         head = [token, len(corners)] if token == POLYGON_TOKEN else [token]
         rm.tokens(head)
-        rm.tokens(rm.vertex_floats(window, rows[:, 4:8], rows[:, 8:12]))
+        colors = rows[:, 12:16] if back and rows.shape[1] > 12 else rows[:, 4:8]
+        rm.tokens(rm.vertex_floats(window, colors, rows[:, 8:12]))
 
     # --- the raster position's tokens -------------------------------------------------------------
     def raster_token(self, token: int) -> None:

@@ -8,7 +8,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import app
 from tests.render_mode_harness import assert_feedback_matches
 
 TYPES = ["GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE"]
@@ -209,18 +208,36 @@ def test_lit_colours_are_the_lighting_equation(local_viewer, xvfb):
     assert len(records) > 50
 
 
-def test_lighting_cases_the_feedback_does_not_light_are_refused():
-    with app.headless(size=(8, 8)) as gl:
-        gl.glFeedbackBuffer(100, gl.GL_3D_COLOR)
-        gl.glRenderMode(gl.GL_FEEDBACK)
+@pytest.mark.parametrize("case", ["two-sided", "separate specular", "glMaterial in glBegin"])
+def test_two_sided_lighting_the_separate_specular_and_materials_per_vertex(case):
+    def program(gl):
         gl.glEnable(gl.GL_LIGHTING)
-        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 1.0, 2.0, 1.0))
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (0.9, 0.9, 0.9, 1.0))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.7, 0.7, 0.7, 1.0))
+        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 12.0)
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.2, 0.3, 0.9, 1.0))
+        if case == "two-sided":
+            gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        if case == "separate specular":
+            gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
         gl.glBegin(gl.GL_TRIANGLES)
-        for x, y in ((0, 0), (1, 0), (0, 1)):
-            gl.glVertex3f(x, y, 0.0)
-        with pytest.raises(NotImplementedError, match="GL_LIGHT_MODEL_TWO_SIDE"):
-            gl.glEnd()
-        gl.glRenderMode(gl.GL_RENDER)
+        for k, (x, y) in enumerate(((-1, -1), (1, -1), (0, 1), (-1, -1), (0, 1), (1, -1))):
+            if case == "glMaterial in glBegin":
+                gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.2 * k, 0.9 - 0.1 * k, 0.5, 1.0))
+            gl.glNormal3f(0.2 * x, 0.3, 1.0)
+            gl.glVertex3f(x * 2.0, y, 0.3 * x)
+        gl.glEnd()
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+        gl.glRotatef(180.0, 0.0, 1.0, 0.0)
+        gl.glBegin(gl.GL_QUADS)
+        for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            gl.glNormal3f(0.0, 0.0, 1.0)
+            gl.glVertex3f(x * 2.5, y, 0.5)
+        gl.glEnd()
+
+    assert_feedback_matches(program, _enum("GL_3D_COLOR"))
 
 
 def test_a_list_played_in_line_mode_resets_per_triangle_and_wide_points_stay_points():
