@@ -9,15 +9,17 @@ While the mode is not GL_RENDER the stages that draw send their primitives here 
 playback and the GLUT meshes.
 
 The draw module's order, which the feedback buffer shows:
-- a triangle is clipped first, plane by plane (the six of the view volume, then the user's), as a
-  Sutherland–Hodgman polygon starting at its first corner, and the clipped polygon is sent on as the
-  fan (p[i-1], p[i], p[0]); a triangle inside every plane goes on as it is;
+- a triangle is clipped first, plane by plane (the six of the view volume, then the user's, taken
+  to clip space as Mesa hands them to the module), as a Sutherland–Hodgman polygon starting at its
+  first corner, and the clipped polygon is sent on as the fan (p[i-1], p[i], p[0]); a triangle
+  inside every plane goes on as it is, one outside a single plane is dropped;
 - then culling, by the sign of its window-space area (a zero area is culled too);
 - then the polygon mode: a line-mode triangle sends its edges c→a, a→b, b→c where their edge flags
   say they are the polygon's own (edges the view volume cuts are not, a user plane's are); a
-  point-mode one its corners a, b, c likewise; the first triangle of each glBegin unit (each
-  triangle of GL_TRIANGLES, each quad, the first of a strip, fan or polygon) resets the line
-  stipple, which the feedback shows as the next line's GL_LINE_RESET_TOKEN;
+  point-mode one its corners a, b, c likewise; a triangle that starts a unit of its glBegin mode
+  (every triangle of GL_TRIANGLES, strips and fans, each quad, a polygon's first) and the first
+  piece of a clipped triangle reset the line stipple, which the feedback shows as the next line's
+  GL_LINE_RESET_TOKEN (all measured against Mesa);
 - a line is clipped by moving its ends along it; a point outside any plane is dropped.
 A feedback vertex is the window x, y, z (the viewport transform of x/w, y/w, z/w, in float32), the
 clip w, the colour (per vertex under GL_FLAT too) and the texture coordinate (as given, not through
@@ -302,7 +304,6 @@ class RenderModePipeline:
         distances = self._distances(attributes)
         self._rows = list(attributes)
         self._dists = list(distances)
-        self._edge_out: dict[int, bool] = {}
         user_start = 6
         if kind == POINTS:
             for (i,) in indices:
