@@ -85,6 +85,8 @@ class DrawBatch:
         return takes_pipeline(vertices, self.state)
 
     def flush(self) -> None:
+        if self.divert is not None:
+            return self.divert.flush()
         taken = self.batch.take(self._takes_pipeline)
         if taken is None:
             return

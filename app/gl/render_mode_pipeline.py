@@ -103,15 +103,59 @@ class RenderModePipeline:
         self.assembly = assembly  # the glBegin mode of the primitive handed over
         self.render_mode = render_mode
         self.reset_pending = False  # a stipple reset waiting for the next line (st_cb_feedback.c)
+        self.pending: list = []  # the draw batch's primitives not reported yet (`add`, `flush`)
+        self._transforms_key = None
+        self._transforms_value = None
 
     # --- what the diverted stages hand over -----------------------------------------------------
     def add(self, kind, layout, vertices, indices, clipped=None, edges=None) -> None:
-        """The draw batch's `add` (app/gl/draw_batch.py): one primitive as assembly made it."""
-        rows = vertices if isinstance(vertices, np.ndarray) else to_array([vertices], layout)
+        """The draw batch's `add` (app/gl/draw_batch.py): one primitive as assembly made it, kept
+        until the batch flushes (before the next command, so before any state or name changes),
+        then reported with the primitives before it in one pass (`flush`)."""
         # Mesa's draw module splits smooth quads as the clipped draw does (app/gl/primitives.py).
         chosen = indices if clipped is None else clipped
         flags = None if edges is None else edges[0 if clipped is None else 1]
-        self.primitives(kind, layout, rows, chosen, flags, self.assembly.last_mode)
+        self.pending.append((kind, layout, vertices, chosen, flags, self.assembly.last_mode))
+
+    def flush(self) -> None:
+        """Report the kept primitives, runs of one kind and layout together, in their order."""
+        pending, self.pending = self.pending, []
+        start = 0
+        while start < len(pending):
+            kind, layout, _, _, flags, _ = pending[start]
+            end = start + 1
+            while (
+                end < len(pending)
+                and pending[end][:2] == (kind, layout)
+                and (pending[end][4] is None) == (flags is None)
+            ):
+                end += 1
+            self._report_run(pending[start:end])
+            start = end
+
+    def _report_run(self, run: list) -> None:
+        kind, layout = run[0][0], run[0][1]
+        lists = [item[2] for item in run if not isinstance(item[2], np.ndarray)]
+        if len(lists) == len(run):
+            rows = to_array(lists, layout)
+            sizes = [len(v) // (rows.shape[1]) for v in lists]
+        else:
+            parts = [v if isinstance(v, np.ndarray) else to_array([v], layout) for _, _, v, _, _, _ in run]
+            rows, sizes = np.concatenate(parts), [len(p) for p in parts]
+        offsets = np.cumsum([0, *sizes[:-1]])
+        indices = np.concatenate(
+            [
+                np.asarray(item[3], dtype=np.int64).reshape(-1) + o
+                for item, o in zip(run, offsets, strict=True)
+            ]
+        )
+        flags = (
+            None
+            if run[0][4] is None
+            else np.concatenate([np.asarray(item[4]).reshape(-1, 3) for item in run])
+        )
+        modes = tuple((item[5], np.asarray(item[3]).size) for item in run)
+        self.primitives(kind, layout, rows, indices, flags, modes)
 
     def mesh(self, mesh) -> None:
         """A GLUT solid (app/gl/meshes.py): its draws in the order freeglut makes them."""
@@ -155,8 +199,8 @@ class RenderModePipeline:
         them (`_planes`: the view volume's, then the user's taken to clip space)."""
         s, rm = self.state, self.render_mode
         positions = rows[:, :4].astype(f4)
-        modelview = s.modelview.top.astype(f4)
-        clip = transformed(product(s.projection.top.astype(f4), modelview), positions)
+        mvp, self._planes = self._transforms()
+        clip = transformed(mvp, positions)
         n = len(rows)
         out = np.empty((n, 12), dtype=f4)
         out[:, :4] = clip
@@ -182,13 +226,29 @@ class RenderModePipeline:
             out[:, 8:12] = rows[:, -4:]
         else:
             out[:, 8:12] = s.current.texcoord
-        # The user's planes clip in clip space, as Mesa hands them to the draw module: the eye-space
-        # plane times the inverse projection (main/clip.c's _ClipUserPlane), in float32.
-        planes = enabled_planes(s.enabled)
-        inverse = np.linalg.inv(s.projection.top.astype(f4).astype(np.float64)).astype(f4)
-        user = [transformed(inverse.T, np.array([s.clip_planes.eye[i]], dtype=f4))[0] for i in planes]
-        self._planes = np.concatenate([VOLUME, np.array(user, dtype=f4).reshape(-1, 4)])
         return out
+
+    def _transforms(self) -> tuple[np.ndarray, np.ndarray]:
+        """The float32 modelview-projection and the clipping planes, kept while the matrices and
+        the planes stay (a pick names each primitive: one pass per name)."""
+        s = self.state
+        planes = enabled_planes(s.enabled)
+        key = (
+            s.projection.top.tobytes(),
+            s.modelview.top.tobytes(),
+            tuple(s.clip_planes.eye[i] for i in planes),
+        )
+        if key != self._transforms_key:
+            mvp = product(s.projection.top.astype(f4), s.modelview.top.astype(f4))
+            # The user's planes clip in clip space, as Mesa hands them to the draw module: the
+            # eye-space plane times the inverse projection (main/clip.c's _ClipUserPlane), float32.
+            user = []
+            if planes:
+                inverse = np.linalg.inv(s.projection.top.astype(f4).astype(np.float64)).astype(f4)
+                user = [transformed(inverse.T, np.array([s.clip_planes.eye[i]], dtype=f4))[0] for i in planes]
+            self._transforms_key = key
+            self._transforms_value = (mvp, np.concatenate([VOLUME, np.array(user, dtype=f4).reshape(-1, 4)]))
+        return self._transforms_value
 
     def _distances(self, attributes: np.ndarray) -> np.ndarray:
         """(n, 6 + user planes): each vertex's distance to each plane (a float32 dot product with its
