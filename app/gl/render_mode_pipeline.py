@@ -105,6 +105,7 @@ class RenderModePipeline:
         self.reset_pending = False  # a stipple reset waiting for the next line (st_cb_feedback.c)
         self.pending: list = []  # the draw batch's primitives not reported yet (`add`, `flush`)
         self._transforms_key = None
+        self._texcoord = None  # the current texture coordinate of the run being reported, if kept
         self._transforms_value = None
 
     # --- what the diverted stages hand over -----------------------------------------------------
@@ -115,19 +116,22 @@ class RenderModePipeline:
         # Mesa's draw module splits smooth quads as the clipped draw does (app/gl/primitives.py).
         chosen = indices if clipped is None else clipped
         flags = None if edges is None else edges[0 if clipped is None else 1]
-        self.pending.append((kind, layout, vertices, chosen, flags, self.assembly.last_mode))
+        # the current texture coordinate as of the primitive (what feedback reports without texturing)
+        texcoord = tuple(self.state.current.texcoord)
+        self.pending.append((kind, layout, vertices, chosen, flags, self.assembly.last_mode, texcoord))
 
     def flush(self) -> None:
         """Report the kept primitives, runs of one kind and layout together, in their order."""
         pending, self.pending = self.pending, []
         start = 0
         while start < len(pending):
-            kind, layout, _, _, flags, _ = pending[start]
+            kind, layout, _, _, flags, _, texcoord = pending[start]
             end = start + 1
             while (
                 end < len(pending)
                 and pending[end][:2] == (kind, layout)
                 and (pending[end][4] is None) == (flags is None)
+                and pending[end][6] == texcoord
             ):
                 end += 1
             self._report_run(pending[start:end])
@@ -140,7 +144,7 @@ class RenderModePipeline:
             rows = to_array(lists, layout)
             sizes = [len(v) // (rows.shape[1]) for v in lists]
         else:
-            parts = [v if isinstance(v, np.ndarray) else to_array([v], layout) for _, _, v, _, _, _ in run]
+            parts = [v if isinstance(v, np.ndarray) else to_array([v], layout) for _, _, v, *_ in run]
             rows, sizes = np.concatenate(parts), [len(p) for p in parts]
         offsets = np.cumsum([0, *sizes[:-1]])
         indices = np.concatenate(
@@ -155,7 +159,11 @@ class RenderModePipeline:
             else np.concatenate([np.asarray(item[4]).reshape(-1, 3) for item in run])
         )
         modes = tuple((item[5], np.asarray(item[3]).size) for item in run)
-        self.primitives(kind, layout, rows, indices, flags, modes)
+        self._texcoord = run[0][6]
+        try:
+            self.primitives(kind, layout, rows, indices, flags, modes)
+        finally:
+            self._texcoord = None
 
     def mesh(self, mesh) -> None:
         """A GLUT solid (app/gl/meshes.py): its draws in the order freeglut makes them."""
@@ -225,7 +233,7 @@ class RenderModePipeline:
             # reads the vertex's coordinate before it)
             out[:, 8:12] = rows[:, -4:]
         else:
-            out[:, 8:12] = s.current.texcoord
+            out[:, 8:12] = s.current.texcoord if self._texcoord is None else self._texcoord
         return out
 
     def _transforms(self) -> tuple[np.ndarray, np.ndarray]:

@@ -297,3 +297,15 @@ def test_the_red_book_feedback_c_program():
     tokens += [_enum(n) for n in ("GL_PASS_THROUGH_TOKEN", "GL_POINT_TOKEN")]
     assert [t for t, _ in records] == tokens
     assert records[-1][1][:3].tolist() == [50.0, 50.0, 0.0]
+
+
+def test_the_current_texture_coordinate_is_the_one_of_each_primitive():
+    def program(gl):
+        for k in range(3):
+            gl.glTexCoord2f(0.25 * k, 1.0 - 0.25 * k)
+            gl.glBegin(gl.GL_POINTS)
+            gl.glVertex3f(0.3 * k, 0.1, 0.0)
+            gl.glEnd()
+
+    records = assert_feedback_matches(program, _enum("GL_3D_COLOR_TEXTURE"))
+    assert [r[1][7] for r in records] == [0.0, 0.25, 0.5]
