@@ -197,9 +197,9 @@ class RenderModePipeline:
         if not len(indices):
             return
         attributes = self._attributes(layout, rows)
-        # All at once where the depths are the clipped polygons' corners, as filled or outlined
-        # (in point mode a corner that clipping makes is not reported: it goes one by one).
-        if rm.mode == GL_SELECT and kind == TRIANGLES and flags is None and GL_POINT not in s.polygon_mode:
+        # All at once where the depths are the clipped polygons' corners: filled (outlined, a corner
+        # between two edges that clipping makes is in no line; as points, no such corner is one).
+        if rm.mode == GL_SELECT and kind == TRIANGLES and s.polygon_mode == FILLED:
             return self._select_triangles(attributes, indices)
         self._one_by_one(kind, attributes, indices, flags, mode)
 
