@@ -48,4 +48,5 @@ class BitmapCalls:
             valid=True,
             color=raster.color,
             lit=raster.lit,
+            texcoord=raster.texcoord,
         )

@@ -78,7 +78,10 @@ class RasterCalls:
             float(ndc[2] * half_d + (f4(far) + f4(near)) / f4(2)),
         )
         lit = GL["GL_LIGHTING"] in s.enabled
-        s.raster = RasterPosition(window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit)
+        texcoord = tuple(float(v) for v in s.texture.top.astype(f4) @ np.array(s.current.texcoord, dtype=f4))
+        s.raster = RasterPosition(
+            window=window, clip_w=float(cw), valid=True, color=s.current.color, lit=lit, texcoord=texcoord
+        )
         if self.render_mode.mode == GL["GL_SELECT"]:  # a valid raster position is a hit (main/rastpos.c)
             self.render_mode.hit(window[2], window[2])
 
@@ -87,7 +90,10 @@ class RasterCalls:
         near, far = self.state.depth_range
         depth = near + min(max(float(z), 0.0), 1.0) * (far - near)
         self.state.raster = RasterPosition(
-            window=(float(x), float(y), depth), valid=True, color=self.state.current.color
+            window=(float(x), float(y), depth),
+            valid=True,
+            color=self.state.current.color,
+            texcoord=tuple(self.state.current.texcoord),
         )
         if self.render_mode.mode == GL["GL_SELECT"]:
             self.render_mode.hit(depth, depth)

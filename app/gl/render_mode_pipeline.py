@@ -534,6 +534,6 @@ class RenderModePipeline:
             raise unsupported("glRenderMode", "GL_FEEDBACK of a raster position set with GL_LIGHTING on")
         window = np.array([[*raster.window, raster.clip_w]], dtype=f4)
         color = np.array([raster.color], dtype=f4)
-        texcoord = np.array([self.state.current.texcoord], dtype=f4)
+        texcoord = np.array([raster.texcoord], dtype=f4)
         self.render_mode.tokens([token])
         self.render_mode.tokens(self.render_mode.vertex_floats(window, color, texcoord))

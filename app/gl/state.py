@@ -28,6 +28,9 @@ class RasterPosition:
     # Set by glRasterPos with GL_LIGHTING on: GL then lights the raster colour, which the emulation
     # does not compute, so what draws in it (glBitmap) refuses instead of using the unlit colour.
     lit: bool = False
+    # The texture coordinate it carries: glRasterPos's through the texture matrix, as Mesa keeps it
+    # (feedback reports it with glBitmap, glDrawPixels and glCopyPixels).
+    texcoord: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
 
 
 @dataclass

@@ -309,3 +309,23 @@ def test_the_current_texture_coordinate_is_the_one_of_each_primitive():
 
     records = assert_feedback_matches(program, _enum("GL_3D_COLOR_TEXTURE"))
     assert [r[1][7] for r in records] == [0.0, 0.25, 0.5]
+
+
+def test_a_raster_position_keeps_its_colour_and_texture_coordinate_through_the_texture_matrix():
+    def program(gl):
+        gl.glTexCoord4f(0.1, 0.2, 0.3, 0.4)
+        gl.glColor3f(0.5, 0.6, 0.7)
+        gl.glRasterPos3f(0.1, 0.1, 0.0)
+        gl.glTexCoord4f(0.9, 0.8, 0.7, 0.6)  # after the raster position: not its own
+        gl.glColor3f(0.1, 0.1, 0.1)
+        gl.glBitmap(0, 0, 0.0, 0.0, 1.0, 1.0, None)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glScalef(2.0, 2.0, 2.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glRasterPos3f(0.1, 0.1, 0.0)
+        gl.glCopyPixels(0, 0, 1, 1, gl.GL_COLOR)
+        gl.glWindowPos2f(5.0, 6.0)
+        gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4))
+
+    records = assert_feedback_matches(program, _enum("GL_4D_COLOR_TEXTURE"))
+    assert records[1][1][8:].tolist() == pytest.approx([1.8, 1.6, 1.4, 0.6])
