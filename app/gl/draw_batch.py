@@ -53,6 +53,8 @@ class DrawBatch:
         variant where texturing is on, so the vertices carry their texture coordinates."""
         enabled = state.enabled
         textured = GL_TEXTURE_2D in enabled
+        if self.divert is not None and self.divert.render_mode.wants_texture:
+            textured = True  # feedback reports each vertex's texture coordinate, texturing or not
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:
             return LIT_TEX if textured else LIT
         return BASIC_TEX if textured else BASIC

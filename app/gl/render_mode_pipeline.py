@@ -22,8 +22,8 @@ The draw module's order, which the feedback buffer shows:
   GL_LINE_RESET_TOKEN (all measured against Mesa);
 - a line is clipped by moving its ends along it; a point outside any plane is dropped.
 A feedback vertex is the window x, y, z (the viewport transform of x/w, y/w, z/w, in float32), the
-clip w, the colour (per vertex under GL_FLAT too) and the texture coordinate (as given, not through
-the texture matrix, as measured on Mesa; the current one where texturing is off).
+clip w, the colour (per vertex under GL_FLAT too) and the vertex's texture coordinate (through
+glTexGen and the texture matrix only where a complete texture is enabled, as measured on Mesa).
 """
 
 from __future__ import annotations
@@ -227,16 +227,32 @@ class RenderModePipeline:
                     s, positions, normals, vertex_colors, per_vertex, back=True
                 )
                 out = np.concatenate([out, back.astype(f4)], axis=1)
-        textured = GL["GL_TEXTURE_2D"] in s.enabled and layout in TEXTURED
-        if rm.wants_texture and textured:
-            if GL["GL_TEXTURE_GEN_S"] in s.enabled or GL["GL_TEXTURE_GEN_T"] in s.enabled:
-                raise unsupported("glRenderMode", "GL_FEEDBACK texture coordinates with GL_TEXTURE_GEN on")
-            # untransformed by the texture matrix, as Mesa's feedback measures (st_cb_feedback.c
-            # reads the vertex's coordinate before it)
+        if not rm.wants_texture:
+            return out
+        if layout in TEXTURED:  # each vertex's own (the batch carries them while feedback wants them)
             out[:, 8:12] = rows[:, -4:]
-        else:
+        else:  # a GLUT solid's: none of its own
             out[:, 8:12] = s.current.texcoord if self._texcoord is None else self._texcoord
+        if GL["GL_TEXTURE_2D"] in s.enabled and s.textures.current.complete():
+            out[:, 8:12] = self._texture_unit(positions, out[:, 8:12])
         return out
+
+    def _texture_unit(self, positions: np.ndarray, texcoords: np.ndarray) -> np.ndarray:
+        """What an enabled, complete texture unit makes of the coordinates (measured: Mesa's
+        feedback reports them as given where the texture is incomplete or off): glTexGen's object
+        or eye planes for s and t, then the texture matrix, in float32."""
+        s = self.state
+        texgen = s.textures.texgen
+        out = texcoords.copy()
+        for i, mode in enumerate(texgen.inputs(s.enabled)):
+            if mode == "object":
+                out[:, i] = transformed(np.array([texgen.object_planes[i]], dtype=f4), positions)[:, 0]
+            elif mode == "eye":
+                eye = transformed(s.modelview.top.astype(f4), positions)
+                out[:, i] = transformed(np.array([texgen.eye_planes[i]], dtype=f4), eye)[:, 0]
+            elif mode == "sphere":
+                raise unsupported("glRenderMode", "GL_FEEDBACK texture coordinates from GL_SPHERE_MAP")
+        return transformed(s.texture.top.astype(f4), out)
 
     def _transforms(self) -> tuple[np.ndarray, np.ndarray]:
         """The float32 modelview-projection and the clipping planes, kept while the matrices and

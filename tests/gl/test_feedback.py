@@ -93,7 +93,7 @@ def test_user_clip_planes_clip_and_their_edges_are_outlined():
     assert_feedback_matches(program, _enum("GL_4D_COLOR_TEXTURE"))
 
 
-def test_flat_shading_and_texture_coordinates_which_skip_the_texture_matrix():
+def test_flat_shading_and_an_incomplete_texture_which_leaves_the_coordinates_as_given():
     def program(gl):
         gl.glShadeModel(gl.GL_FLAT)
         gl.glMatrixMode(gl.GL_TEXTURE)
@@ -329,3 +329,40 @@ def test_a_raster_position_keeps_its_colour_and_texture_coordinate_through_the_t
 
     records = assert_feedback_matches(program, _enum("GL_4D_COLOR_TEXTURE"))
     assert records[1][1][8:].tolist() == pytest.approx([1.8, 1.6, 1.4, 0.6])
+
+
+@pytest.mark.parametrize("complete", [False, True])
+@pytest.mark.parametrize("enabled", [False, True])
+@pytest.mark.parametrize("generated", ["", "object", "eye"])
+def test_texture_coordinates_go_through_texgen_and_the_matrix_where_the_texture_is_complete(
+    complete, enabled, generated
+):
+    def program(gl):
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glScalef(2.0, 3.0, 1.0)
+        gl.glTranslatef(0.1, 0.0, 0.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        tex = np.full((2, 2, 4), 200, np.uint8)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, tex)
+        if complete:
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        if enabled:
+            gl.glEnable(gl.GL_TEXTURE_2D)
+        if generated:
+            mode = gl.GL_OBJECT_LINEAR if generated == "object" else gl.GL_EYE_LINEAR
+            gl.glTexGeni(gl.GL_S, gl.GL_TEXTURE_GEN_MODE, mode)
+            gl.glTexGenfv(gl.GL_T, gl.GL_EYE_PLANE, (0.2, 1.0, 0.5, 0.1))
+            gl.glTexGeni(gl.GL_T, gl.GL_TEXTURE_GEN_MODE, mode)
+            gl.glEnable(gl.GL_TEXTURE_GEN_S)
+            gl.glEnable(gl.GL_TEXTURE_GEN_T)
+        gl.glRotatef(20.0, 0.0, 1.0, 0.0)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for i, (x, y) in enumerate(((-0.5, -0.5), (0.5, 0.2), (0.0, 0.8))):
+            gl.glTexCoord2f(0.1 + i, 0.2 * i)
+            gl.glVertex3f(x, y, 0.1 * i)
+        gl.glEnd()
+        gl.glDisable(gl.GL_TEXTURE_GEN_S)
+        gl.glDisable(gl.GL_TEXTURE_GEN_T)
+        shapes(gl)
+
+    assert_feedback_matches(program, _enum("GL_3D_COLOR_TEXTURE"))
