@@ -54,7 +54,12 @@ VOLUME = np.array(
 GL_LINE, GL_POINT = GL["GL_LINE"], GL["GL_POINT"]
 FILLED = (GL["GL_FILL"], GL["GL_FILL"])
 GL_POLYGON, GL_QUADS, GL_QUAD_STRIP = GL["GL_POLYGON"], GL["GL_QUADS"], GL["GL_QUAD_STRIP"]
-REFUSED_CAPS = ("GL_POLYGON_OFFSET_FILL", "GL_POLYGON_OFFSET_LINE", "GL_POLYGON_OFFSET_POINT")
+# The polygon offset each polygon mode takes (draw_pipe_offset.c picks it by the face's mode).
+OFFSET_CAPS = {
+    GL["GL_FILL"]: GL["GL_POLYGON_OFFSET_FILL"],
+    GL["GL_LINE"]: GL["GL_POLYGON_OFFSET_LINE"],
+    GL["GL_POINT"]: GL["GL_POLYGON_OFFSET_POINT"],
+}
 
 
 def product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -106,6 +111,7 @@ class RenderModePipeline:
         self.pending: list = []  # the draw batch's primitives not reported yet (`add`, `flush`)
         self._transforms_key = None
         self._texcoord = None  # the current texture coordinate of the run being reported, if kept
+        self._z_offset = f4(0.0)  # the polygon offset of the triangle being reported (`_after_clip`)
         self._transforms_value = None
 
     # --- what the diverted stages hand over -----------------------------------------------------
@@ -184,9 +190,6 @@ class RenderModePipeline:
 
     def primitives(self, kind, layout, rows, indices, flags, mode) -> None:
         s, rm = self.state, self.render_mode
-        for cap in REFUSED_CAPS:
-            if GL[cap] in s.enabled:
-                raise unsupported("glRenderMode", f"{cap} enabled in GL_SELECT or GL_FEEDBACK mode")
         indices = np.asarray(indices, dtype=np.int64)
         if kind == TRIANGLES:
             indices = indices.reshape(-1, 3)
@@ -199,7 +202,8 @@ class RenderModePipeline:
         attributes = self._attributes(layout, rows)
         # All at once where the depths are the clipped polygons' corners: filled (outlined, a corner
         # between two edges that clipping makes is in no line; as points, no such corner is one).
-        if rm.mode == GL_SELECT and kind == TRIANGLES and s.polygon_mode == FILLED:
+        offset = any(cap in s.enabled for cap in OFFSET_CAPS.values())
+        if rm.mode == GL_SELECT and kind == TRIANGLES and s.polygon_mode == FILLED and not offset:
             return self._select_triangles(attributes, indices)
         self._one_by_one(kind, attributes, indices, flags, mode)
 
@@ -435,7 +439,10 @@ class RenderModePipeline:
             a, b, c = (window[kept[:, k]] for k in range(3))
             back = np.repeat(~self._front(a, b, c), 3)
             colors = np.where(back[:, None], attributes[corners, 12:16], colors)
-        floats = self.render_mode.vertex_floats(window[corners], colors, attributes[corners, 8:12])
+        window = window[corners]
+        a, b, c = (window[k::3] for k in range(3))
+        window[:, 2] = np.clip(window[:, 2] + np.repeat(self._z_offsets(a, b, c), 3), 0.0, 1.0)
+        floats = self.render_mode.vertex_floats(window, colors, attributes[corners, 8:12])
         head = np.tile(np.array([POLYGON_TOKEN, 3], dtype=f4), (len(kept), 1))
         self.render_mode.tokens(np.concatenate([head, floats.reshape(len(kept), -1)], axis=1))
 
@@ -460,6 +467,33 @@ class RenderModePipeline:
         a = self._new_vertex(t0, i, j) if np.any(d0 < 0) else i
         b = self._new_vertex(t1, j, i) if np.any(d1 < 0) else j
         self._emit_line(a, b)
+
+    def _z_offsets(self, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """Each triangle's polygon offset where its face's mode has it on: the factor times the
+        larger depth slope, in float32 as draw_pipe_offset.c has it (the units add nothing there:
+        measured, the feedback draw context's minimum resolvable depth is 0)."""
+        s = self.state
+        if not any(cap in s.enabled for cap in OFFSET_CAPS.values()):
+            return np.zeros(len(a), dtype=f4)
+        front = self._front(a, b, c)
+        if GL["GL_CULL_FACE"] not in s.enabled and s.polygon_mode[0] != s.polygon_mode[1]:
+            # Measured: without culling, Mesa's offset stage does not pick the offset by the face
+            # as its other stages do when the two modes differ (with culling on it does)
+            raise unsupported(
+                "glRenderMode", "polygon offset with different front and back polygon modes and no culling"
+            )
+        modes = np.where(front, s.polygon_mode[0], s.polygon_mode[1])
+        on = np.isin(modes, [mode for mode, cap in OFFSET_CAPS.items() if cap in s.enabled])
+        if not on.any():
+            return np.zeros(len(a), dtype=f4)
+        ex, ey, ez = (a[:, k] - c[:, k] for k in range(3))
+        fx, fy, fz = (b[:, k] - c[:, k] for k in range(3))
+        det = ex * fy - ey * fx
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv_det = f4(1.0) / det
+            slope = np.maximum(np.abs((ey * fz - ez * fy) * inv_det), np.abs((ez * fx - ex * fz) * inv_det))
+        offset = slope * f4(s.fragment.polygon_offset[0])
+        return np.where(on & np.isfinite(offset), offset, f4(0.0)).astype(f4)
 
     def _emit_line(self, a: int, b: int, back: bool = False) -> None:
         token = LINE_RESET_TOKEN if self.reset_pending else LINE_TOKEN
@@ -513,6 +547,7 @@ class RenderModePipeline:
         front = bool(self._front(a, b, c)[0])
         polygon_mode = self.state.polygon_mode[0 if front else 1]
         back = not front  # the back colour where two-sided lighting computed one (`_emit`)
+        self._z_offset = self._z_offsets(a, b, c)[0]  # for this triangle's points, lines or itself
         if polygon_mode == GL_LINE:
             if starts_unit:
                 self.reset_pending = True
@@ -525,11 +560,14 @@ class RenderModePipeline:
                     self._emit(POINT_TOKEN, [corner], back)
         else:
             self._emit(POLYGON_TOKEN, corners, back)
+        self._z_offset = f4(0.0)
 
     def _emit(self, token: int, corners: list, back: bool = False) -> None:
         rm = self.render_mode
         rows = np.array([self._rows[c] for c in corners], dtype=f4)
         window = self._window(rows)
+        if self._z_offset:
+            window[:, 2] = np.clip(window[:, 2] + self._z_offset, f4(0.0), f4(1.0))
         if rm.mode == GL_SELECT:
             return rm.hit(window[:, 2].min(), window[:, 2].max())
         if rm.mode != GL_FEEDBACK:

@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import app
 from tests.render_mode_harness import assert_feedback_matches
 
 TYPES = ["GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE"]
@@ -366,3 +367,44 @@ def test_texture_coordinates_go_through_texgen_and_the_matrix_where_the_texture_
         shapes(gl)
 
     assert_feedback_matches(program, _enum("GL_3D_COLOR_TEXTURE"))
+
+
+@pytest.mark.parametrize(
+    "factor, caps, front, back, cull",
+    [
+        (1.0, ["FILL"], "GL_FILL", "GL_FILL", False),
+        (-1.5, ["POINT"], "GL_POINT", "GL_POINT", False),
+        (2.5, ["FILL", "LINE"], "GL_LINE", "GL_LINE", False),
+        (1.5, ["POINT"], "GL_POINT", "GL_FILL", True),
+        (2.0, ["FILL"], "GL_FILL", "GL_LINE", True),
+        (3.0, ["LINE"], "GL_FILL", "GL_LINE", True),
+    ],
+)
+def test_polygon_offset_moves_each_triangle_by_its_slope(factor, caps, front, back, cull):
+    def program(gl):
+        gl.glPolygonOffset(factor, 1.0)  # the units: nothing in Mesa's feedback (measured)
+        for cap in caps:
+            gl.glEnable(getattr(gl, f"GL_POLYGON_OFFSET_{cap}"))
+        gl.glPolygonMode(gl.GL_FRONT, getattr(gl, front))
+        gl.glPolygonMode(gl.GL_BACK, getattr(gl, back))
+        if cull:
+            gl.glEnable(gl.GL_CULL_FACE)
+            gl.glCullFace(gl.GL_FRONT)
+        shapes(gl)
+
+    assert_feedback_matches(program, _enum("GL_3D"))
+
+
+def test_polygon_offset_with_two_modes_and_no_culling_is_refused():
+    with app.headless(size=(8, 8)) as gl:
+        gl.glFeedbackBuffer(100, gl.GL_3D)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((0, 0), (1, 0), (0, 1)):
+            gl.glVertex3f(x, y, 0.0)
+        gl.glEnd()
+        with pytest.raises(NotImplementedError, match="polygon offset"):
+            gl.glRenderMode(gl.GL_RENDER)
+        gl.glRenderMode(gl.GL_RENDER)

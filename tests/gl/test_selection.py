@@ -245,3 +245,23 @@ def test_entering_a_mode_without_its_buffer_is_an_invalid_operation():
         assert gl.glRenderMode(gl.GL_RENDER) == []
         gl.glRenderMode(0x1234)
         assert gl.glGetError() == GL["GL_INVALID_ENUM"]
+
+
+def test_polygon_offset_moves_the_hit_depths():
+    def program(gl):
+        gl.glPushName(1)
+        gl.glPolygonOffset(2.0, 1.0)
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y, z in (
+            (-1, -1, 0.0),
+            (1, -1, -0.5),
+            (0, 1, 0.3),
+            (-0.5, 0, 0.2),
+            (0.5, 0.1, 0.1),
+            (0, 0.5, -0.4),
+        ):
+            gl.glVertex3f(x, y, z)
+        gl.glEnd()
+
+    assert_selection_matches(program)
