@@ -112,6 +112,7 @@ class RenderModePipeline:
         self._transforms_key = None
         self._texcoord = None  # the current texture coordinate of the run being reported, if kept
         self._z_offset = f4(0.0)  # the polygon offset of the triangle being reported (`_after_clip`)
+        self._offset_on = None  # whether this draw's triangles are offset (`_z_offsets`)
         self._transforms_value = None
 
     # --- what the diverted stages hand over -----------------------------------------------------
@@ -129,6 +130,7 @@ class RenderModePipeline:
     def flush(self) -> None:
         """Report the kept primitives, runs of one kind and layout together, in their order."""
         pending, self.pending = self.pending, []
+        self._offset_on = None  # the kept primitives are one draw, as Mesa's buffered ones are
         start = 0
         while start < len(pending):
             kind, layout, _, _, flags, _, texcoord = pending[start]
@@ -140,10 +142,10 @@ class RenderModePipeline:
                 and pending[end][6] == texcoord
             ):
                 end += 1
-            self._report_run(pending[start:end])
+            self._report_run(pending[start:end], new_draw=False)
             start = end
 
-    def _report_run(self, run: list) -> None:
+    def _report_run(self, run: list, new_draw: bool) -> None:
         kind, layout = run[0][0], run[0][1]
         lists = [item[2] for item in run if not isinstance(item[2], np.ndarray)]
         if len(lists) == len(run):
@@ -167,7 +169,7 @@ class RenderModePipeline:
         modes = tuple((item[5], np.asarray(item[3]).size) for item in run)
         self._texcoord = run[0][6]
         try:
-            self.primitives(kind, layout, rows, indices, flags, modes)
+            self.primitives(kind, layout, rows, indices, flags, modes, new_draw)
         finally:
             self._texcoord = None
 
@@ -188,8 +190,11 @@ class RenderModePipeline:
         for kind, parts, modes in runs:  # the mesh's vertices transformed once a run, not a draw
             self.primitives(kind, "basic", rows, np.concatenate(parts), None, tuple(modes))
 
-    def primitives(self, kind, layout, rows, indices, flags, mode) -> None:
+    def primitives(self, kind, layout, rows, indices, flags, mode, new_draw: bool = True) -> None:
+        """One draw's primitives (`new_draw`), or a part of the kept ones (`flush`)."""
         s, rm = self.state, self.render_mode
+        if new_draw:
+            self._offset_on = None
         indices = np.asarray(indices, dtype=np.int64)
         if kind == TRIANGLES:
             indices = indices.reshape(-1, 3)
@@ -469,23 +474,21 @@ class RenderModePipeline:
         self._emit_line(a, b)
 
     def _z_offsets(self, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
-        """Each triangle's polygon offset where its face's mode has it on: the factor times the
-        larger depth slope, in float32 as draw_pipe_offset.c has it (the units add nothing there:
-        measured, the feedback draw context's minimum resolvable depth is 0)."""
+        """The polygon offset of each of these triangles (culled ones left out, in their order):
+        the factor times the larger depth slope, in float32 as draw_pipe_offset.c has it (the units
+        add nothing there: measured, the feedback draw context's minimum resolvable depth is 0).
+        Whether a draw's triangles are offset at all, Mesa's offset stage decides once, at the
+        draw's first triangle, by that triangle's face's mode (measured: a back face after a front
+        one takes the front's decision), so `_offset_on` holds the decision until the next draw."""
         s = self.state
-        if not any(cap in s.enabled for cap in OFFSET_CAPS.values()):
+        if not len(a) or not any(cap in s.enabled for cap in OFFSET_CAPS.values()):
             return np.zeros(len(a), dtype=f4)
-        front = self._front(a, b, c)
-        if GL["GL_CULL_FACE"] not in s.enabled and s.polygon_mode[0] != s.polygon_mode[1]:
-            # Measured: without culling, Mesa's offset stage does not pick the offset by the face
-            # as its other stages do when the two modes differ (with culling on it does)
-            raise unsupported(
-                "glRenderMode", "polygon offset with different front and back polygon modes and no culling"
-            )
-        modes = np.where(front, s.polygon_mode[0], s.polygon_mode[1])
-        on = np.isin(modes, [mode for mode, cap in OFFSET_CAPS.items() if cap in s.enabled])
-        if not on.any():
+        if self._offset_on is None:
+            first_front = bool(self._front(a[:1], b[:1], c[:1])[0])
+            self._offset_on = OFFSET_CAPS[s.polygon_mode[0 if first_front else 1]] in s.enabled
+        if not self._offset_on:
             return np.zeros(len(a), dtype=f4)
+        on = np.ones(len(a), dtype=bool)
         ex, ey, ez = (a[:, k] - c[:, k] for k in range(3))
         fx, fy, fz = (b[:, k] - c[:, k] for k in range(3))
         det = ex * fy - ey * fx

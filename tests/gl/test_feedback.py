@@ -8,7 +8,6 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import app
 from tests.render_mode_harness import assert_feedback_matches
 
 TYPES = ["GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE"]
@@ -395,16 +394,22 @@ def test_polygon_offset_moves_each_triangle_by_its_slope(factor, caps, front, ba
     assert_feedback_matches(program, _enum("GL_3D"))
 
 
-def test_polygon_offset_with_two_modes_and_no_culling_is_refused():
-    with app.headless(size=(8, 8)) as gl:
-        gl.glFeedbackBuffer(100, gl.GL_3D)
-        gl.glRenderMode(gl.GL_FEEDBACK)
+def test_polygon_offset_is_decided_once_a_draw_by_its_first_triangle():
+    """Without culling a draw holds both faces; Mesa's offset stage decides at the draw's first
+    triangle, by that face's mode, whether the draw's triangles are offset."""
+
+    def program(gl):
+        gl.glPolygonOffset(2.0, 0.0)
         gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
         gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
-        gl.glBegin(gl.GL_TRIANGLES)
-        for x, y in ((0, 0), (1, 0), (0, 1)):
-            gl.glVertex3f(x, y, 0.0)
-        gl.glEnd()
-        with pytest.raises(NotImplementedError, match="polygon offset"):
-            gl.glRenderMode(gl.GL_RENDER)
-        gl.glRenderMode(gl.GL_RENDER)
+        corners = ((-1, -1, 0.0), (1, -1, -0.5), (0, 1, 0.3))
+        for order in (corners, corners[::-1]):  # a front face first, then a back one first
+            gl.glBegin(gl.GL_TRIANGLES)
+            for triangle in (order, order[::-1]):
+                for corner in triangle:
+                    gl.glVertex3f(*corner)
+            gl.glEnd()
+            gl.glPassThrough(1.0)  # a command: the next primitives are another draw
+        shapes(gl)
+
+    assert_feedback_matches(program, _enum("GL_3D"))
