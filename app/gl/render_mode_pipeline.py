@@ -14,6 +14,8 @@ The draw module's order, which the feedback buffer shows:
   first corner, and the clipped polygon is sent on as the fan (p[i-1], p[i], p[0]); a triangle
   inside every plane goes on as it is, one outside a single plane is dropped;
 - then culling, by the sign of its window-space area (a zero area is culled too);
+- then polygon offset: the factor times the larger depth slope, on every triangle of a draw or on
+  none, as the draw's first triangle's face's mode says;
 - then the polygon mode: a line-mode triangle sends its edges c→a, a→b, b→c where their edge flags
   say they are the polygon's own (edges the view volume cuts are not, a user plane's are); a
   point-mode one its corners a, b, c likewise; a triangle that starts a unit of its glBegin mode
