@@ -98,6 +98,12 @@ def unit_starts(mode, triangles: int) -> np.ndarray:
     return first
 
 
+def saturated(z: np.ndarray) -> np.ndarray:
+    """Mesa's SATURATE, x > 0 ? min(x, 1) : 0, which takes NaN to 0."""
+    with np.errstate(invalid="ignore"):
+        return np.where(z > 0, np.where(z < 1, z, f4(1.0)), f4(0.0)).astype(f4)
+
+
 def rejected(outside: np.ndarray, primitives: np.ndarray) -> np.ndarray:
     """Which primitives lie wholly outside one plane: (m,) bool from each vertex's (n, planes) bool
     of the planes it is outside and the (m, k) vertex indices."""
@@ -113,7 +119,7 @@ class RenderModePipeline:
         self.pending: list = []  # the draw batch's primitives not reported yet (`add`, `flush`)
         self._transforms_key = None
         self._texcoord = None  # the current texture coordinate of the run being reported, if kept
-        self._z_offset = f4(0.0)  # the polygon offset of the triangle being reported (`_after_clip`)
+        self._z_offset = None  # the polygon offset of the triangle being reported (`_after_clip`)
         self._offset_on = None  # whether this draw's triangles are offset (`_z_offsets`)
         self._transforms_value = None
 
@@ -182,10 +188,12 @@ class RenderModePipeline:
         rows[:, 4:8] = self.state.current.color
         rows[:, 8:] = mesh.normals
         runs: list = []  # consecutive draws of one kind: (kind, [indices], [(mode, count)])
+        # with polygon offset each of freeglut's draws is its own, as Mesa's offset decides per draw
+        offset = any(cap in self.state.enabled for cap in OFFSET_CAPS.values())
         for mode, indices in mesh.draws:
             kind, local = assemble(mode, len(indices))
             chosen = np.asarray(indices)[local].reshape(-1)
-            if not runs or runs[-1][0] != kind:
+            if not runs or runs[-1][0] != kind or offset:
                 runs.append((kind, [], []))
             runs[-1][1].append(chosen)
             runs[-1][2].append((mode, len(chosen)))
@@ -448,7 +456,9 @@ class RenderModePipeline:
             colors = np.where(back[:, None], attributes[corners, 12:16], colors)
         window = window[corners]
         a, b, c = (window[k::3] for k in range(3))
-        window[:, 2] = np.clip(window[:, 2] + np.repeat(self._z_offsets(a, b, c), 3), 0.0, 1.0)
+        offsets = self._z_offsets(a, b, c)
+        if offsets is not None:
+            window[:, 2] = saturated(window[:, 2] + np.repeat(offsets, 3))
         floats = self.render_mode.vertex_floats(window, colors, attributes[corners, 8:12])
         head = np.tile(np.array([POLYGON_TOKEN, 3], dtype=f4), (len(kept), 1))
         self.render_mode.tokens(np.concatenate([head, floats.reshape(len(kept), -1)], axis=1))
@@ -481,24 +491,23 @@ class RenderModePipeline:
         add nothing there: measured, the feedback draw context's minimum resolvable depth is 0).
         Whether a draw's triangles are offset at all, Mesa's offset stage decides once, at the
         draw's first triangle, by that triangle's face's mode (measured: a back face after a front
-        one takes the front's decision), so `_offset_on` holds the decision until the next draw."""
+        one takes the front's decision), so `_offset_on` holds the decision until the next draw.
+        None where no offset is enabled; C's arithmetic otherwise, so a zero-area triangle's NaN
+        (0 × ∞) comes out as depth 0 in `saturated`, offset on or off, as Mesa's does."""
         s = self.state
-        if not len(a) or not any(cap in s.enabled for cap in OFFSET_CAPS.values()):
-            return np.zeros(len(a), dtype=f4)
-        if self._offset_on is None:
-            first_front = bool(self._front(a[:1], b[:1], c[:1])[0])
-            self._offset_on = OFFSET_CAPS[s.polygon_mode[0 if first_front else 1]] in s.enabled
-        if not self._offset_on:
-            return np.zeros(len(a), dtype=f4)
-        on = np.ones(len(a), dtype=bool)
+        if not any(cap in s.enabled for cap in OFFSET_CAPS.values()):
+            return None
         ex, ey, ez = (a[:, k] - c[:, k] for k in range(3))
         fx, fy, fz = (b[:, k] - c[:, k] for k in range(3))
         det = ex * fy - ey * fx
-        with np.errstate(divide="ignore", invalid="ignore"):
+        if self._offset_on is None and len(a):
+            first_front = bool(self._front(a[:1], b[:1], c[:1])[0]) and det[0] != 0  # zero area: back
+            self._offset_on = OFFSET_CAPS[s.polygon_mode[0 if first_front else 1]] in s.enabled
+        scale = f4(s.fragment.polygon_offset[0]) if self._offset_on else f4(0.0)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             inv_det = f4(1.0) / det
-            slope = np.maximum(np.abs((ey * fz - ez * fy) * inv_det), np.abs((ez * fx - ex * fz) * inv_det))
-        offset = slope * f4(s.fragment.polygon_offset[0])
-        return np.where(on & np.isfinite(offset), offset, f4(0.0)).astype(f4)
+            dzdx, dzdy = np.abs((ey * fz - ez * fy) * inv_det), np.abs((ez * fx - ex * fz) * inv_det)
+            return (np.where(dzdx > dzdy, dzdx, dzdy) * scale).astype(f4)
 
     def _emit_line(self, a: int, b: int, back: bool = False) -> None:
         token = LINE_RESET_TOKEN if self.reset_pending else LINE_TOKEN
@@ -550,9 +559,12 @@ class RenderModePipeline:
         if self._culled(a, b, c)[0]:
             return
         front = bool(self._front(a, b, c)[0])
-        polygon_mode = self.state.polygon_mode[0 if front else 1]
+        # a zero area takes the back face's mode (measured: the pole of a GLUT sphere)
+        flat = self._det(a, b, c)[0] == 0
+        polygon_mode = self.state.polygon_mode[1 if flat or not front else 0]
         back = not front  # the back colour where two-sided lighting computed one (`_emit`)
-        self._z_offset = self._z_offsets(a, b, c)[0]  # for this triangle's points, lines or itself
+        offsets = self._z_offsets(a, b, c)  # for this triangle's points, lines or itself
+        self._z_offset = None if offsets is None else offsets[0]
         if polygon_mode == GL_LINE:
             if starts_unit:
                 self.reset_pending = True
@@ -565,14 +577,14 @@ class RenderModePipeline:
                     self._emit(POINT_TOKEN, [corner], back)
         else:
             self._emit(POLYGON_TOKEN, corners, back)
-        self._z_offset = f4(0.0)
+        self._z_offset = None
 
     def _emit(self, token: int, corners: list, back: bool = False) -> None:
         rm = self.render_mode
         rows = np.array([self._rows[c] for c in corners], dtype=f4)
         window = self._window(rows)
-        if self._z_offset:
-            window[:, 2] = np.clip(window[:, 2] + self._z_offset, f4(0.0), f4(1.0))
+        if self._z_offset is not None:
+            window[:, 2] = saturated(window[:, 2] + self._z_offset)
         if rm.mode == GL_SELECT:
             return rm.hit(window[:, 2].min(), window[:, 2].max())
         if rm.mode != GL_FEEDBACK:

@@ -413,3 +413,21 @@ def test_polygon_offset_is_decided_once_a_draw_by_its_first_triangle():
         shapes(gl)
 
     assert_feedback_matches(program, _enum("GL_3D"))
+
+
+@pytest.mark.parametrize("offset", [False, True])
+def test_glut_solids_with_back_faces_outlined_and_zero_area_pole_triangles(offset, xvfb):
+    """freeglut's sphere repeats its poles: zero-area triangles, which Mesa's unfilled stage takes
+    as back faces, and whose polygon offset (0 × ∞) puts them at depth 0."""
+
+    def program(gl):
+        if offset:
+            gl.glPolygonOffset(2.0, 0.0)
+            gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+        gl.glRotatef(30.0, 1.0, 0.3, 0.0)
+        gl.glutSolidSphere(1.0, 6, 4)
+        gl.glutSolidTorus(0.2, 0.6, 4, 6)
+        gl.glutSolidCube(1.0)
+
+    assert_feedback_matches(program, _enum("GL_3D"))
