@@ -10,6 +10,7 @@ import math
 from app.enums import GL
 from app.gl.bitmap import unpack_bits
 from app.gl.commands import command, unsupported
+from app.gl.render_mode import BITMAP_TOKEN, GL_RENDER
 from app.gl.state import RasterPosition
 from app.gl.texturing import texture_inputs
 
@@ -36,6 +37,9 @@ class BitmapCalls:
         if not raster.valid:
             return
         x, y, z = raster.window
+        if self.render_mode.mode != GL_RENDER:  # a token in feedback, nothing in selection
+            self.render_mode_pipeline.raster_token(BITMAP_TOKEN)
+            mask = mask[:0]
         if mask.size and raster.lit:
             raise unsupported("glBitmap", "a raster position set with GL_LIGHTING on (its lit colour)")
         if mask.size and self.state.glsl_program is not None:

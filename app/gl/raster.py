@@ -96,6 +96,8 @@ class RasterCalls:
             distance=distance,
             texcoord=texcoord,
         )
+        if self.render_mode.mode == GL["GL_SELECT"]:  # a valid raster position is a hit (main/rastpos.c)
+            self.render_mode.hit(window[2], window[2])
 
     @command()
     def glWindowPos3d(self, x, y, z) -> None:
@@ -107,6 +109,8 @@ class RasterCalls:
             color=self.state.current.color,
             texcoord=tuple(float(v) for v in self.state.current.texcoord),  # untransformed (GL 1.4)
         )
+        if self.render_mode.mode == GL["GL_SELECT"]:
+            self.render_mode.hit(depth, depth)
 
     # --- glPixelStore, glPixelZoom -----------------------------------------------------
     @command(flush=False, compiled=IMMEDIATE)
@@ -158,6 +162,8 @@ class RasterCalls:
         self._refuse_shaded_rectangles("glDrawPixels")
         needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
         pointer, keep_alive = readable_pointer(data, gl_type, needed, "glDrawPixels")
+        if self.render_mode.mode != GL["GL_RENDER"]:  # a token in feedback, nothing in selection
+            return self.render_mode_pipeline.raster_token(GL["GL_DRAW_PIXEL_TOKEN"])
         if not self.state.raster.valid or width == 0 or height == 0:
             return
         if self._draws_pixels_directly(fmt, gl_type):
@@ -214,6 +220,8 @@ class RasterCalls:
         if width < 0 or height < 0:
             return self.errors.record("GL_INVALID_VALUE", "glCopyPixels with a negative size")
         s = self.state
+        if self.render_mode.mode != GL["GL_RENDER"]:  # a token in feedback, nothing in selection
+            return self.render_mode_pipeline.raster_token(GL["GL_COPY_PIXEL_TOKEN"])
         self._refuse_shaded_rectangles("glCopyPixels")
         if not s.raster.valid or width == 0 or height == 0:
             return
