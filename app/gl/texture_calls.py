@@ -14,8 +14,9 @@ import numpy as np
 from app.enums import GL
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.mipmaps import glu_levels, is_power_of_two, unpacked
-from app.gl.pixel_store import COMPONENTS, readable_pointer
+from app.gl.pixel_store import COMPONENTS, TYPES, PixelStore, readable_pointer
 from app.gl.raster import UPLOAD
+from app.gl.texture_formats import core_internal_format
 from app.gl.texture_state import BASE_FORMATS, BASE_SWIZZLES, ENV_MODES, MIPMAP_FILTERS, TextureObject
 
 GL_TEXTURE_2D, GL_UNSIGNED_BYTE = GL["GL_TEXTURE_2D"], GL["GL_UNSIGNED_BYTE"]
@@ -104,27 +105,41 @@ class TextureCalls:
                 "GL_INVALID_VALUE",
                 f"glTexImage2D internalformat {internalformat} (1–4, GL_RGB, GL_RGBA, ...)",
             )
-        if fmt not in UPLOAD or fmt not in COMPONENTS:
-            return self.errors.record("GL_INVALID_ENUM", f"glTexImage2D format {fmt}")
+        if fmt not in UPLOAD or fmt not in COMPONENTS or not self._check_type("glTexImage2D", gl_type):
+            return self.errors.record("GL_INVALID_ENUM", f"glTexImage2D format {fmt}, type {gl_type}")
         if level < 0 or width < 0 or height < 0 or border not in (0, 1):
             return self.errors.record(
                 "GL_INVALID_VALUE", f"glTexImage2D level {level}, size {width}x{height}, border {border}"
             )
         if border:
             raise unsupported("glTexImage2D", "border 1 (border 0 is)")
-        if gl_type != GL_UNSIGNED_BYTE:
-            raise unsupported("glTexImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
         if level > 0:
-            return self._define_level(int(level), base, int(width), int(height), fmt, pixels)
-        made = self._define_image(base, int(width), int(height), fmt)
-        if made is not None and pixels is not None:
-            self._upload(made, 0, 0, int(width), int(height), fmt, gl_type, pixels, "glTexImage2D")
+            return self._define_level(int(level), base, int(width), int(height), fmt, gl_type, pixels)
+        made = self._define_image(base, int(width), int(height), fmt, int(internalformat), gl_type)
+        if made is not None:
+            texture = self.state.textures.current
+            self._specify(texture, 0, int(width), int(height), fmt, gl_type, pixels, "glTexImage2D")
 
-    def _define_image(self, base: str, width: int, height: int, fmt):
+    def _check_type(self, function: str, gl_type) -> bool:
+        """Whether `gl_type` is one of glDrawPixels' types; the packed GL 1.2 ones are refused by name."""
+        if gl_type in TYPES:
+            return True
+        if gl_type in GL.values() and gl_type != GL["GL_BITMAP"]:
+            raise unsupported(function, f"type {gl_type} (GL_UNSIGNED_BYTE, GL_BYTE, ..., GL_FLOAT are)")
+        return False
+
+    def _define_image(self, base: str, width: int, height: int, fmt, internal, gl_type=GL_UNSIGNED_BYTE):
         """A new level-0 image of the bound texture, in the components `fmt` has; None when empty."""
         texture = self.state.textures.current
         upload_format, upload_swizzle = UPLOAD[fmt]
-        same = (texture.width, texture.height, texture.upload_format) == (width, height, upload_format)
+        core = core_internal_format(internal, upload_format, fmt, gl_type)
+        texture.internal_format = internal
+        same = (texture.width, texture.height, texture.upload_format, texture.core_format) == (
+            width,
+            height,
+            upload_format,
+            core,
+        )
         if texture.texture is not None and same and width and height:
             # The same storage: the other mipmap levels stay, as GL keeps them.
             texture.base = base
@@ -138,41 +153,38 @@ class TextureCalls:
         components = {GL["GL_RED"]: 1, GL["GL_RG"]: 2, GL["GL_RGB"]: 3, GL["GL_RGBA"]: 4}[upload_format]
         made = self.ctx.texture((width, height), components, dtype="f1")
         made.swizzle = _combined_swizzle(upload_swizzle, base)
-        texture.texture, texture.upload_format = made, upload_format
+        texture.texture, texture.upload_format, texture.core_format = made, upload_format, core
+        self._specify(texture, 0, width, height, fmt, GL_UNSIGNED_BYTE, None, "glTexImage2D")
         self._apply_parameters(texture)
         return made
 
-    def _define_level(self, level: int, base: str, width: int, height: int, fmt, pixels, store=None) -> None:
+    def _specify(self, texture, level, width, height, fmt, gl_type, pixels, function, store=None) -> None:
+        """glTexImage2D of one level of `texture` in its core storage, the caller's pixels unpacked
+        by the driver with `store` (the GL_UNPACK_* state by default); None pixels allocate."""
+        store = self.state.unpack if store is None else store
+        pointer = holder = None
+        if pixels is not None:
+            needed = store.bytes_needed(width, height, fmt, gl_type)
+            pointer, holder = readable_pointer(pixels, gl_type, needed, function)
+        self.pixels.bind_for_upload(texture.texture)
+        for pname, value in store.items():
+            self.driver.glPixelStorei(pname, value)
+        self.driver.glTexImage2D(
+            GL_TEXTURE_2D, level, texture.core_format, width, height, 0, UPLOAD[fmt][0], gl_type, pointer
+        )
+        self.pixels.reset_client_store("UNPACK")
+        del holder
+
+    def _define_level(self, level: int, base: str, width: int, height: int, fmt, gl_type, pixels, store=None):
         """Mipmap level `level` of the bound texture, in the storage level 0 has (`store`: the
-        GL_UNPACK_* items to unpack with, the state's by default)."""
+        GL_UNPACK_* state to unpack with, the context's by default)."""
         texture = self.state.textures.current
         upload_format = UPLOAD[fmt][0]
         if texture.texture is None or upload_format != texture.upload_format:
             raise unsupported(
                 "glTexImage2D", f"level {level} before level 0, or in another format than level 0's"
             )
-        store = self.state.unpack.items() if store is None else store
-        holder = None
-        pointer = None
-        if pixels is not None:
-            needed = self.state.unpack.bytes_needed(width, height, fmt, GL_UNSIGNED_BYTE)
-            pointer, holder = readable_pointer(pixels, GL_UNSIGNED_BYTE, needed, "glTexImage2D")
-        self.pixels.bind_for_upload(texture.texture)
-        for pname, value in store:
-            self.driver.glPixelStorei(pname, value)
-        self.driver.glTexImage2D(
-            GL_TEXTURE_2D,
-            level,
-            SIZED[upload_format],
-            width,
-            height,
-            0,
-            upload_format,
-            GL_UNSIGNED_BYTE,
-            pointer,
-        )
-        self.pixels.reset_client_store("UNPACK")
-        del holder
+        self._specify(texture, level, width, height, fmt, gl_type, pixels, "glTexImage2D", store)
         texture.levels[level] = (width, height, upload_format, base)
         self._apply_parameters(texture)
 
@@ -207,8 +219,8 @@ class TextureCalls:
             )
         if x + width > texture.width or y + height > texture.height:
             return self.errors.record("GL_INVALID_VALUE", "glTexSubImage2D: the rectangle leaves the texture")
-        if gl_type != GL_UNSIGNED_BYTE:
-            raise unsupported("glTexSubImage2D", f"type {gl_type} (GL_UNSIGNED_BYTE is)")
+        if not self._check_type("glTexSubImage2D", gl_type):
+            return self.errors.record("GL_INVALID_ENUM", f"glTexSubImage2D type {gl_type}")
         if UPLOAD[fmt][0] != texture.upload_format:
             raise unsupported(
                 "glTexSubImage2D", f"format {fmt} on an image given in another format (the image's own is)"
@@ -225,7 +237,7 @@ class TextureCalls:
             return self.errors.record("GL_INVALID_VALUE", "glCopyTexImage2D arguments")
         if level != 0 or border:
             raise unsupported("glCopyTexImage2D", f"level {level}, border {border} (level 0, border 0 are)")
-        made = self._define_image(base, int(width), int(height), GL["GL_RGBA"])
+        made = self._define_image(base, int(width), int(height), GL["GL_RGBA"], int(internalformat))
         if made is not None:
             self.pixels.copy_into(made, int(x), int(y), int(width), int(height))
 
@@ -340,10 +352,12 @@ class TextureCalls:
         base = BASE_FORMATS.get(int(internalformat))
         if base is None:
             return GL["GL_INVALID_VALUE"]
-        made = self._define_image(base, width, height, fmt)
-        self._upload(made, 0, 0, width, height, fmt, gl_type, data, "gluBuild2DMipmaps")
+        made = self._define_image(base, width, height, fmt, int(internalformat), gl_type)
+        texture = self.state.textures.current
+        self._specify(texture, 0, width, height, fmt, gl_type, data, "gluBuild2DMipmaps")
+        del made
         image = unpacked(data, width, height, COMPONENTS[fmt], self.state.unpack)
-        packed = [(GL[f"GL_UNPACK_{name}"], 1 if name == "ALIGNMENT" else 0) for name in PACKING]
+        packed = PixelStore("UNPACK", alignment=1)
         for level, pixels in enumerate(glu_levels(image), start=1):
-            self._define_level(level, base, pixels.shape[1], pixels.shape[0], fmt, pixels, packed)
+            self._define_level(level, base, pixels.shape[1], pixels.shape[0], fmt, gl_type, pixels, packed)
         return 0

@@ -12,26 +12,10 @@ from dataclasses import dataclass, field
 
 from app.enums import GL
 from app.gl.texgen_state import TexGen
+from app.gl.texture_formats import BASE_OF
 
 # Base internal formats by the internalformat argument (1–4 are GL 1.0's component counts).
-BASE_FORMATS = {
-    1: "luminance",
-    2: "luminance_alpha",
-    3: "rgb",
-    4: "rgba",
-    GL["GL_RGB"]: "rgb",
-    GL["GL_RGB8"]: "rgb",
-    GL["GL_RGBA"]: "rgba",
-    GL["GL_RGBA8"]: "rgba",
-    GL["GL_LUMINANCE"]: "luminance",
-    GL["GL_LUMINANCE8"]: "luminance",
-    GL["GL_LUMINANCE_ALPHA"]: "luminance_alpha",
-    GL["GL_LUMINANCE8_ALPHA8"]: "luminance_alpha",
-    GL["GL_ALPHA"]: "alpha",
-    GL["GL_ALPHA8"]: "alpha",
-    GL["GL_INTENSITY"]: "intensity",
-    GL["GL_INTENSITY8"]: "intensity",
-}
+BASE_FORMATS = BASE_OF
 # Which RGBA component of the uploaded image each base format keeps, as a texture swizzle over it.
 BASE_SWIZZLES = {
     "rgb": "RGB1",
@@ -68,6 +52,9 @@ class TextureObject:
     wrap_s: int = GL["GL_REPEAT"]
     wrap_t: int = GL["GL_REPEAT"]
     levels: dict = field(default_factory=dict)  # level >= 1 -> (width, height, upload format, base)
+    core_format: int = GL["GL_RGBA8"]  # its storage on the core profile (app/gl/texture_formats.py)
+    internal_format: int = 1  # as the caller named it, for glGetTexLevelParameter
+    border_color: tuple = (0.0, 0.0, 0.0, 0.0)
 
     def mipmap_top(self) -> int:
         """The last level of a full mipmap chain of level 0's size (its 1×1 level)."""
