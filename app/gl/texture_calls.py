@@ -9,6 +9,8 @@ makes what the shader samples the base internal format's (L, L, L, 1), (0, 0, 0,
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from app.enums import GL
@@ -22,7 +24,13 @@ from app.gl.texture_state import BASE_FORMATS, BASE_SWIZZLES, ENV_MODES, MIPMAP_
 GL_TEXTURE_2D, GL_UNSIGNED_BYTE = GL["GL_TEXTURE_2D"], GL["GL_UNSIGNED_BYTE"]
 GL_NEAREST, GL_LINEAR, GL_CLAMP = GL["GL_NEAREST"], GL["GL_LINEAR"], GL["GL_CLAMP"]
 FILTERS = {GL_NEAREST, GL_LINEAR} | MIPMAP_FILTERS
-WRAPS = {GL["GL_REPEAT"], GL_CLAMP, GL["GL_CLAMP_TO_EDGE"], GL["GL_MIRRORED_REPEAT"]}
+WRAPS = {
+    GL["GL_REPEAT"],
+    GL_CLAMP,
+    GL["GL_CLAMP_TO_EDGE"],
+    GL["GL_MIRRORED_REPEAT"],
+    GL["GL_CLAMP_TO_BORDER"],
+}
 OTHER_TARGETS = {GL["GL_TEXTURE_1D"], GL.get("GL_TEXTURE_3D", -1)}
 PNAMES = {
     GL["GL_TEXTURE_MIN_FILTER"]: ("min_filter", FILTERS),
@@ -39,6 +47,21 @@ SIZED = {
     GL["GL_RGB"]: GL["GL_RGB8"],
     GL["GL_RGBA"]: GL["GL_RGBA8"],
 }
+
+
+def core_border(color: tuple, swizzle: str) -> tuple:
+    """The border colour of a core texture whose swizzle gives the base format's components: each
+    stored channel holds the component the swizzle first shows it as, so that the swizzled border
+    is GL's (luminance takes red, GL 1.1 §3.8)."""
+    out = [0.0, 0.0, 0.0, 0.0]
+    for component, channel in reversed(list(zip(color, swizzle, strict=True))):
+        if channel in "RGBA":
+            out["RGBA".index(channel)] = component
+    return tuple(out)
+
+
+def _swizzled(color: tuple, swizzle: str) -> tuple:
+    return tuple(float(c) if c in "01" else color["RGBA".index(c)] for c in swizzle)
 
 
 def _combined_swizzle(upload: str, base: str) -> str:
@@ -285,6 +308,18 @@ class TextureCalls:
         clamp = GL_CLAMP_TO_BORDER if linear else GL_CLAMP_TO_EDGE
         for pname, wrap in (("GL_TEXTURE_WRAP_S", texture.wrap_s), ("GL_TEXTURE_WRAP_T", texture.wrap_t)):
             driver.glTexParameteri(GL_TEXTURE_2D, GL[pname], clamp if wrap == GL_CLAMP else wrap)
+        swizzle = texture.texture.swizzle
+        border = core_border(texture.border_color, swizzle)
+        wraps = (texture.wrap_s, texture.wrap_t)
+        if (GL_CLAMP_TO_BORDER in wraps or (GL_CLAMP in wraps and linear)) and _swizzled(
+            border, swizzle
+        ) != _swizzled(texture.border_color, BASE_SWIZZLES[texture.base]):
+            raise unsupported(
+                "glTexParameter",
+                f"a GL_TEXTURE_BORDER_COLOR on a {texture.base} texture given in fewer components (one"
+                " given in GL_RGB or GL_RGBA pixels, or of a luminance, alpha or intensity format, is)",
+            )
+        driver.glTexParameterfv(GL_TEXTURE_2D, GL["GL_TEXTURE_BORDER_COLOR"], (ctypes.c_float * 4)(*border))
 
     @command()
     def glTexParameteri(self, target, pname, param) -> None:
@@ -304,12 +339,26 @@ class TextureCalls:
     def glTexParameterf(self, target, pname, param) -> None:
         self.glTexParameteri(target, pname, int(param))
 
+    def _border_color(self, target, params) -> None:
+        if not self._check_target("glTexParameter", target):
+            return
+        values = [float(v) for v in np.ravel(params)[:4]]
+        if len(values) != 4:
+            raise ValueError(f"glTexParameterfv: GL_TEXTURE_BORDER_COLOR takes 4 values, not {len(values)}")
+        texture = self.state.textures.current
+        texture.border_color = tuple(min(max(v, 0.0), 1.0) for v in values)  # GL 1.x clamps it
+        self._apply_parameters(texture)
+
+    @command()
     def glTexParameterfv(self, target, pname, params) -> None:
         if pname == GL["GL_TEXTURE_BORDER_COLOR"]:
-            raise unsupported("glTexParameter", "GL_TEXTURE_BORDER_COLOR (the border stays (0, 0, 0, 0))")
+            return self._border_color(target, params)
         self.glTexParameteri(target, pname, int(np.ravel(params)[0]))
 
-    glTexParameteriv = glTexParameterfv
+    def glTexParameteriv(self, target, pname, params) -> None:
+        if pname == GL["GL_TEXTURE_BORDER_COLOR"]:  # integers map to [-1, 1] as GL 1.1 table 2.9
+            params = [int(v) / 2147483647.0 for v in np.ravel(params)]
+        self.glTexParameterfv(target, pname, params)
 
     @command()
     def glTexEnvi(self, target, pname, param) -> None:
