@@ -17,6 +17,7 @@ SIGNATURES = {
     "glTexParameteri": (None, [_u, _u, _i]),
     "glTexParameterfv": (None, [_u, _u, _p]),
     "glGetTexImage": (None, [_u, _i, _u, _u, _p]),
+    "glGetTexLevelParameteriv": (None, [_u, _i, _u, _p]),
     "glTexImage2D": (None, [_u, _i, _i, _i, _i, _i, _u, _u, _p]),
     "glActiveTexture": (None, [_u]),
     "glBindFramebuffer": (None, [_u, _u]),

@@ -58,6 +58,7 @@ from app.gl.state import State
 from app.gl.state_calls import StateCalls
 from app.gl.texgen_calls import TexGenCalls
 from app.gl.texture_calls import TextureCalls
+from app.gl.texture_query_calls import TextureQueryCalls
 from app.gl.vertex_array_calls import VertexArrayCalls
 
 
@@ -77,6 +78,7 @@ class EmulatedGL(
     VertexArrayCalls,
     BitmapCalls,
     TextureCalls,
+    TextureQueryCalls,
     TexGenCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):

@@ -145,6 +145,28 @@ class PixelRectangles:
         self.reset_client_store("PACK")
         self.framebuffer.fbo.use()
 
+    def pack_texels(self, texels: np.ndarray, internal: int, fmt, gl_type, pointer, store) -> None:
+        """(height, width, 4) float32 `texels` packed into `pointer` as `fmt` and `gl_type` with the
+        GL_PACK_* items of `store`, by the driver's own glGetTexImage from a scratch texture of
+        `internal` format: one with the bits the texels were stored in, so that the driver converts
+        them as it converts the stored ones (an 8-bit value to GL_INT replicates its bits)."""
+        height, width = texels.shape[:2]
+        scratch = self.ctx.texture((width, height), 4, dtype="f1")
+        try:
+            self.bind_for_upload(scratch)
+            self.driver.glPixelStorei(GL["GL_UNPACK_ALIGNMENT"], 4)
+            data = np.ascontiguousarray(texels, np.float32)
+            rgba, float_type = GL["GL_RGBA"], GL["GL_FLOAT"]
+            self.driver.glTexImage2D(
+                GL_TEXTURE_2D, 0, internal, width, height, 0, rgba, float_type, data.ctypes.data
+            )
+            for pname, value in store.items():
+                self.driver.glPixelStorei(pname, value)
+            self.driver.glGetTexImage(GL_TEXTURE_2D, 0, fmt, gl_type, pointer)
+            self.reset_client_store("PACK")
+        finally:
+            scratch.release()
+
     def bind_for_upload(self, texture: moderngl.Texture) -> None:
         self.driver.glActiveTexture(GL["GL_TEXTURE0"])
         self.driver.glBindTexture(GL["GL_TEXTURE_2D"], texture.glo)

@@ -222,10 +222,10 @@ class RasterCalls:
             self.pixels.read(x, y, width, height, fmt, gl_type, pointer, store)
         if array is not None:
             return array  # PyOpenGL hands back the array it wrote into
-        return _like_pyopengl(result, width, height, fmt, gl_type, store)
+        return like_pyopengl(result, width, height, fmt, gl_type, store)
 
 
-def _like_pyopengl(raw: np.ndarray, width, height, fmt, gl_type, pack):
+def like_pyopengl(raw: np.ndarray, width, height, fmt, gl_type, pack):
     """PyOpenGL returns bytes for GL_UNSIGNED_BYTE and a (width, height, components) array otherwise."""
     tight = pack.row_length == 0 and pack.skip_pixels == 0 and pack.skip_rows == 0
     size = np.dtype(TYPES[gl_type]).itemsize

@@ -120,7 +120,8 @@ class TextureCalls:
 
     @command()
     def glTexImage2D(self, target, level, internalformat, width, height, border, fmt, gl_type, pixels):
-        if not self._check_target("glTexImage2D", target):
+        proxy = target == GL["GL_PROXY_TEXTURE_2D"]
+        if not proxy and not self._check_target("glTexImage2D", target):
             return
         base = BASE_FORMATS.get(int(internalformat))
         if base is None:
@@ -136,6 +137,8 @@ class TextureCalls:
             )
         if border:
             raise unsupported("glTexImage2D", "border 1 (border 0 is)")
+        if proxy:
+            return self.proxy_image(target, int(level), int(internalformat), int(width), int(height))
         if level > 0:
             return self._define_level(int(level), base, int(width), int(height), fmt, gl_type, pixels)
         made = self._define_image(base, int(width), int(height), fmt, int(internalformat), gl_type)

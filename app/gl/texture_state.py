@@ -90,6 +90,10 @@ class TextureState:
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)  # GL_TEXTURE_ENV_COLOR, GL_BLEND's constant
     texgen: TexGen = field(default_factory=TexGen)
     next_name: int = 1
+    # glPrioritizeTextures' values by name (generated names too, which Mesa makes objects at once),
+    # kept for glGetTexParameter only
+    priorities: dict = field(default_factory=dict)
+    proxies: dict = field(default_factory=dict)  # (proxy target, level) -> (width, height, internal format)
 
     @property
     def current(self) -> TextureObject:
