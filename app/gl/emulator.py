@@ -44,6 +44,7 @@ from app.gl.fog_calls import FogCalls
 from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
+from app.gl.glu_image_calls import GluImageCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
@@ -72,6 +73,7 @@ class EmulatedGL(
     DisplayListCalls,
     ImmediateCalls,
     GluCalls,
+    GluImageCalls,
     GluQuadricCalls,
     GlutCalls,
     RasterCalls,

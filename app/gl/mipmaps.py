@@ -1,7 +1,7 @@
 """gluBuild2DMipmaps' levels as libGLU makes them (mipmap.c): each level halves the one before,
 a 2×2 box averaged with rounding, (a + b + c + d + 2) / 4, or where one side is already 1 a pair,
-(a + b) / 2; down to 1×1. Images whose sides are not powers of two libGLU first rescales with
-gluScaleImage, which the emulation does not have."""
+(a + b) / 2; down to 1×1. Images whose sides are not powers of two libGLU first rescales to the nearest powers
+of two (app/gl/glu_scaling.py)."""
 
 from __future__ import annotations
 

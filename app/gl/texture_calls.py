@@ -15,7 +15,8 @@ import numpy as np
 
 from app.enums import GL
 from app.gl.commands import IMMEDIATE, command, unsupported
-from app.gl.mipmaps import glu_levels, is_power_of_two, unpacked
+from app.gl.glu_scaling import nearest_power, scale_ubyte, user_bytes
+from app.gl.mipmaps import glu_levels, unpacked
 from app.gl.pixel_store import COMPONENTS, TYPES, PixelStore, readable_pointer
 from app.gl.raster import UPLOAD
 from app.gl.texture_formats import core_internal_format
@@ -62,6 +63,18 @@ def core_border(color: tuple, swizzle: str) -> tuple:
 
 def _swizzled(color: tuple, swizzle: str) -> tuple:
     return tuple(float(c) if c in "01" else color["RGBA".index(c)] for c in swizzle)
+
+
+GLU_INVALID_VALUE = 100901
+
+
+def _padded(image: np.ndarray, store: PixelStore, fmt) -> np.ndarray:
+    """A tightly packed level as long as GL reads it under `store`'s alignment: libGLU hands GL
+    such a level and GL reads past its end when its rows are not aligned (zeros here)."""
+    height, width = image.shape[:2]
+    flat = np.ascontiguousarray(image).reshape(-1)
+    needed = store.bytes_needed(width, height, fmt, GL_UNSIGNED_BYTE)
+    return np.concatenate([flat, np.zeros(max(needed - flat.size, 0), np.uint8)])
 
 
 def _combined_swizzle(upload: str, base: str) -> str:
@@ -395,21 +408,43 @@ class TextureCalls:
         if not self._check_target("gluBuild2DMipmaps", target):
             return GL["GL_INVALID_ENUM"]
         width, height = int(width), int(height)
-        if not (is_power_of_two(width) and is_power_of_two(height)):
-            raise unsupported(
-                "gluBuild2DMipmaps", f"a {width}x{height} image (sides that are powers of two are)"
-            )
+        if width < 1 or height < 1:
+            return GLU_INVALID_VALUE
         if gl_type != GL_UNSIGNED_BYTE or fmt not in UPLOAD or fmt not in COMPONENTS:
             raise unsupported("gluBuild2DMipmaps", f"format {fmt}, type {gl_type} (GL_UNSIGNED_BYTE is)")
         base = BASE_FORMATS.get(int(internalformat))
         if base is None:
             return GL["GL_INVALID_VALUE"]
-        made = self._define_image(base, width, height, fmt, int(internalformat), gl_type)
-        texture = self.state.textures.current
-        self._specify(texture, 0, width, height, fmt, gl_type, data, "gluBuild2DMipmaps")
+        components = COMPONENTS[fmt]
+        # libGLU uploads the levels it makes tightly packed, under the caller's alignment
+        packed = PixelStore("UNPACK", alignment=self.state.unpack.alignment)
+        new_width, new_height = nearest_power(width), nearest_power(height)
+        if (new_width, new_height) == (width, height):
+            made = self._define_image(base, width, height, fmt, int(internalformat), gl_type)
+            self._specify(
+                self.state.textures.current, 0, width, height, fmt, gl_type, data, "gluBuild2DMipmaps"
+            )
+            image = unpacked(data, width, height, components, self.state.unpack)
+        else:
+            flat, row_bytes = user_bytes(data, width, components, self.state.unpack)
+            image = scale_ubyte(flat, row_bytes, width, height, components, new_width, new_height)
+            made = self._define_image(base, new_width, new_height, fmt, int(internalformat), gl_type)
+            pixels = _padded(image, packed, fmt)
+            self._specify(
+                self.state.textures.current,
+                0,
+                new_width,
+                new_height,
+                fmt,
+                gl_type,
+                pixels,
+                "gluBuild2DMipmaps",
+                packed,
+            )
         del made
-        image = unpacked(data, width, height, COMPONENTS[fmt], self.state.unpack)
-        packed = PixelStore("UNPACK", alignment=1)
         for level, pixels in enumerate(glu_levels(image), start=1):
-            self._define_level(level, base, pixels.shape[1], pixels.shape[0], fmt, gl_type, pixels, packed)
+            height_l, width_l = pixels.shape[:2]
+            self._define_level(
+                level, base, width_l, height_l, fmt, gl_type, _padded(pixels, packed, fmt), packed
+            )
         return 0

@@ -316,7 +316,7 @@ def test_unsupported_modes_name_the_function():
         with pytest.raises(NotImplementedError, match="glTexImage2D"):  # no level 0 yet
             gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
         with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
-            gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 3, 5, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, bytes(64))
+            gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 3, 5, gl.GL_RGB, gl.GL_FLOAT, bytes(256))
         assert gl.glGetError() == 0
 
 
