@@ -16,7 +16,7 @@
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
 //   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL|BLEND|ADD>, TEXTURE_HAS_COLOR/ALPHA, TEXTURE_INTENSITY
 //   (the base format),
-//   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
+//   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXTURE_1D (its one row at t = 0.5), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
 //   carry no coordinate: the current one), TEXGEN with TEXGEN_<S|T>_<OBJECT|EYE|SPHERE> (glTexGen),
 //   see app/gl/texturing.py.
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
@@ -607,6 +607,9 @@ uniform vec4 u_texture_env_color;  // GL_TEXTURE_ENV_COLOR
 #endif
 vec4 texture_environment(vec4 f) {
     vec2 st = v_texcoord.xy / v_texcoord.w;
+#if defined TEXTURE_1D
+    st.y = 0.5;  // a 1D texture: its one row, whatever t is (app/gl/texturing.py)
+#endif
 #if defined TEXTURE_CLAMP_S
     st.x = clamp(st.x, 0.0, 1.0);  // GL_CLAMP: the sampler then blends the border in at the edge
 #endif

@@ -32,7 +32,7 @@ SHAPES = {
     for layout in (BASIC, LIT, WITH_MATERIAL, BASIC_TEX, LIT_TEX, MATERIAL_TEX)
 }
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
-GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
+GL_TEXTURE_2D, GL_TEXTURE_1D = GL["GL_TEXTURE_2D"], GL["GL_TEXTURE_1D"]
 GL_FILL, GL_LINE = GL["GL_FILL"], GL["GL_LINE"]
 GL_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
@@ -51,7 +51,7 @@ class DrawBatch:
         """LIT where the colour is read by no variant: lit, and no colour material; the _TEX
         variant where texturing is on, so the vertices carry their texture coordinates."""
         enabled = state.enabled
-        textured = GL_TEXTURE_2D in enabled
+        textured = GL_TEXTURE_2D in enabled or GL_TEXTURE_1D in enabled
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:
             return LIT_TEX if textured else LIT
         return BASIC_TEX if textured else BASIC

@@ -114,7 +114,7 @@ class GluQuadricCalls:
         if quad.draw_style not in STYLES:
             style = DRAW_STYLES[quad.draw_style]
             raise unsupported(function, f"draw style {style} (GLU_FILL, GLU_LINE and GLU_SILHOUETTE are)")
-        if quad.texture and GL["GL_TEXTURE_2D"] in self.state.enabled:
+        if quad.texture and {GL["GL_TEXTURE_1D"], GL["GL_TEXTURE_2D"]} & self.state.enabled:
             # libGLU's texture coordinates are not generated yet: drawing with the current one
             # would be a wrong picture, not a missing feature
             raise unsupported(function, "gluQuadricTexture(GL_TRUE) with GL_TEXTURE_2D enabled")

@@ -60,13 +60,19 @@ class GlutCalls:
 
     @command()
     def glutSolidTeapot(self, size) -> None:
-        if GL["GL_TEXTURE_2D"] in self.state.enabled:  # freeglut gives the teapot its own coordinates
+        if {
+            GL["GL_TEXTURE_1D"],
+            GL["GL_TEXTURE_2D"],
+        } & self.state.enabled:  # freeglut gives the teapot its own coordinates
             raise unsupported("glutSolidTeapot", "GL_TEXTURE_2D enabled (the teapot's texture coordinates)")
         self.meshes.draw_mesh(glut_solids.solid_teapot(float(size)))
 
     @command()
     def glutWireTeapot(self, size) -> None:
-        if GL["GL_TEXTURE_2D"] in self.state.enabled:  # freeglut gives the teapot its own coordinates
+        if {
+            GL["GL_TEXTURE_1D"],
+            GL["GL_TEXTURE_2D"],
+        } & self.state.enabled:  # freeglut gives the teapot its own coordinates
             raise unsupported("glutWireTeapot", "GL_TEXTURE_2D enabled (the teapot's texture coordinates)")
         self.meshes.draw_mesh(glut_solids.wire_teapot(float(size)))
 

@@ -15,7 +15,7 @@ import numpy as np
 
 from app.enums import GL
 from app.gl.commands import IMMEDIATE, command, unsupported
-from app.gl.glu_scaling import nearest_power, scale_ubyte, user_bytes
+from app.gl.glu_scaling import nearest_power, scale_ubyte, scale_ushort, user_bytes
 from app.gl.mipmaps import glu_levels, unpacked
 from app.gl.pixel_store import COMPONENTS, TYPES, PixelStore, readable_pointer
 from app.gl.raster import UPLOAD
@@ -32,7 +32,8 @@ WRAPS = {
     GL["GL_MIRRORED_REPEAT"],
     GL["GL_CLAMP_TO_BORDER"],
 }
-OTHER_TARGETS = {GL["GL_TEXTURE_1D"], GL.get("GL_TEXTURE_3D", -1)}
+GL_TEXTURE_1D = GL["GL_TEXTURE_1D"]
+OTHER_TARGETS = {GL.get("GL_TEXTURE_3D", -1)}
 PNAMES = {
     GL["GL_TEXTURE_MIN_FILTER"]: ("min_filter", FILTERS),
     GL["GL_TEXTURE_MAG_FILTER"]: ("mag_filter", {GL_NEAREST, GL_LINEAR}),
@@ -65,7 +66,7 @@ def _swizzled(color: tuple, swizzle: str) -> tuple:
     return tuple(float(c) if c in "01" else color["RGBA".index(c)] for c in swizzle)
 
 
-GLU_INVALID_VALUE = 100901
+GLU_INVALID_ENUM, GLU_INVALID_VALUE = 100900, 100901
 
 
 def _padded(image: np.ndarray, store: PixelStore, fmt) -> np.ndarray:
@@ -83,11 +84,18 @@ def _combined_swizzle(upload: str, base: str) -> str:
 
 
 class TextureCalls:
-    def _check_target(self, function: str, target) -> bool:
+    def _check_target(self, function: str, target, one_d: bool = False) -> bool:
+        """Whether `target` is GL_TEXTURE_2D, or GL_TEXTURE_1D where `one_d` allows it; the texture
+        state's `current` is then that target's texture."""
+        textures = self.state.textures
+        textures.selected_1d = False
         if target == GL_TEXTURE_2D:
             return True
+        if target == GL_TEXTURE_1D and one_d:
+            textures.selected_1d = True
+            return True
         if target in OTHER_TARGETS:
-            raise unsupported(function, f"target {target} (GL_TEXTURE_2D is)")
+            raise unsupported(function, f"target {target} (GL_TEXTURE_1D and GL_TEXTURE_2D are)")
         self.errors.record("GL_INVALID_ENUM", f"{function} target {target}")
         return False
 
@@ -103,14 +111,24 @@ class TextureCalls:
 
     @command()
     def glBindTexture(self, target, texture) -> None:
-        if not self._check_target("glBindTexture", target):
+        if not self._check_target("glBindTexture", target, one_d=True):
             return
         name = int(texture)
         textures = self.state.textures
+        one_d = textures.selected_1d
         if name and name not in textures.objects:
-            textures.objects[name] = TextureObject()
+            textures.objects[name] = TextureObject(one_d=one_d)
             textures.next_name = max(textures.next_name, name + 1)
-        textures.bound = name
+        if name and textures.objects[name].one_d is None:
+            textures.objects[name].one_d = one_d
+        if name and textures.objects[name].one_d != one_d:
+            return self.errors.record(
+                "GL_INVALID_OPERATION", f"glBindTexture: texture {name} has another target"
+            )
+        if one_d:
+            textures.bound_1d = name
+        else:
+            textures.bound = name
 
     @command()
     def glDeleteTextures(self, *args) -> None:
@@ -126,6 +144,8 @@ class TextureCalls:
                 texture.release()
             if name and textures.bound == name:
                 textures.bound = 0  # GL binds the default texture in its place
+            if name and textures.bound_1d == name:
+                textures.bound_1d = 0
 
     @command(flush=False, compiled=IMMEDIATE)
     def glIsTexture(self, texture) -> bool:
@@ -134,22 +154,49 @@ class TextureCalls:
     @command()
     def glTexImage2D(self, target, level, internalformat, width, height, border, fmt, gl_type, pixels):
         proxy = target == GL["GL_PROXY_TEXTURE_2D"]
-        if not proxy and not self._check_target("glTexImage2D", target):
-            return
+        if proxy or self._check_target("glTexImage2D", target):
+            self._tex_image(
+                "glTexImage2D",
+                proxy,
+                target,
+                level,
+                internalformat,
+                width,
+                height,
+                border,
+                fmt,
+                gl_type,
+                pixels,
+            )
+
+    @command()
+    def glTexImage1D(self, target, level, internalformat, width, border, fmt, gl_type, pixels):
+        """A 1D image is a 2D one of height 1, sampled at its middle row (app/gl/texturing.py)."""
+        proxy = target == GL["GL_PROXY_TEXTURE_1D"]
+        if proxy or (target == GL_TEXTURE_1D and self._check_target("glTexImage1D", target, one_d=True)):
+            self._tex_image(
+                "glTexImage1D", proxy, target, level, internalformat, width, 1, border, fmt, gl_type, pixels
+            )
+        elif target != GL_TEXTURE_1D:
+            self.errors.record("GL_INVALID_ENUM", f"glTexImage1D target {target}")
+
+    def _tex_image(
+        self, function, proxy, target, level, internalformat, width, height, border, fmt, gl_type, pixels
+    ):
         base = BASE_FORMATS.get(int(internalformat))
         if base is None:
             return self.errors.record(
                 "GL_INVALID_VALUE",
-                f"glTexImage2D internalformat {internalformat} (1–4, GL_RGB, GL_RGBA, ...)",
+                f"{function} internalformat {internalformat} (1–4, GL_RGB, GL_RGBA, ...)",
             )
-        if fmt not in UPLOAD or fmt not in COMPONENTS or not self._check_type("glTexImage2D", gl_type):
-            return self.errors.record("GL_INVALID_ENUM", f"glTexImage2D format {fmt}, type {gl_type}")
+        if fmt not in UPLOAD or fmt not in COMPONENTS or not self._check_type(function, gl_type):
+            return self.errors.record("GL_INVALID_ENUM", f"{function} format {fmt}, type {gl_type}")
         if level < 0 or width < 0 or height < 0 or border not in (0, 1):
             return self.errors.record(
-                "GL_INVALID_VALUE", f"glTexImage2D level {level}, size {width}x{height}, border {border}"
+                "GL_INVALID_VALUE", f"{function} level {level}, size {width}x{height}, border {border}"
             )
         if border:
-            raise unsupported("glTexImage2D", "border 1 (border 0 is)")
+            raise unsupported(function, "border 1 (border 0 is)")
         if proxy:
             return self.proxy_image(target, int(level), int(internalformat), int(width), int(height))
         if level > 0:
@@ -157,7 +204,7 @@ class TextureCalls:
         made = self._define_image(base, int(width), int(height), fmt, int(internalformat), gl_type)
         if made is not None:
             texture = self.state.textures.current
-            self._specify(texture, 0, int(width), int(height), fmt, gl_type, pixels, "glTexImage2D")
+            self._specify(texture, 0, int(width), int(height), fmt, gl_type, pixels, function)
 
     def _check_type(self, function: str, gl_type) -> bool:
         """Whether `gl_type` is one of glDrawPixels' types; the packed GL 1.2 ones are refused by name."""
@@ -242,55 +289,80 @@ class TextureCalls:
 
     @command()
     def glTexSubImage2D(self, target, level, xoffset, yoffset, width, height, fmt, gl_type, pixels):
-        if not self._check_target("glTexSubImage2D", target):
-            return
+        if self._check_target("glTexSubImage2D", target):
+            self._tex_sub_image(
+                "glTexSubImage2D", level, xoffset, yoffset, width, height, fmt, gl_type, pixels
+            )
+
+    @command()
+    def glTexSubImage1D(self, target, level, xoffset, width, fmt, gl_type, pixels):
+        if target != GL_TEXTURE_1D:
+            return self.errors.record("GL_INVALID_ENUM", f"glTexSubImage1D target {target}")
+        self._check_target("glTexSubImage1D", target, one_d=True)
+        self._tex_sub_image("glTexSubImage1D", level, xoffset, 0, width, 1, fmt, gl_type, pixels)
+
+    def _tex_sub_image(self, function, level, xoffset, yoffset, width, height, fmt, gl_type, pixels):
         if fmt not in UPLOAD or fmt not in COMPONENTS:
-            return self.errors.record("GL_INVALID_ENUM", f"glTexSubImage2D format {fmt}")
+            return self.errors.record("GL_INVALID_ENUM", f"{function} format {fmt}")
         texture = self.state.textures.current
         if texture.texture is None:
-            return self.errors.record("GL_INVALID_OPERATION", "glTexSubImage2D on a texture without an image")
+            return self.errors.record("GL_INVALID_OPERATION", f"{function} on a texture without an image")
         x, y, width, height = int(xoffset), int(yoffset), int(width), int(height)
         if level != 0 or x < 0 or y < 0 or width < 0 or height < 0:
             if level > 0:
-                raise unsupported("glTexSubImage2D", f"level {level} (level 0 is)")
-            return self.errors.record(
-                "GL_INVALID_VALUE", f"glTexSubImage2D at {x}, {y} size {width}x{height}"
-            )
+                raise unsupported(function, f"level {level} (level 0 is)")
+            return self.errors.record("GL_INVALID_VALUE", f"{function} at {x}, {y} size {width}x{height}")
         if x + width > texture.width or y + height > texture.height:
-            return self.errors.record("GL_INVALID_VALUE", "glTexSubImage2D: the rectangle leaves the texture")
-        if not self._check_type("glTexSubImage2D", gl_type):
-            return self.errors.record("GL_INVALID_ENUM", f"glTexSubImage2D type {gl_type}")
+            return self.errors.record("GL_INVALID_VALUE", f"{function}: the rectangle leaves the texture")
+        if not self._check_type(function, gl_type):
+            return self.errors.record("GL_INVALID_ENUM", f"{function} type {gl_type}")
         if UPLOAD[fmt][0] != texture.upload_format:
             raise unsupported(
-                "glTexSubImage2D", f"format {fmt} on an image given in another format (the image's own is)"
+                function, f"format {fmt} on an image given in another format (the image's own is)"
             )
         if width and height:
-            self._upload(texture.texture, x, y, width, height, fmt, gl_type, pixels, "glTexSubImage2D")
+            self._upload(texture.texture, x, y, width, height, fmt, gl_type, pixels, function)
 
     @command()
     def glCopyTexImage2D(self, target, level, internalformat, x, y, width, height, border) -> None:
-        if not self._check_target("glCopyTexImage2D", target):
-            return
+        if self._check_target("glCopyTexImage2D", target):
+            self._copy_tex_image("glCopyTexImage2D", level, internalformat, x, y, width, height, border)
+
+    @command()
+    def glCopyTexImage1D(self, target, level, internalformat, x, y, width, border) -> None:
+        if target != GL_TEXTURE_1D:
+            return self.errors.record("GL_INVALID_ENUM", f"glCopyTexImage1D target {target}")
+        self._check_target("glCopyTexImage1D", target, one_d=True)
+        self._copy_tex_image("glCopyTexImage1D", level, internalformat, x, y, width, 1, border)
+
+    def _copy_tex_image(self, function, level, internalformat, x, y, width, height, border) -> None:
         base = BASE_FORMATS.get(int(internalformat))
         if base is None or level < 0 or width < 0 or height < 0 or border not in (0, 1):
-            return self.errors.record("GL_INVALID_VALUE", "glCopyTexImage2D arguments")
+            return self.errors.record("GL_INVALID_VALUE", f"{function} arguments")
         if level != 0 or border:
-            raise unsupported("glCopyTexImage2D", f"level {level}, border {border} (level 0, border 0 are)")
+            raise unsupported(function, f"level {level}, border {border} (level 0, border 0 are)")
         made = self._define_image(base, int(width), int(height), GL["GL_RGBA"], int(internalformat))
         if made is not None:
             self.pixels.copy_into(made, int(x), int(y), int(width), int(height))
 
     @command()
     def glCopyTexSubImage2D(self, target, level, xoffset, yoffset, x, y, width, height) -> None:
-        if not self._check_target("glCopyTexSubImage2D", target):
-            return
+        if self._check_target("glCopyTexSubImage2D", target):
+            self._copy_tex_sub_image("glCopyTexSubImage2D", level, xoffset, yoffset, x, y, width, height)
+
+    @command()
+    def glCopyTexSubImage1D(self, target, level, xoffset, x, y, width) -> None:
+        if target != GL_TEXTURE_1D:
+            return self.errors.record("GL_INVALID_ENUM", f"glCopyTexSubImage1D target {target}")
+        self._check_target("glCopyTexSubImage1D", target, one_d=True)
+        self._copy_tex_sub_image("glCopyTexSubImage1D", level, xoffset, 0, x, y, width, 1)
+
+    def _copy_tex_sub_image(self, function, level, xoffset, yoffset, x, y, width, height) -> None:
         texture = self.state.textures.current
         if texture.texture is None:
-            return self.errors.record(
-                "GL_INVALID_OPERATION", "glCopyTexSubImage2D on a texture without an image"
-            )
+            return self.errors.record("GL_INVALID_OPERATION", f"{function} on a texture without an image")
         if level != 0:
-            raise unsupported("glCopyTexSubImage2D", f"level {level} (level 0 is)")
+            raise unsupported(function, f"level {level} (level 0 is)")
         xo, yo, width, height = int(xoffset), int(yoffset), int(width), int(height)
         if (
             xo < 0
@@ -300,9 +372,7 @@ class TextureCalls:
             or xo + width > texture.width
             or yo + height > texture.height
         ):
-            return self.errors.record(
-                "GL_INVALID_VALUE", "glCopyTexSubImage2D: the rectangle leaves the texture"
-            )
+            return self.errors.record("GL_INVALID_VALUE", f"{function}: the rectangle leaves the texture")
         if width and height:
             self.framebuffer.fbo.use()
             self.pixels.bind_for_upload(texture.texture)
@@ -322,11 +392,13 @@ class TextureCalls:
         driver.glTexParameteri(GL_TEXTURE_2D, GL["GL_TEXTURE_MAG_FILTER"], texture.mag_filter)
         linear = texture.mag_filter == GL_LINEAR
         clamp = GL_CLAMP_TO_BORDER if linear else GL_CLAMP_TO_EDGE
-        for pname, wrap in (("GL_TEXTURE_WRAP_S", texture.wrap_s), ("GL_TEXTURE_WRAP_T", texture.wrap_t)):
+        # a 1D texture's one row is sampled at t = 0.5: its edge, never its border, whatever GL_WRAP_T says
+        wrap_t = GL_CLAMP_TO_EDGE if texture.one_d else texture.wrap_t
+        for pname, wrap in (("GL_TEXTURE_WRAP_S", texture.wrap_s), ("GL_TEXTURE_WRAP_T", wrap_t)):
             driver.glTexParameteri(GL_TEXTURE_2D, GL[pname], clamp if wrap == GL_CLAMP else wrap)
         swizzle = texture.texture.swizzle
         border = core_border(texture.border_color, swizzle)
-        wraps = (texture.wrap_s, texture.wrap_t)
+        wraps = (texture.wrap_s,) if texture.one_d else (texture.wrap_s, texture.wrap_t)
         if (GL_CLAMP_TO_BORDER in wraps or (GL_CLAMP in wraps and linear)) and _swizzled(
             border, swizzle
         ) != _swizzled(texture.border_color, BASE_SWIZZLES[texture.base]):
@@ -339,7 +411,7 @@ class TextureCalls:
 
     @command()
     def glTexParameteri(self, target, pname, param) -> None:
-        if not self._check_target("glTexParameter", target):
+        if not self._check_target("glTexParameter", target, one_d=True):
             return
         if pname not in PNAMES:
             if pname in GL.values():
@@ -356,7 +428,7 @@ class TextureCalls:
         self.glTexParameteri(target, pname, int(param))
 
     def _border_color(self, target, params) -> None:
-        if not self._check_target("glTexParameter", target):
+        if not self._check_target("glTexParameter", target, one_d=True):
             return
         values = [float(v) for v in np.ravel(params)[:4]]
         if len(values) != 4:
@@ -400,6 +472,39 @@ class TextureCalls:
 
     def glTexEnvf(self, target, pname, param) -> None:
         self.glTexEnvi(target, pname, int(param))
+
+    @command()
+    def gluBuild1DMipmaps(self, target, internalformat, width, fmt, gl_type, data) -> int:
+        """libGLU's levels of a 1D image: widened to 16 bits (b·257), scaled to the nearest power of
+        two and halved by its `scale_internal`, each uploaded as GL_UNSIGNED_SHORT (app/gl/glu_scaling.py)."""
+        if target != GL_TEXTURE_1D:
+            return GLU_INVALID_ENUM
+        self._check_target("gluBuild1DMipmaps", target, one_d=True)
+        width = int(width)
+        if width < 1:
+            return GLU_INVALID_VALUE
+        if gl_type != GL_UNSIGNED_BYTE or fmt not in UPLOAD or fmt not in COMPONENTS:
+            raise unsupported("gluBuild1DMipmaps", f"format {fmt}, type {gl_type} (GL_UNSIGNED_BYTE is)")
+        base = BASE_FORMATS.get(int(internalformat))
+        if base is None:
+            return GL["GL_INVALID_VALUE"]
+        wide = unpacked(data, width, 1, COMPONENTS[fmt], self.state.unpack).astype(np.uint16) * np.uint16(257)
+        new_width = nearest_power(width)
+        if new_width != width:
+            wide = scale_ushort(wide, new_width, 1)
+        store = PixelStore("UNPACK", alignment=2)  # libGLU's, for its 16-bit rows
+        ushort = GL["GL_UNSIGNED_SHORT"]
+        if self._define_image(base, new_width, 1, fmt, int(internalformat), ushort) is None:
+            return 0
+        self._specify(
+            self.state.textures.current, 0, new_width, 1, fmt, ushort, wide, "gluBuild1DMipmaps", store
+        )
+        level = 0
+        while new_width > 1:
+            level, new_width = level + 1, new_width // 2
+            wide = scale_ushort(wide, new_width, 1)
+            self._define_level(level, base, new_width, 1, fmt, ushort, wide, store)
+        return 0
 
     @command()
     def gluBuild2DMipmaps(self, target, internalformat, width, height, fmt, gl_type, data) -> int:

@@ -66,15 +66,13 @@ class TextureQueryCalls:
         textures = self.state.textures
         if target in PROXIES:
             return None, textures.proxies.get((int(target), int(level)))
-        if target != GL_TEXTURE_2D:
-            if target == GL["GL_TEXTURE_1D"]:
-                raise unsupported(function, "target GL_TEXTURE_1D (GL_TEXTURE_2D is)")
+        if target not in (GL_TEXTURE_2D, GL["GL_TEXTURE_1D"]):
             self.errors.record("GL_INVALID_ENUM", f"{function} target {target}")
             return None
         if level < 0:
             self.errors.record("GL_INVALID_VALUE", f"{function} level {level}")
             return None
-        texture = textures.current
+        texture = textures.bound_object(target == GL["GL_TEXTURE_1D"])
         if texture.texture is None:
             return texture, None
         if level == 0:
@@ -154,18 +152,19 @@ class TextureQueryCalls:
         return np.array(values, np.float32) if isinstance(values, tuple) else np.float32(values)
 
     def _parameter(self, target, pname):
-        if target != GL_TEXTURE_2D:
-            if target == GL["GL_TEXTURE_1D"]:
-                raise unsupported("glGetTexParameter", "target GL_TEXTURE_1D (GL_TEXTURE_2D is)")
+        if target not in (GL_TEXTURE_2D, GL["GL_TEXTURE_1D"]):
             return self.errors.record("GL_INVALID_ENUM", f"glGetTexParameter target {target}")
-        texture = self.state.textures.current
+        one_d = target == GL["GL_TEXTURE_1D"]
+        texture = self.state.textures.bound_object(one_d)
         fields = {
             GL["GL_TEXTURE_MIN_FILTER"]: texture.min_filter,
             GL["GL_TEXTURE_MAG_FILTER"]: texture.mag_filter,
             GL["GL_TEXTURE_WRAP_S"]: texture.wrap_s,
             GL["GL_TEXTURE_WRAP_T"]: texture.wrap_t,
             GL["GL_TEXTURE_BORDER_COLOR"]: texture.border_color,
-            GL["GL_TEXTURE_PRIORITY"]: self.state.textures.priorities.get(self.state.textures.bound, 1.0),
+            GL["GL_TEXTURE_PRIORITY"]: self.state.textures.priorities.get(
+                self.state.textures.bound_1d if one_d else self.state.textures.bound, 1.0
+            ),
             GL["GL_TEXTURE_RESIDENT"]: 1,
         }
         if pname in fields:

@@ -55,6 +55,7 @@ class TextureObject:
     core_format: int = GL["GL_RGBA8"]  # its storage on the core profile (app/gl/texture_formats.py)
     internal_format: int = 1  # as the caller named it, for glGetTexLevelParameter
     border_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    one_d: bool | None = None  # a GL_TEXTURE_1D object (an image of height 1), once first bound
 
     def mipmap_top(self) -> int:
         """The last level of a full mipmap chain of level 0's size (its 1×1 level)."""
@@ -94,11 +95,22 @@ class TextureState:
     # kept for glGetTexParameter only
     priorities: dict = field(default_factory=dict)
     proxies: dict = field(default_factory=dict)  # (proxy target, level) -> (width, height, internal format)
+    # GL_TEXTURE_1D's binding and default texture; `selected_1d` says which target the texture
+    # call being run names (app/gl/texture_calls.py sets it), so that `current` is its object.
+    bound_1d: int = 0
+    default_1d: TextureObject = field(default_factory=lambda: TextureObject(one_d=True))
+    selected_1d: bool = False
 
     @property
     def current(self) -> TextureObject:
+        return self.bound_object(self.selected_1d)
+
+    def bound_object(self, one_d: bool) -> TextureObject:
+        """The texture bound to GL_TEXTURE_1D (`one_d`) or GL_TEXTURE_2D."""
+        if one_d:
+            return self.objects[self.bound_1d] if self.bound_1d else self.default_1d
         return self.objects[self.bound] if self.bound else self.default
 
     def release(self) -> None:
-        for texture in (*self.objects.values(), self.default):
+        for texture in (*self.objects.values(), self.default, self.default_1d):
             texture.release()

@@ -18,18 +18,24 @@ from app.gl import transforms
 from app.gl.texture_state import ENV_MODES
 
 GL_TEXTURE_2D, GL_CLAMP, GL_LINEAR = GL["GL_TEXTURE_2D"], GL["GL_CLAMP"], GL["GL_LINEAR"]
+GL_TEXTURE_1D = GL["GL_TEXTURE_1D"]
 GL_NORMALIZE, GL_RESCALE_NORMAL = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
 HAS_COLOR = {"rgb", "rgba", "luminance", "luminance_alpha", "intensity"}
 HAS_ALPHA = {"rgba", "luminance_alpha", "alpha", "intensity"}
 
 
 def texture_inputs(state) -> tuple | None:
-    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize), or None where
-    no texturing happens."""
-    if GL_TEXTURE_2D not in state.enabled:
+    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize, 1D), or None
+    where no texturing happens. GL_TEXTURE_2D wins over GL_TEXTURE_1D (GL 1.1 §3.8.10); a 1D texture
+    is an image of height 1 sampled at t = 0.5, so that only s moves it and picks its level."""
+    if GL_TEXTURE_2D in state.enabled:
+        one_d = False
+    elif GL_TEXTURE_1D in state.enabled:
+        one_d = True
+    else:
         return None
     textures = state.textures
-    texture = textures.current
+    texture = textures.bound_object(one_d)
     if not texture.complete():
         return None  # GL: as if texturing were disabled (GL 1.1 §3.8.9)
     linear = texture.mag_filter == GL_LINEAR
@@ -48,9 +54,10 @@ def texture_inputs(state) -> tuple | None:
         ENV_MODES[textures.env_mode],
         texture.base,
         texture.wrap_s == GL_CLAMP and linear,
-        texture.wrap_t == GL_CLAMP and linear,
+        texture.wrap_t == GL_CLAMP and linear and not one_d,
         *generated,
         sphere and GL_NORMALIZE in state.enabled,
+        one_d,
     )
 
 
@@ -70,7 +77,7 @@ def texture_field(inputs: tuple | None, texcoords: bool) -> tuple:
 def texture_defines(field: tuple) -> list[tuple[str, str]]:
     if not field:
         return []
-    mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, uniform = field
+    mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, one_d, uniform = field
     out = [("TEXTURE", "1"), (f"TEXTURE_{mode.upper()}", "1")]
     for axis, gen in (("S", gen_s), ("T", gen_t)):
         if gen is not None:
@@ -85,6 +92,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
         "TEXTURE_CLAMP_T": clamp_t,
         "TEXCOORD_UNIFORM": uniform,
         "TEXGEN_NORMALIZE": normalize,
+        "TEXTURE_1D": one_d,
     }
     return list(dict.fromkeys(out + [(name, "1") for name, on in flags.items() if on]))
 
@@ -94,9 +102,9 @@ def prepare_draw(program, state, field: tuple) -> None:
     where the vertices do not carry one: display lists and GLUT solids)."""
     if not field:
         return
-    state.textures.current.texture.use(0)
+    state.textures.bound_object(field[7]).texture.use(0)
     program["u_texture_matrix"].write(transforms.to_gl(state.texture.top, np.float32).tobytes())
-    if field[7]:
+    if field[8]:
         program["u_texcoord"].value = tuple(float(v) for v in state.current.texcoord)
     if field[4] is not None or field[5] is not None:
         upload_texgen(program, state)
