@@ -1,3 +1,7 @@
+#if defined TEXTURE_LOD
+#extension GL_ARB_derivative_control : enable
+#extension GL_ARB_texture_query_lod : enable
+#endif
 // GL 1.x vertex processing as fixed-function hardware (and Mesa's ffvertex_prog.c) does it: transform,
 // light (OpenGL 2.1 specification §2.14.1, term for term), clamp, then interpolate or not.
 //
@@ -16,7 +20,8 @@
 //   POLYGON_LINES (polygons in line mode: a geometry stage draws only their own edges),
 //   TEXTURE with TEXTURE_<MODULATE|REPLACE|DECAL|BLEND|ADD>, TEXTURE_HAS_COLOR/ALPHA, TEXTURE_INTENSITY
 //   (the base format),
-//   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXTURE_1D (its one row at t = 0.5), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
+//   TEXTURE_CLAMP_S/T (GL_CLAMP under GL_LINEAR), TEXTURE_1D (its one row at t = 0.5), TEXTURE_LOD
+//   (a mipmap filter: the LOD as in Mesa's upside-down framebuffer), TEXCOORD_UNIFORM (lists' and GLUT solids' vertices
 //   carry no coordinate: the current one), TEXGEN with TEXGEN_<S|T>_<OBJECT|EYE|SPHERE> (glTexGen),
 //   see app/gl/texturing.py.
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
@@ -605,6 +610,18 @@ in vec4 v_texcoord;
 #if defined TEXTURE_BLEND
 uniform vec4 u_texture_env_color;  // GL_TEXTURE_ENV_COLOR
 #endif
+#if defined TEXTURE_LOD
+// A mipmapped texture's level of detail as llvmpipe finds it for Mesa's own pipeline. Mesa's OSMesa
+// framebuffer is upside down, and llvmpipe takes each 2x2 quad's x derivative from the quad's first
+// row in memory: there the upper row, here the lower one (tests/gl/test_texture_lod.py). So the LOD
+// is queried of the coordinates with the quad's two rows swapped, and the draw's own LOD is moved
+// onto it by a bias (none where they agree: a biased lookup is another code path in llvmpipe).
+float texture_lod_bias(vec2 st) {
+    vec2 step_up = dFdyFine(st);
+    vec2 swapped = (int(floor(gl_FragCoord.y)) & 1) == 0 ? st + step_up : st - step_up;
+    return textureQueryLOD(u_texture, swapped).y - textureQueryLOD(u_texture, st).y;
+}
+#endif
 vec4 texture_environment(vec4 f) {
     vec2 st = v_texcoord.xy / v_texcoord.w;
 #if defined TEXTURE_1D
@@ -616,7 +633,12 @@ vec4 texture_environment(vec4 f) {
 #if defined TEXTURE_CLAMP_T
     st.y = clamp(st.y, 0.0, 1.0);
 #endif
+#if defined TEXTURE_LOD
+    float bias = texture_lod_bias(st);
+    vec4 t = bias == 0.0 ? texture(u_texture, st) : texture(u_texture, st, bias);
+#else
     vec4 t = texture(u_texture, st);
+#endif
     vec4 c = f;
 #if defined TEXTURE_REPLACE
 #if defined TEXTURE_HAS_COLOR

@@ -15,7 +15,7 @@ import numpy as np
 
 from app.enums import GL
 from app.gl import transforms
-from app.gl.texture_state import ENV_MODES
+from app.gl.texture_state import ENV_MODES, MIPMAP_FILTERS
 
 GL_TEXTURE_2D, GL_CLAMP, GL_LINEAR = GL["GL_TEXTURE_2D"], GL["GL_CLAMP"], GL["GL_LINEAR"]
 GL_TEXTURE_1D = GL["GL_TEXTURE_1D"]
@@ -25,7 +25,7 @@ HAS_ALPHA = {"rgba", "luminance_alpha", "alpha", "intensity"}
 
 
 def texture_inputs(state) -> tuple | None:
-    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize, 1D), or None
+    """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize, 1D, mipmapped), or None
     where no texturing happens. GL_TEXTURE_2D wins over GL_TEXTURE_1D (GL 1.1 §3.8.10); a 1D texture
     is an image of height 1 sampled at t = 0.5, so that only s moves it and picks its level."""
     if GL_TEXTURE_2D in state.enabled:
@@ -58,6 +58,7 @@ def texture_inputs(state) -> tuple | None:
         *generated,
         sphere and GL_NORMALIZE in state.enabled,
         one_d,
+        texture.min_filter in MIPMAP_FILTERS,
     )
 
 
@@ -77,7 +78,7 @@ def texture_field(inputs: tuple | None, texcoords: bool) -> tuple:
 def texture_defines(field: tuple) -> list[tuple[str, str]]:
     if not field:
         return []
-    mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, one_d, uniform = field
+    mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, one_d, mipmapped, uniform = field
     out = [("TEXTURE", "1"), (f"TEXTURE_{mode.upper()}", "1")]
     for axis, gen in (("S", gen_s), ("T", gen_t)):
         if gen is not None:
@@ -93,6 +94,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
         "TEXCOORD_UNIFORM": uniform,
         "TEXGEN_NORMALIZE": normalize,
         "TEXTURE_1D": one_d,
+        "TEXTURE_LOD": mipmapped,
     }
     return list(dict.fromkeys(out + [(name, "1") for name, on in flags.items() if on]))
 
@@ -104,7 +106,7 @@ def prepare_draw(program, state, field: tuple) -> None:
         return
     state.textures.bound_object(field[7]).texture.use(0)
     program["u_texture_matrix"].write(transforms.to_gl(state.texture.top, np.float32).tobytes())
-    if field[8]:
+    if field[-1]:
         program["u_texcoord"].value = tuple(float(v) for v in state.current.texcoord)
     if field[4] is not None or field[5] is not None:
         upload_texgen(program, state)

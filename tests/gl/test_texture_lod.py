@@ -1,8 +1,10 @@
-"""The one known difference of mipmapped texturing, pinned with its cause: under *_MIPMAP_LINEAR a
-texture whose s changes fastest along x blends its levels apart from Mesa, because Mesa's OSMesa
-framebuffer is upside down and llvmpipe takes each 2x2 quad's x derivative from the quad's first
-row in memory, the other row there. Drawn upside down (the projection flipped) and read back
-flipped, the emulation matches Mesa exactly."""
+"""Mipmapped texturing's level of detail against Mesa's. Mesa's OSMesa framebuffer is upside down
+and llvmpipe takes each 2x2 quad's x derivative from the quad's first row in memory, the other row
+there: drawn with its implicit LOD, a texture whose s changes fastest along x (a wide one, a 1D one)
+blended its levels up to 37/255 apart from Mesa. The emulation drawn upside down (`flip`, the
+projection mirrored and the picture read back mirrored) matched exactly, which pinned the cause;
+the TEXTURE_LOD block of shaders/fixed_function.glsl now moves the LOD onto
+the one Mesa's quads give."""
 
 from __future__ import annotations
 
@@ -16,7 +18,7 @@ SIZE = (32, 32)
 COLOURS = [(255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 0), (0, 255, 255), (255, 0, 255)]
 
 
-def floor(gl, width: int, height: int, flip: bool) -> None:
+def floor(gl, width: int, height: int, flip: bool, min_filter: str = "GL_LINEAR_MIPMAP_LINEAR") -> None:
     """A level of one colour per level, minified on a receding floor."""
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     level = 0
@@ -28,7 +30,7 @@ def floor(gl, width: int, height: int, flip: bool) -> None:
         if width == height == 1:
             break
         width, height, level = max(1, width // 2), max(1, height // 2), level + 1
-    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, min_filter))
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glMatrixMode(gl.GL_TEXTURE)
@@ -51,24 +53,34 @@ def floor(gl, width: int, height: int, flip: bool) -> None:
     gl.glEnd()
 
 
-def render(fixed_function: str, width: int, height: int, flip: bool = False) -> np.ndarray:
+def render(
+    fixed_function: str, width: int, height: int, flip: bool = False, min_filter="GL_LINEAR_MIPMAP_LINEAR"
+):
     with app.headless(SIZE, fixed_function=fixed_function) as gl:
         window_coordinates(gl, *SIZE)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        floor(gl, width, height, flip)
+        floor(gl, width, height, flip, min_filter)
         image = gl.read_image()
         assert gl.glGetError() == 0
     return image[::-1] if flip else image
 
 
-@pytest.mark.parametrize("shape", [(16, 4), (16, 16), (4, 16), (32, 1)], ids=lambda s: f"{s[0]}x{s[1]}")
-def test_drawn_upside_down_the_emulation_blends_the_levels_as_mesa(shape):
-    native = render("native", *shape)
-    assert np.array_equal(render("emulated", *shape, flip=True), native)
+SHAPES = [(16, 4), (16, 16), (4, 16), (32, 1), (1, 32), (8, 2)]
+FILTERS = ["GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR"]
 
 
-def test_drawn_upright_a_wide_texture_blends_apart_from_mesa():
-    """The difference README's "Known difference" states; when it is fixed this test says so."""
-    native = render("native", 16, 4)
-    difference = np.abs(render("emulated", 16, 4).astype(int) - native.astype(int)).max()
-    assert 2 < difference <= 37
+@pytest.mark.parametrize("min_filter", FILTERS)
+@pytest.mark.parametrize("shape", SHAPES, ids=lambda s: f"{s[0]}x{s[1]}")
+def test_the_levels_blend_as_mesa_blends_them(shape, min_filter):
+    assert np.array_equal(
+        render("emulated", *shape, min_filter=min_filter), render("native", *shape, min_filter=min_filter)
+    )
+
+
+@pytest.mark.parametrize("shape", SHAPES, ids=lambda s: f"{s[0]}x{s[1]}")
+def test_nearest_mipmap_linear_within_one(shape):
+    """A biased lookup takes another path in llvmpipe, whose blend of the two levels' texels rounds
+    apart by 1/255 where the bias is not 0 (README, "Known difference")."""
+    emulated = render("emulated", *shape, min_filter="GL_NEAREST_MIPMAP_LINEAR")
+    native = render("native", *shape, min_filter="GL_NEAREST_MIPMAP_LINEAR")
+    assert np.abs(emulated.astype(int) - native.astype(int)).max() <= 1

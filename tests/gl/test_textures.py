@@ -411,14 +411,14 @@ def test_mipmap_levels_given_one_by_one(min_filter):
     assert_close(program)
 
 
-# A wide texture is compared under *_MIPMAP_NEAREST only: blending two levels of one, Mesa's
-# fixed-function sampling and the emulation's differ (the LOD fraction, from the other row of each
-# 2x2 quad in Mesa's upside-down framebuffer: tests/gl/test_texture_lod.py).
+# Non-square textures too (their LOD: tests/gl/test_texture_lod.py).
 GLU_CASES = [
     ((16, 16), "GL_NEAREST_MIPMAP_NEAREST"),
     ((16, 16), "GL_LINEAR_MIPMAP_LINEAR"),
     ((4, 16), "GL_NEAREST_MIPMAP_NEAREST"),
     ((4, 16), "GL_LINEAR_MIPMAP_NEAREST"),
+    ((4, 16), "GL_LINEAR_MIPMAP_LINEAR"),
+    ((16, 4), "GL_NEAREST_MIPMAP_LINEAR"),
 ]
 
 

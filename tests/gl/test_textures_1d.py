@@ -153,9 +153,7 @@ MIPMAP_FILTERS = [
 ]
 
 
-# *_MIPMAP_LINEAR is not compared: the LOD fraction differs from Mesa's as it does for wide 2D
-# textures (README, "Differences"); the levels themselves are compared exactly below.
-@pytest.mark.parametrize("min_filter", MIPMAP_FILTERS[:2])
+@pytest.mark.parametrize("min_filter", MIPMAP_FILTERS)
 def test_mipmap_levels_given_one_by_one(min_filter):
     rows = [RNG.integers(0, 256, (1, size, 3), dtype=np.uint8) for size in (16, 8, 4, 2, 1)]
 
