@@ -58,7 +58,8 @@ def texture_inputs(state) -> tuple | None:
         *generated,
         sphere and GL_NORMALIZE in state.enabled,
         one_d,
-        texture.min_filter in MIPMAP_FILTERS,
+        # Mesa's rows pair into quads as the emulation's do only in a window of even height
+        texture.min_filter in MIPMAP_FILTERS and state.height % 2 == 0,
     )
 
 

@@ -146,6 +146,28 @@ SHAPING = {
         triangle,
         "texture",
     ),
+    "a 1D texture": (
+        lambda gl: (
+            gl.glBindTexture(gl.GL_TEXTURE_1D, 2),
+            gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(8)),
+            gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST),
+            gl.glEnable(gl.GL_TEXTURE_1D),
+        ),
+        triangle,
+        "texture",
+    ),
+    "a mipmap filter (the LOD block)": (
+        textured_change(
+            lambda gl: (
+                gl.glTexImage2D(
+                    gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 1, 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4)
+                ),
+                gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR),
+            )
+        ),
+        triangle,
+        "texture",
+    ),
     "texturing a GLUT solid": (
         textured(),
         lambda gl: gl.glutSolidCube(0.5),
@@ -176,6 +198,9 @@ NOT_SHAPING = {
     "texture coordinate": lambda gl: gl.glTexCoord2f(0.3, 0.7),
     "texture matrix": lambda gl: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glRotatef(30.0, 0.0, 0.0, 1.0)),
     "a texture bound, texturing off": textured_change(lambda gl: gl.glDisable(gl.GL_TEXTURE_2D)),
+    "the border colour": lambda gl: gl.glTexParameterfv(
+        gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.5, 0.25, 1.0, 1.0)
+    ),
     "a texgen plane": lambda gl: gl.glTexGenfv(gl.GL_S, gl.GL_OBJECT_PLANE, (0.5, 0.0, 0.0, 0.0)),
     "blending and masks": lambda gl: (
         gl.glEnable(gl.GL_BLEND),

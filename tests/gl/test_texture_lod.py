@@ -54,10 +54,10 @@ def floor(gl, width: int, height: int, flip: bool, min_filter: str = "GL_LINEAR_
 
 
 def render(
-    fixed_function: str, width: int, height: int, flip: bool = False, min_filter="GL_LINEAR_MIPMAP_LINEAR"
+    fixed_function: str, width: int, height: int, flip=False, min_filter="GL_LINEAR_MIPMAP_LINEAR", size=SIZE
 ):
-    with app.headless(SIZE, fixed_function=fixed_function) as gl:
-        window_coordinates(gl, *SIZE)
+    with app.headless(size, fixed_function=fixed_function) as gl:
+        window_coordinates(gl, *size)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         floor(gl, width, height, flip, min_filter)
         image = gl.read_image()
@@ -84,3 +84,11 @@ def test_nearest_mipmap_linear_within_one(shape):
     emulated = render("emulated", *shape, min_filter="GL_NEAREST_MIPMAP_LINEAR")
     native = render("native", *shape, min_filter="GL_NEAREST_MIPMAP_LINEAR")
     assert np.abs(emulated.astype(int) - native.astype(int)).max() <= 1
+
+
+def test_in_a_window_of_odd_height_the_levels_differ():
+    """Known difference (README): Mesa's upside-down rows pair into quads as (2k + 1, 2k + 2) there,
+    which no swap of the emulation's quad rows gives; when it is fixed this test says so."""
+    emulated = render("emulated", 16, 16, size=(32, 31))
+    native = render("native", 16, 16, size=(32, 31))
+    assert np.abs(emulated.astype(int) - native.astype(int)).max() > 2
