@@ -199,7 +199,7 @@ def test_begin_end_rules_are_reported_not_raised():
 def test_unsupported_calls_name_themselves():
     with app.headless((8, 8)) as gl:
         with pytest.raises(NotImplementedError, match="glEnable"):
-            gl.glEnable(gl.GL_TEXTURE_1D)
+            gl.glEnable(gl.GL_TEXTURE_3D)
         with pytest.raises(NotImplementedError, match="glPixelTransfer"):
             gl.glPixelTransferf(gl.GL_RED_SCALE, 2.0)
 
