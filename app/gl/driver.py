@@ -13,6 +13,7 @@ SIGNATURES = {
     "glReadPixels": (None, [_i, _i, _i, _i, _u, _u, _p]),
     "glTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _u, _u, _p]),
     "glCopyTexSubImage2D": (None, [_u, _i, _i, _i, _i, _i, _i, _i]),
+    "glCopyTexImage2D": (None, [_u, _i, _u, _i, _i, _i, _i, _i]),
     "glBindTexture": (None, [_u, _u]),
     "glTexParameteri": (None, [_u, _u, _i]),
     "glTexParameterfv": (None, [_u, _u, _p]),

@@ -275,7 +275,17 @@ class TextureCalls:
         self._apply_parameters(texture)
 
     def _upload(
-        self, made, x: int, y: int, width: int, height: int, fmt, gl_type, pixels, function: str
+        self,
+        made,
+        x: int,
+        y: int,
+        width: int,
+        height: int,
+        fmt,
+        gl_type,
+        pixels,
+        function: str,
+        level: int = 0,
     ) -> None:
         """The caller's pixels into the rectangle at (x, y), unpacked by the driver (GL_UNPACK_*)."""
         needed = self.state.unpack.bytes_needed(width, height, fmt, gl_type)
@@ -284,7 +294,9 @@ class TextureCalls:
         pixels_stage.bind_for_upload(made)
         for pname, value in self.state.unpack.items():
             self.driver.glPixelStorei(pname, value)
-        self.driver.glTexSubImage2D(GL_TEXTURE_2D, 0, x, y, width, height, UPLOAD[fmt][0], gl_type, pointer)
+        self.driver.glTexSubImage2D(
+            GL_TEXTURE_2D, level, x, y, width, height, UPLOAD[fmt][0], gl_type, pointer
+        )
         pixels_stage.reset_client_store("UNPACK")
 
     @command()
@@ -308,11 +320,12 @@ class TextureCalls:
         if texture.texture is None:
             return self.errors.record("GL_INVALID_OPERATION", f"{function} on a texture without an image")
         x, y, width, height = int(xoffset), int(yoffset), int(width), int(height)
-        if level != 0 or x < 0 or y < 0 or width < 0 or height < 0:
-            if level > 0:
-                raise unsupported(function, f"level {level} (level 0 is)")
+        if level < 0 or x < 0 or y < 0 or width < 0 or height < 0:
             return self.errors.record("GL_INVALID_VALUE", f"{function} at {x}, {y} size {width}x{height}")
-        if x + width > texture.width or y + height > texture.height:
+        size = texture.level_size(int(level))
+        if size is None:
+            return self.errors.record("GL_INVALID_OPERATION", f"{function}: level {level} has no image")
+        if x + width > size[0] or y + height > size[1]:
             return self.errors.record("GL_INVALID_VALUE", f"{function}: the rectangle leaves the texture")
         if not self._check_type(function, gl_type):
             return self.errors.record("GL_INVALID_ENUM", f"{function} type {gl_type}")
@@ -321,7 +334,7 @@ class TextureCalls:
                 function, f"format {fmt} on an image given in another format (the image's own is)"
             )
         if width and height:
-            self._upload(texture.texture, x, y, width, height, fmt, gl_type, pixels, function)
+            self._upload(texture.texture, x, y, width, height, fmt, gl_type, pixels, function, int(level))
 
     @command()
     def glCopyTexImage2D(self, target, level, internalformat, x, y, width, height, border) -> None:
@@ -339,11 +352,26 @@ class TextureCalls:
         base = BASE_FORMATS.get(int(internalformat))
         if base is None or level < 0 or width < 0 or height < 0 or border not in (0, 1):
             return self.errors.record("GL_INVALID_VALUE", f"{function} arguments")
-        if level != 0 or border:
-            raise unsupported(function, f"level {level}, border {border} (level 0, border 0 are)")
+        if border:
+            raise unsupported(function, "border 1 (border 0 is)")
+        if level > 0:
+            return self._copy_level(function, int(level), base, int(x), int(y), int(width), int(height))
         made = self._define_image(base, int(width), int(height), GL["GL_RGBA"], int(internalformat))
         if made is not None:
             self.pixels.copy_into(made, int(x), int(y), int(width), int(height))
+
+    def _copy_level(self, function, level, base, x, y, width, height) -> None:
+        """Mipmap level `level` copied from the colour buffer, in the storage level 0 has."""
+        texture = self.state.textures.current
+        if texture.texture is None or texture.upload_format != GL["GL_RGBA"]:
+            raise unsupported(
+                function, f"level {level} before level 0, or beside a level 0 given in fewer components"
+            )
+        self.framebuffer.fbo.use()
+        self.pixels.bind_for_upload(texture.texture)
+        self.driver.glCopyTexImage2D(GL_TEXTURE_2D, level, texture.core_format, x, y, width, height, 0)
+        texture.levels[level] = (width, height, texture.upload_format, base)
+        self._apply_parameters(texture)
 
     @command()
     def glCopyTexSubImage2D(self, target, level, xoffset, yoffset, x, y, width, height) -> None:
@@ -361,22 +389,16 @@ class TextureCalls:
         texture = self.state.textures.current
         if texture.texture is None:
             return self.errors.record("GL_INVALID_OPERATION", f"{function} on a texture without an image")
-        if level != 0:
-            raise unsupported(function, f"level {level} (level 0 is)")
+        size = texture.level_size(int(level)) if level >= 0 else None
+        if size is None:
+            return self.errors.record("GL_INVALID_OPERATION", f"{function}: level {level} has no image")
         xo, yo, width, height = int(xoffset), int(yoffset), int(width), int(height)
-        if (
-            xo < 0
-            or yo < 0
-            or width < 0
-            or height < 0
-            or xo + width > texture.width
-            or yo + height > texture.height
-        ):
+        if xo < 0 or yo < 0 or width < 0 or height < 0 or xo + width > size[0] or yo + height > size[1]:
             return self.errors.record("GL_INVALID_VALUE", f"{function}: the rectangle leaves the texture")
         if width and height:
             self.framebuffer.fbo.use()
             self.pixels.bind_for_upload(texture.texture)
-            self.driver.glCopyTexSubImage2D(GL_TEXTURE_2D, 0, xo, yo, int(x), int(y), width, height)
+            self.driver.glCopyTexSubImage2D(GL_TEXTURE_2D, int(level), xo, yo, int(x), int(y), width, height)
 
     def _apply_parameters(self, texture: TextureObject) -> None:
         """The sampler state of the GL texture, from GL 1.x's parameters (texturing.py explains GL_CLAMP)."""

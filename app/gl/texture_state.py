@@ -57,6 +57,15 @@ class TextureObject:
     border_color: tuple = (0.0, 0.0, 0.0, 0.0)
     one_d: bool | None = None  # a GL_TEXTURE_1D object (an image of height 1), once first bound
 
+    def level_size(self, level: int) -> tuple[int, int] | None:
+        """(width, height) of an image level, None where it has none."""
+        if self.texture is None:
+            return None
+        if level == 0:
+            return self.width, self.height
+        defined = self.levels.get(level)
+        return None if defined is None else defined[:2]
+
     def mipmap_top(self) -> int:
         """The last level of a full mipmap chain of level 0's size (its 1×1 level)."""
         return max(self.width, self.height, 1).bit_length() - 1

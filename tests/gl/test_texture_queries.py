@@ -158,3 +158,34 @@ def test_parameters_environment_priorities_and_residence():
         return out
 
     assert_same(*both(program, SIZE))
+
+
+def test_sub_images_and_copies_into_mipmap_levels():
+    levels = [RNG_LEVELS.integers(0, 256, (size, size, 4), dtype=np.uint8) for size in (8, 4, 2, 1)]
+    patch = RNG_LEVELS.integers(0, 256, (2, 3, 4), dtype=np.uint8)
+
+    def program(gl):
+        paint = pixel_data(16 * 16 * 4, "GL_UNSIGNED_BYTE", 5)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glWindowPos2i(0, 0)
+        gl.glDrawPixels(16, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, paint)
+        for level, image in enumerate(levels):
+            size = len(image)
+            gl.glTexImage2D(
+                gl.GL_TEXTURE_2D, level, gl.GL_RGBA, size, size, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image
+            )
+        gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 1, 1, 2, 3, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, patch)
+        gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 2, 1, 0, 5, 6, 1, 2)
+        gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 3, gl.GL_RGBA, 9, 3, 1, 1, 0)
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        out = {}
+        for level in range(4):
+            out[level] = np.frombuffer(
+                gl.glGetTexImage(gl.GL_TEXTURE_2D, level, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8
+            )
+        return out
+
+    assert_same(*both(program, SIZE))
+
+
+RNG_LEVELS = np.random.default_rng(41)
