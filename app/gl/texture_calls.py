@@ -67,14 +67,17 @@ def _swizzled(color: tuple, swizzle: str) -> tuple:
 
 
 GLU_INVALID_ENUM, GLU_INVALID_VALUE = 100900, 100901
+# Types whose halving app/gl/mipmaps.py has (libGLU's halveImage_ushort and halveImage_float)
+HALVED_TYPES = {GL["GL_UNSIGNED_SHORT"], GL["GL_FLOAT"]}
 
 
 def _padded(image: np.ndarray, store: PixelStore, fmt) -> np.ndarray:
     """A tightly packed level as long as GL reads it under `store`'s alignment: libGLU hands GL
     such a level and GL reads past its end when its rows are not aligned (zeros here)."""
     height, width = image.shape[:2]
-    flat = np.ascontiguousarray(image).reshape(-1)
-    needed = store.bytes_needed(width, height, fmt, GL_UNSIGNED_BYTE)
+    flat = np.ascontiguousarray(image).reshape(-1).view(np.uint8)
+    gl_type = {np.dtype(v): k for k, v in TYPES.items()}[image.dtype]
+    needed = store.bytes_needed(width, height, fmt, gl_type)
     return np.concatenate([flat, np.zeros(max(needed - flat.size, 0), np.uint8)])
 
 
@@ -537,21 +540,26 @@ class TextureCalls:
         width, height = int(width), int(height)
         if width < 1 or height < 1:
             return GLU_INVALID_VALUE
-        if gl_type != GL_UNSIGNED_BYTE or fmt not in UPLOAD or fmt not in COMPONENTS:
-            raise unsupported("gluBuild2DMipmaps", f"format {fmt}, type {gl_type} (GL_UNSIGNED_BYTE is)")
+        new_width, new_height = nearest_power(width), nearest_power(height)
+        halvable = gl_type in HALVED_TYPES and (new_width, new_height) == (width, height)
+        if (gl_type != GL_UNSIGNED_BYTE and not halvable) or fmt not in UPLOAD or fmt not in COMPONENTS:
+            raise unsupported(
+                "gluBuild2DMipmaps",
+                f"format {fmt}, type {gl_type}, {width}x{height} (GL_UNSIGNED_BYTE is, and"
+                " GL_UNSIGNED_SHORT and GL_FLOAT with sides that are powers of two)",
+            )
         base = BASE_FORMATS.get(int(internalformat))
         if base is None:
             return GL["GL_INVALID_VALUE"]
         components = COMPONENTS[fmt]
         # libGLU uploads the levels it makes tightly packed, under the caller's alignment
         packed = PixelStore("UNPACK", alignment=self.state.unpack.alignment)
-        new_width, new_height = nearest_power(width), nearest_power(height)
         if (new_width, new_height) == (width, height):
             made = self._define_image(base, width, height, fmt, int(internalformat), gl_type)
             self._specify(
                 self.state.textures.current, 0, width, height, fmt, gl_type, data, "gluBuild2DMipmaps"
             )
-            image = unpacked(data, width, height, components, self.state.unpack)
+            image = unpacked(data, width, height, components, self.state.unpack, TYPES[gl_type])
         else:
             flat, row_bytes = user_bytes(data, width, components, self.state.unpack)
             image = scale_ubyte(flat, row_bytes, width, height, components, new_width, new_height)

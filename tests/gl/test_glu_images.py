@@ -94,3 +94,29 @@ def test_glu_scale_image_as_libglu(size_in, size_out, fmt):
         return {"result": int(result), "bytes": np.frombuffer(bytes(out), np.uint8)}
 
     assert_same(*both(program, SIZE))
+
+
+@pytest.mark.parametrize("gl_type", ["GL_UNSIGNED_SHORT", "GL_FLOAT"])
+@pytest.mark.parametrize("shape", [(8, 8), (4, 16), (1, 8)], ids=lambda s: f"{s[1]}x{s[0]}")
+def test_build_2d_mipmaps_halves_shorts_and_floats_as_libglu(shape, gl_type):
+    dtype = np.uint16 if gl_type == "GL_UNSIGNED_SHORT" else np.float32
+    if dtype == np.float32:
+        image = RNG.uniform(0.0, 1.0, (*shape, 4)).astype(np.float32)
+    else:
+        image = RNG.integers(0, 65536, (*shape, 4), dtype=np.uint16)
+
+    def program(gl):
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        gl.gluBuild2DMipmaps(
+            gl.GL_TEXTURE_2D, gl.GL_RGBA, shape[1], shape[0], gl.GL_RGBA, getattr(gl, gl_type), image
+        )
+        out = {}
+        for level in range(5):
+            width = int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, level, gl.GL_TEXTURE_WIDTH))
+            if width:
+                out[level] = np.asarray(
+                    gl.glGetTexImage(gl.GL_TEXTURE_2D, level, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT)
+                ).reshape(-1)
+        return out
+
+    assert_same(*both(program, SIZE))
