@@ -1,3 +1,7 @@
+#if defined TEXTURE_LOD
+#extension GL_ARB_derivative_control : enable
+#extension GL_ARB_texture_query_lod : enable
+#endif
 // GL 1.x vertex processing as fixed-function hardware (and Mesa's ffvertex_prog.c) does it: transform,
 // light (OpenGL 2.1 specification §2.14.1, term for term), clamp, then interpolate or not.
 //
@@ -20,7 +24,9 @@
 //   (some unit uses the mode), TEXGEN (some unit generates), TEXCOORD_UNIFORM (lists' and GLUT
 //   solids' vertices carry no coordinate: the current ones), see app/gl/texturing.py; a unit under
 //   GL_COMBINE also has TEXTUREn_COMBINE_RGB/ALPHA and TEXTUREn_OPERANDS_RGB/ALPHA
-//   (shaders/texture_combine.glsl, included below).
+//   (shaders/texture_combine.glsl, included below); TEXTUREn_1D (a 1D texture: its one row at
+//   t = 0.5) and TEXTUREn_LOD (a mipmap filter: the LOD as in Mesa's upside-down framebuffer), with
+//   TEXTURE_LOD where some unit has it.
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
 //   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded),
 //   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position),
@@ -682,18 +688,38 @@ vec4 texture_environment(vec4 f, vec4 t, int mode, int base, int unit) {
     return c;
 }
 #include "texture_combine.glsl"
+#if defined TEXTURE_LOD
+// A mipmapped texture's level of detail as llvmpipe finds it for Mesa's own pipeline. Mesa's OSMesa
+// framebuffer is upside down, and llvmpipe takes each 2x2 quad's x derivative from the quad's first
+// row in memory: there the upper row, here the lower one (tests/gl/test_texture_lod.py). So the LOD
+// is queried of the coordinates with the quad's two rows swapped, and the draw's own LOD is moved
+// onto it by a bias (none where they agree: a biased lookup is another code path in llvmpipe).
+float texture_lod_bias(sampler2D sampler, vec2 st) {
+    vec2 step_up = dFdyFine(st);
+    vec2 swapped = (int(floor(gl_FragCoord.y)) & 1) == 0 ? st + step_up : st - step_up;
+    return textureQueryLOD(sampler, swapped).y - textureQueryLOD(sampler, st).y;
+}
+#endif
 // A unit's texel at its interpolated coordinate; clamp_s/t: GL_CLAMP under GL_LINEAR, where the
-// coordinate is clamped to [0, 1] and the sampler then blends the border in at the edge.
-vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t) {
+// coordinate is clamped to [0, 1] and the sampler then blends the border in at the edge; one_d: a
+// 1D texture, its one row whatever t is (app/gl/texturing.py); lod: Mesa's level of detail.
+vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t, bool one_d, bool lod) {
     vec2 st = tc.xy / tc.w;
+    if (one_d) st.y = 0.5;
     if (clamp_s) st.x = clamp(st.x, 0.0, 1.0);
     if (clamp_t) st.y = clamp(st.y, 0.0, 1.0);
+#if defined TEXTURE_LOD
+    if (lod) {
+        float bias = texture_lod_bias(sampler, st);
+        return bias == 0.0 ? texture(sampler, st) : texture(sampler, st, bias);
+    }
+#endif
     return texture(sampler, st);
 }
 #if defined TEXTURE0
 uniform sampler2D u_texture0;
 in vec4 v_texcoord0;
-#define TEXEL0 texel(u_texture0, v_texcoord0, TEXTURE0_CLAMP_S, TEXTURE0_CLAMP_T)
+#define TEXEL0 texel(u_texture0, v_texcoord0, TEXTURE0_CLAMP_S, TEXTURE0_CLAMP_T, TEXTURE0_1D, TEXTURE0_LOD)
 #if TEXTURE0_MODE == ENV_COMBINE
 #define UNIT0(f) texture_combine(f, TEXEL0, primary, 0, TEXTURE0_COMBINE_RGB, TEXTURE0_COMBINE_ALPHA, TEXTURE0_OPERANDS_RGB, TEXTURE0_OPERANDS_ALPHA)
 #else
@@ -705,7 +731,7 @@ in vec4 v_texcoord0;
 #if defined TEXTURE1
 uniform sampler2D u_texture1;
 in vec4 v_texcoord1;
-#define TEXEL1 texel(u_texture1, v_texcoord1, TEXTURE1_CLAMP_S, TEXTURE1_CLAMP_T)
+#define TEXEL1 texel(u_texture1, v_texcoord1, TEXTURE1_CLAMP_S, TEXTURE1_CLAMP_T, TEXTURE1_1D, TEXTURE1_LOD)
 #if TEXTURE1_MODE == ENV_COMBINE
 #define UNIT1(f) texture_combine(f, TEXEL1, primary, 1, TEXTURE1_COMBINE_RGB, TEXTURE1_COMBINE_ALPHA, TEXTURE1_OPERANDS_RGB, TEXTURE1_OPERANDS_ALPHA)
 #else

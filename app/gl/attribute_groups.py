@@ -246,7 +246,7 @@ SAVED: tuple = (
         Fields(
             B["GL_TEXTURE_BIT"],
             lambda gl, unit=unit: gl.state.textures.units[unit],
-            ("env_mode", "env_color", "texgen", "combine"),
+            ("env_mode", "env_color", "texgen", "combine", "bound_1d"),
         )
         for unit in range(UNITS)
     ),

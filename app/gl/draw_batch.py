@@ -45,7 +45,7 @@ SHAPES = {
     for layout in LAYOUTS
 }
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
-GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
+GL_TEXTURE_2D, GL_TEXTURE_1D = GL["GL_TEXTURE_2D"], GL["GL_TEXTURE_1D"]
 GL_FILL, GL_LINE, GL_POINT = GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"]
 GL_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
 
@@ -67,7 +67,13 @@ class DrawBatch:
         if state.glsl_program is not None:
             return BASIC_TEX  # a GLSL program may read gl_Color and gl_MultiTexCoord0 in any state
         enabled = state.enabled
-        units = 2 if any_unit_textured(state) else 1 if GL_TEXTURE_2D in enabled else 0
+        units = (
+            2
+            if any_unit_textured(state)
+            else 1
+            if GL_TEXTURE_2D in enabled or GL_TEXTURE_1D in enabled
+            else 0
+        )
         if units == 0 and self.divert is not None and self.divert.render_mode.wants_texture:
             units = 1  # feedback reports each vertex's texture coordinate, texturing or not
         if GL_LIGHTING in enabled and GL_COLOR_MATERIAL not in enabled:

@@ -51,6 +51,7 @@ from app.gl.framebuffer import Framebuffer
 from app.gl.glsl_calls import GlslCalls
 from app.gl.glsl_source import stage_source as glsl_stage_source
 from app.gl.glu_calls import GluCalls
+from app.gl.glu_image_calls import GluImageCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
@@ -73,6 +74,7 @@ from app.gl.string_calls import StringCalls
 from app.gl.texgen_calls import TexGenCalls
 from app.gl.texture_calls import TextureCalls
 from app.gl.texture_env_queries import TextureEnvQueries
+from app.gl.texture_query_calls import TextureQueryCalls
 from app.gl.vertex_array_calls import VertexArrayCalls
 
 
@@ -86,6 +88,7 @@ class EmulatedGL(
     DisplayListCalls,
     ImmediateCalls,
     GluCalls,
+    GluImageCalls,
     GluQuadricCalls,
     GlutCalls,
     RasterCalls,
@@ -95,6 +98,7 @@ class EmulatedGL(
     StringCalls,
     StateGetterCalls,
     TextureCalls,
+    TextureQueryCalls,
     TexGenCalls,
     EvaluatorCalls,
     MultitextureCalls,

@@ -12,27 +12,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from app.enums import GL
+from app.gl.texture_formats import BASE_OF
 from app.gl.texture_units import UNITS, TextureUnit
 
 # Base internal formats by the internalformat argument (1–4 are GL 1.0's component counts).
-BASE_FORMATS = {
-    1: "luminance",
-    2: "luminance_alpha",
-    3: "rgb",
-    4: "rgba",
-    GL["GL_RGB"]: "rgb",
-    GL["GL_RGB8"]: "rgb",
-    GL["GL_RGBA"]: "rgba",
-    GL["GL_RGBA8"]: "rgba",
-    GL["GL_LUMINANCE"]: "luminance",
-    GL["GL_LUMINANCE8"]: "luminance",
-    GL["GL_LUMINANCE_ALPHA"]: "luminance_alpha",
-    GL["GL_LUMINANCE8_ALPHA8"]: "luminance_alpha",
-    GL["GL_ALPHA"]: "alpha",
-    GL["GL_ALPHA8"]: "alpha",
-    GL["GL_INTENSITY"]: "intensity",
-    GL["GL_INTENSITY8"]: "intensity",
-}
+BASE_FORMATS = BASE_OF
 # Which RGBA component of the uploaded image each base format keeps, as a texture swizzle over it.
 BASE_SWIZZLES = {
     "rgb": "RGB1",
@@ -70,6 +54,19 @@ class TextureObject:
     wrap_s: int = GL["GL_REPEAT"]
     wrap_t: int = GL["GL_REPEAT"]
     levels: dict = field(default_factory=dict)  # level >= 1 -> (width, height, upload format, base)
+    core_format: int = GL["GL_RGBA8"]  # its storage on the core profile (app/gl/texture_formats.py)
+    internal_format: int = 1  # as the caller named it, for glGetTexLevelParameter
+    border_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    one_d: bool | None = None  # a GL_TEXTURE_1D object (an image of height 1), once first bound
+
+    def level_size(self, level: int) -> tuple[int, int] | None:
+        """(width, height) of an image level, None where it has none."""
+        if self.texture is None:
+            return None
+        if level == 0:
+            return self.width, self.height
+        defined = self.levels.get(level)
+        return None if defined is None else defined[:2]
 
     def mipmap_top(self) -> int:
         """The last level of a full mipmap chain of level 0's size (its 1×1 level)."""
@@ -112,21 +109,34 @@ class TextureState:
     units: list[TextureUnit] = field(default_factory=lambda: [TextureUnit() for _ in range(UNITS)])
     active: int = 0  # glActiveTexture's unit
     client_active: int = 0  # glClientActiveTexture's unit
+    # glPrioritizeTextures' values by name (generated names too, which Mesa makes objects at once),
+    # kept for glGetTexParameter only
+    priorities: dict = field(default_factory=dict)
+    proxies: dict = field(default_factory=dict)  # (proxy target, level) -> (width, height, internal format)
+    # GL_TEXTURE_1D's default texture; `selected_1d` says which target the texture call being run
+    # names (app/gl/texture_calls.py sets it), so that `current` is its object.
+    default_1d: TextureObject = field(default_factory=lambda: TextureObject(one_d=True))
+    selected_1d: bool = False
 
-    # The active unit's binding, environment and glTexGen state: what the texture calls change.
+    # The active unit's bindings, environment and glTexGen state: what the texture calls change.
     bound = _unit_field("bound")
+    bound_1d = _unit_field("bound_1d")
     env_mode = _unit_field("env_mode")
     env_color = _unit_field("env_color")
     texgen = _unit_field("texgen")
 
     @property
     def current(self) -> TextureObject:
-        return self.bound_object(self.active)
+        return self.bound_object(self.active, self.selected_1d)
 
-    def bound_object(self, unit: int) -> TextureObject:
+    def bound_object(self, unit: int, one_d: bool = False) -> TextureObject:
+        """The texture bound to unit `unit`'s GL_TEXTURE_1D (`one_d`) or GL_TEXTURE_2D."""
+        if one_d:
+            bound = self.units[unit].bound_1d
+            return self.objects[bound] if bound else self.default_1d
         bound = self.units[unit].bound
         return self.objects[bound] if bound else self.default
 
     def release(self) -> None:
-        for texture in (*self.objects.values(), self.default):
+        for texture in (*self.objects.values(), self.default, self.default_1d):
             texture.release()

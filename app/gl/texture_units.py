@@ -32,6 +32,7 @@ UNIT_CAPS = {
     GL[name] for name in ("GL_TEXTURE_1D", "GL_TEXTURE_2D", *(f"GL_TEXTURE_GEN_{c}" for c in "STRQ"))
 }
 GL_TEXTURE_2D = GL["GL_TEXTURE_2D"]
+TEXTURING_CAPS = {GL_TEXTURE_2D, GL["GL_TEXTURE_1D"]}  # either textures a unit (2D wins)
 START_TEXCOORD = (0.0, 0.0, 0.0, 1.0)
 
 
@@ -40,6 +41,7 @@ class TextureUnit:
     """One texture unit's state, with GL's initial values."""
 
     bound: int = 0  # the GL_TEXTURE_2D binding
+    bound_1d: int = 0  # the GL_TEXTURE_1D binding
     env_mode: int = GL["GL_MODULATE"]
     env_color: tuple = (0.0, 0.0, 0.0, 0.0)  # GL_TEXTURE_ENV_COLOR, GL_BLEND's constant
     texgen: TexGen = field(default_factory=TexGen)
@@ -61,13 +63,13 @@ def enables_for(state, cap) -> set:
 
 
 def textured_units(state) -> tuple[int, ...]:
-    """The units with GL_TEXTURE_2D enabled."""
-    return tuple(u for u in range(UNITS) if GL_TEXTURE_2D in unit_enables(state, u))
+    """The units with GL_TEXTURE_2D or GL_TEXTURE_1D enabled."""
+    return tuple(u for u in range(UNITS) if TEXTURING_CAPS & unit_enables(state, u))
 
 
 def any_unit_textured(state) -> bool:
-    """GL_TEXTURE_2D on a unit other than 0 (unit 0's is `GL_TEXTURE_2D in state.enabled`)."""
-    return any(GL_TEXTURE_2D in unit.enabled for unit in state.textures.units[1:])
+    """GL_TEXTURE_2D or 1D on a unit other than 0 (unit 0's are in `state.enabled`)."""
+    return any(TEXTURING_CAPS & unit.enabled for unit in state.textures.units[1:])
 
 
 # glGet* answers about the units (app/gl/state_calls.py's QUERIES takes them in).

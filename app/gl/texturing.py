@@ -2,10 +2,11 @@
 state shapes the shader key, the `#define`s of the `TEXTURE` blocks in shaders/fixed_function.glsl,
 and what a draw binds and uploads for them.
 
-The key reads, for each unit (app/gl/texture_units.py) with GL_TEXTURE_2D on and its bound texture
-complete: the environment mode, the texture's base internal format (which components the
-environment takes from the texture, GL 1.1 table 3.22), per axis whether GL_CLAMP must be emulated
-in the shader, and glTexGen's modes for s and t (app/gl/texgen_state.py). The units apply in order,
+The key reads, for each unit (app/gl/texture_units.py) with GL_TEXTURE_2D or GL_TEXTURE_1D on and
+its bound texture complete: the environment mode, the texture's base internal format (which
+components the environment takes from the texture, GL 1.1 table 3.22), per axis whether GL_CLAMP
+must be emulated in the shader, glTexGen's modes for s and t (app/gl/texgen_state.py), whether the
+texture is 1D and whether a mipmap filter needs Mesa's level of detail (TEXTURE_LOD in the shader). The units apply in order,
 each environment taking the one before's result as the fragment's colour. GL_CLAMP samples the
 border colour half-way at the edge under GL_LINEAR, which no core wrap mode does: the coordinate
 is clamped to [0, 1] in the shader and the sampler clamps to the border. Under GL_NEAREST it picks
@@ -18,10 +19,11 @@ import numpy as np
 from app.enums import GL
 from app.gl import transforms
 from app.gl.texture_combine import combine_defines
-from app.gl.texture_state import ENV_MODES
+from app.gl.texture_state import ENV_MODES, MIPMAP_FILTERS
 from app.gl.texture_units import UNITS, unit_enables
 
 GL_TEXTURE_2D, GL_CLAMP, GL_LINEAR = GL["GL_TEXTURE_2D"], GL["GL_CLAMP"], GL["GL_LINEAR"]
+GL_TEXTURE_1D = GL["GL_TEXTURE_1D"]
 GL_NORMALIZE, GL_RESCALE_NORMAL = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
 # The shader's constants for modes, base formats and glTexGen modes (ENV_*, BASE_*, GEN_* there).
 ENV_NUMBERS = {"replace": 1, "modulate": 2, "decal": 3, "blend": 4, "add": 5, "combine": 6}
@@ -31,12 +33,18 @@ GEN_NUMBERS = {None: 0, "object": 1, "eye": 2, "sphere": 3}
 
 def unit_inputs(state, unit: int) -> tuple | None:
     """(env mode, base format, clamp s, clamp t, generated s, generated t, normalize, GL_COMBINE's
-    part or None) of one unit, or None where it does not texture."""
+    part or None, 1D, mipmapped) of one unit, or None where it does not texture. GL_TEXTURE_2D wins
+    over GL_TEXTURE_1D (GL 1.1 §3.8.10); a 1D texture is an image of height 1 sampled at t = 0.5,
+    so that only s moves it and picks its level."""
     enabled = unit_enables(state, unit)
-    if GL_TEXTURE_2D not in enabled:
+    if GL_TEXTURE_2D in enabled:
+        one_d = False
+    elif GL_TEXTURE_1D in enabled:
+        one_d = True
+    else:
         return None
     textures = state.textures
-    texture = textures.bound_object(unit)
+    texture = textures.bound_object(unit, one_d)
     if not texture.complete():
         return None  # GL: as if the unit's texturing were disabled (GL 1.1 §3.8.9)
     linear = texture.mag_filter == GL_LINEAR
@@ -57,10 +65,13 @@ def unit_inputs(state, unit: int) -> tuple | None:
         mode,
         texture.base,
         texture.wrap_s == GL_CLAMP and linear,
-        texture.wrap_t == GL_CLAMP and linear,
+        texture.wrap_t == GL_CLAMP and linear and not one_d,
         *generated,
         sphere and GL_NORMALIZE in state.enabled,
         settings.combine.inputs() if mode == "combine" else None,
+        one_d,
+        # Mesa's rows pair into quads as the emulation's do only in a window of even height
+        texture.min_filter in MIPMAP_FILTERS and state.height % 2 == 0,
     )
 
 
@@ -92,7 +103,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
     for n, unit in enumerate(units):
         if unit is None:
             continue
-        mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, combine = unit
+        mode, base, clamp_s, clamp_t, gen_s, gen_t, normalize, combine, one_d, mipmapped = unit
         out += [
             (f"TEXTURE{n}", "1"),
             (f"TEXTURE{n}_MODE", str(ENV_NUMBERS[mode])),
@@ -101,6 +112,8 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
             (f"TEXTURE{n}_CLAMP_T", "true" if clamp_t else "false"),
             (f"TEXGEN{n}_S", str(GEN_NUMBERS[gen_s])),
             (f"TEXGEN{n}_T", str(GEN_NUMBERS[gen_t])),
+            (f"TEXTURE{n}_1D", "true" if one_d else "false"),
+            (f"TEXTURE{n}_LOD", "true" if mipmapped else "false"),
         ]
         if combine is not None:
             out += combine_defines(n, combine)
@@ -108,6 +121,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
         flags["TEXGEN"] = flags.get("TEXGEN", False) or (gen_s, gen_t) != (None, None)
         flags["TEXGEN_SPHERE"] = flags.get("TEXGEN_SPHERE", False) or "sphere" in (gen_s, gen_t)
         flags["TEXGEN_NORMALIZE"] = flags.get("TEXGEN_NORMALIZE", False) or normalize
+        flags["TEXTURE_LOD"] = flags.get("TEXTURE_LOD", False) or mipmapped
     out += [(f"TEXTURE_{mode.upper()}", "1") for mode in dict.fromkeys(modes)]
     return out + [(name, "1") for name, on in flags.items() if on]
 
@@ -124,7 +138,7 @@ def prepare_draw(program, state, field: tuple) -> None:
     for n, unit in enumerate(units):
         if unit is None:
             continue
-        textures.bound_object(n).texture.use(n)
+        textures.bound_object(n, unit[8]).texture.use(n)
         if f"u_texture{n}" in program:  # a later unit may replace all of it: the sampler is then gone
             program[f"u_texture{n}"].value = n
         matrices[n] = transforms.to_gl(textures.units[n].matrix.top, np.float32)

@@ -316,7 +316,7 @@ def test_unsupported_modes_name_the_function():
         with pytest.raises(NotImplementedError, match="glTexImage2D"):  # no level 0 yet
             gl.glTexImage2D(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
         with pytest.raises(NotImplementedError, match="gluBuild2DMipmaps"):
-            gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 3, 5, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, bytes(64))
+            gl.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 3, 5, gl.GL_RGB, gl.GL_FLOAT, bytes(256))
         assert gl.glGetError() == 0
 
 
@@ -411,14 +411,14 @@ def test_mipmap_levels_given_one_by_one(min_filter):
     assert_close(program)
 
 
-# A non-square texture is compared under *_MIPMAP_NEAREST only: blending two levels of one, Mesa's
-# fixed-function sampling and the emulation's differ by up to 10/255 (its LOD fraction; measured
-# with the same levels given one by one, so not in gluBuild2DMipmaps' halving).
+# Non-square textures too (their LOD: tests/gl/test_texture_lod.py).
 GLU_CASES = [
     ((16, 16), "GL_NEAREST_MIPMAP_NEAREST"),
     ((16, 16), "GL_LINEAR_MIPMAP_LINEAR"),
     ((4, 16), "GL_NEAREST_MIPMAP_NEAREST"),
     ((4, 16), "GL_LINEAR_MIPMAP_NEAREST"),
+    ((4, 16), "GL_LINEAR_MIPMAP_LINEAR"),
+    ((16, 4), "GL_NEAREST_MIPMAP_LINEAR"),
 ]
 
 
