@@ -44,6 +44,7 @@ from app.gl.fog_calls import FogCalls
 from app.gl.fragment_ops_calls import FragmentOpsCalls
 from app.gl.framebuffer import Framebuffer
 from app.gl.glu_calls import GluCalls
+from app.gl.glu_nurbs_calls import NURBS_CONSTANTS, GluNurbsCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
@@ -72,6 +73,7 @@ class EmulatedGL(
     ImmediateCalls,
     GluCalls,
     GluQuadricCalls,
+    GluNurbsCalls,
     GlutCalls,
     RasterCalls,
     VertexArrayCalls,
@@ -177,6 +179,8 @@ class EmulatedGL(
 for _name, _value in GL.items():
     setattr(EmulatedGL, _name, _value)
 for _name, _value in GLU_CONSTANTS.items():
+    setattr(EmulatedGL, _name, _value)
+for _name, _value in NURBS_CONSTANTS.items():
     setattr(EmulatedGL, _name, _value)
 for _name in extensions.NAMES:
     setattr(EmulatedGL, _name, getattr(extensions, _name))

@@ -1,0 +1,279 @@
+"""GLU's NURBS renderer on the emulated namespace, with PyOpenGL's names: gluNewNurbsRenderer and
+its properties, gluBeginSurface/gluNurbsSurface/gluEndSurface and gluBeginCurve/gluNurbsCurve/
+gluEndCurve. At the end call the surface is tessellated as libGLU does it (app/models/nurbs.py) and
+drawn through glBegin/glNormal/glColor/glTexCoord/glVertex with the values Mesa's evaluators would
+compute, so it goes where libGLU's goes: into the batch, or into the display list being compiled.
+
+Not emulated, refused by name: trimming (gluBeginTrim, gluPwlCurve), GLU_NURBS_TESSELLATOR and its
+callbacks, GLU_OUTLINE_POLYGON, patches libGLU would subdivide for sampling, GL_AUTO_NORMAL."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from app.enums import GL
+from app.gl.commands import unsupported
+from app.models import nurbs
+from app.models.nurbs_sampling import DOMAIN_DISTANCE, PARAMETRIC_ERROR, PATH_LENGTH, Sampling
+
+NURBS_CONSTANTS = {
+    "GLU_AUTO_LOAD_MATRIX": 100200,
+    "GLU_CULLING": 100201,
+    "GLU_PARAMETRIC_TOLERANCE": 100202,
+    "GLU_SAMPLING_TOLERANCE": 100203,
+    "GLU_DISPLAY_MODE": 100204,
+    "GLU_SAMPLING_METHOD": 100205,
+    "GLU_U_STEP": 100206,
+    "GLU_V_STEP": 100207,
+    "GLU_NURBS_MODE": 100160,
+    "GLU_NURBS_TESSELLATOR": 100161,
+    "GLU_NURBS_RENDERER": 100162,
+    "GLU_PATH_LENGTH": 100215,
+    "GLU_PARAMETRIC_ERROR": 100216,
+    "GLU_DOMAIN_DISTANCE": 100217,
+    "GLU_OUTLINE_POLYGON": 100240,
+    "GLU_OUTLINE_PATCH": 100241,
+    "GLU_MAP1_TRIM_2": 100210,
+    "GLU_MAP1_TRIM_3": 100211,
+}
+C = NURBS_CONSTANTS
+FILL = 100012  # GLU_FILL
+METHODS = {
+    C["GLU_PATH_LENGTH"]: PATH_LENGTH,
+    C["GLU_PARAMETRIC_ERROR"]: PARAMETRIC_ERROR,
+    C["GLU_DOMAIN_DISTANCE"]: DOMAIN_DISTANCE,
+}
+SURFACE_TARGETS = {
+    GL["GL_MAP2_VERTEX_3"]: "vertex3",
+    GL["GL_MAP2_VERTEX_4"]: "vertex4",
+    GL["GL_MAP2_NORMAL"]: "normal",
+    GL["GL_MAP2_COLOR_4"]: "color4",
+    GL["GL_MAP2_TEXTURE_COORD_1"]: "texcoord1",
+    GL["GL_MAP2_TEXTURE_COORD_2"]: "texcoord2",
+    GL["GL_MAP2_TEXTURE_COORD_3"]: "texcoord3",
+    GL["GL_MAP2_TEXTURE_COORD_4"]: "texcoord4",
+}
+CURVE_TARGETS = {GL[k.replace("MAP2", "MAP1")]: v for k, v in ((n, SURFACE_TARGETS[GL[n]]) for n in (
+    "GL_MAP2_VERTEX_3", "GL_MAP2_VERTEX_4", "GL_MAP2_NORMAL", "GL_MAP2_COLOR_4",
+    "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2", "GL_MAP2_TEXTURE_COORD_3",
+    "GL_MAP2_TEXTURE_COORD_4"))}  # fmt: skip
+DIMENSIONS = {"vertex3": 3, "vertex4": 4, "normal": 3, "color4": 4}
+
+
+@dataclass
+class NurbsRenderer:
+    """libGLU's GLUnurbs: gluNewNurbsRenderer's properties (libnurbs/interface/glrenderer.cc)."""
+
+    sampling: Sampling = field(default_factory=Sampling)
+    display: int = FILL
+    culling: bool = False
+    auto_load: bool = True
+    smat: np.ndarray | None = None  # gluLoadSamplingMatrices' (auto_load off)
+    cmat: np.ndarray | None = None
+    kind: str | None = None  # "surface" or "curve" between its begin and end
+    maps: list = field(default_factory=list)
+
+
+def _renderer(function: str, nurb) -> NurbsRenderer:
+    if not isinstance(nurb, NurbsRenderer):
+        raise TypeError(
+            f"{function}: {nurb!r} is not a NURBS renderer; accepted: what gluNewNurbsRenderer returned"
+        )
+    return nurb
+
+
+def _column_major(m) -> np.ndarray:
+    return np.asarray(m, np.float64).reshape(4, 4).T
+
+
+def _matrices(clip_from_object: np.ndarray, viewport) -> tuple[np.ndarray, np.ndarray]:
+    """GLUnurbs::loadGLMatrices: the culling matrix (object to clip, for row vectors) and the
+    sampling one (x, y scaled to half the viewport in pixels, z dropped)."""
+    cmat = clip_from_object.T.astype(np.float32)
+    smat = cmat.copy()
+    smat[:, 0] *= np.float32(0.5 * viewport[2])
+    smat[:, 1] *= np.float32(0.5 * viewport[3])
+    smat[:, 2] = 0.0
+    return smat, cmat
+
+
+class GluNurbsCalls:
+    def gluNewNurbsRenderer(self) -> NurbsRenderer:
+        return NurbsRenderer()
+
+    def gluDeleteNurbsRenderer(self, nurb) -> None:
+        _renderer("gluDeleteNurbsRenderer", nurb)
+
+    def gluNurbsProperty(self, nurb, prop, value) -> None:
+        r = _renderer("gluNurbsProperty", nurb)
+        value = float(value)
+        if prop == C["GLU_AUTO_LOAD_MATRIX"]:
+            r.auto_load = value != 0.0
+        elif prop == C["GLU_CULLING"]:
+            r.culling = value != 0.0
+        elif prop == C["GLU_SAMPLING_METHOD"]:
+            if value not in METHODS:
+                raise unsupported(
+                    "gluNurbsProperty",
+                    f"GLU_SAMPLING_METHOD {value:g} (path length, parametric error and domain distance are)",
+                )
+            r.sampling.method = METHODS[value]
+        elif prop == C["GLU_SAMPLING_TOLERANCE"]:
+            r.sampling.tolerance = value
+        elif prop == C["GLU_PARAMETRIC_TOLERANCE"]:
+            r.sampling.error = value
+        elif prop == C["GLU_DISPLAY_MODE"]:
+            if value in (FILL, C["GLU_OUTLINE_PATCH"], C["GLU_OUTLINE_POLYGON"]):
+                r.display = int(value)  # libGLU ignores other values (GLU_INVALID_VALUE)
+        elif prop == C["GLU_U_STEP"]:
+            r.sampling.u_step = max(value, 0.0)
+        elif prop == C["GLU_V_STEP"]:
+            r.sampling.v_step = max(value, 0.0)
+        elif prop == C["GLU_NURBS_MODE"]:
+            if value == C["GLU_NURBS_TESSELLATOR"]:
+                raise unsupported("gluNurbsProperty", "GLU_NURBS_MODE GLU_NURBS_TESSELLATOR")
+        else:
+            raise ValueError(f"gluNurbsProperty: property {prop!r} is not a GLU NURBS property")
+
+    def gluGetNurbsProperty(self, nurb, prop, value=None) -> float:
+        r = _renderer("gluGetNurbsProperty", nurb)
+        methods = {v: k for k, v in METHODS.items()}
+        table = {
+            C["GLU_AUTO_LOAD_MATRIX"]: float(r.auto_load),
+            C["GLU_CULLING"]: float(r.culling),
+            C["GLU_SAMPLING_METHOD"]: float(methods[r.sampling.method]),
+            C["GLU_SAMPLING_TOLERANCE"]: r.sampling.tolerance,
+            C["GLU_PARAMETRIC_TOLERANCE"]: r.sampling.error,
+            C["GLU_DISPLAY_MODE"]: float(r.display),
+            C["GLU_U_STEP"]: r.sampling.u_step,
+            C["GLU_V_STEP"]: r.sampling.v_step,
+            C["GLU_NURBS_MODE"]: float(C["GLU_NURBS_RENDERER"]),
+        }
+        if prop not in table:
+            raise ValueError(f"gluGetNurbsProperty: property {prop!r} is not a GLU NURBS property")
+        if value is not None:
+            value[0] = table[prop]
+        return table[prop]
+
+    def gluLoadSamplingMatrices(self, nurb, model, projection, viewport) -> None:
+        r = _renderer("gluLoadSamplingMatrices", nurb)
+        r.smat, r.cmat = _matrices(_column_major(projection) @ _column_major(model), list(viewport))
+
+    def gluNurbsCallback(self, nurb, which, function) -> None:
+        raise unsupported("gluNurbsCallback", "NURBS callbacks")
+
+    def gluBeginSurface(self, nurb) -> None:
+        r = _renderer("gluBeginSurface", nurb)
+        r.kind, r.maps = "surface", []
+
+    def gluBeginCurve(self, nurb) -> None:
+        r = _renderer("gluBeginCurve", nurb)
+        r.kind, r.maps = "curve", []
+
+    def gluBeginTrim(self, nurb) -> None:
+        raise unsupported("gluBeginTrim", "trimming curves")
+
+    def gluEndTrim(self, nurb) -> None:
+        raise unsupported("gluEndTrim", "trimming curves")
+
+    def gluPwlCurve(self, nurb, *args) -> None:
+        raise unsupported("gluPwlCurve", "trimming curves")
+
+    def gluNurbsSurface(self, nurb, s_knots, t_knots, control, target, *rest) -> None:
+        r = _renderer("gluNurbsSurface", nurb)
+        if rest:  # the C spelling: (nurb, sCount, sKnots, tCount, tKnots, sStride, tStride, ctl, sOrder, tOrder, type)
+            raise TypeError("gluNurbsSurface: takes (nurb, sKnots, tKnots, control, type), PyOpenGL's form")
+        if r.kind == "curve":
+            raise unsupported("gluNurbsSurface", "a surface inside gluBeginCurve")
+        if target not in SURFACE_TARGETS:
+            raise unsupported(
+                "gluNurbsSurface",
+                f"map type {target!r} (the GL_MAP2_* vertex, normal, colour and texture maps are)",
+            )
+        control = np.asarray(control, np.float32)
+        s, t = np.asarray(s_knots, np.float32).ravel(), np.asarray(t_knots, np.float32).ravel()
+        if control.ndim != 3 or len(s) <= control.shape[0] or len(t) <= control.shape[1]:
+            raise ValueError(
+                "gluNurbsSurface: control must be (s count, t count, coordinates) with more knots than points each way"
+            )
+        if r.kind != "surface":  # outside begin/end libGLU draws it as its own surface
+            self.gluBeginSurface(r)
+            r.maps.append(nurbs.Map(SURFACE_TARGETS[target], (s, t), control))
+            return self.gluEndSurface(r)
+        r.maps.append(nurbs.Map(SURFACE_TARGETS[target], (s, t), control))
+
+    def gluNurbsCurve(self, nurb, knots, control, target, *rest) -> None:
+        r = _renderer("gluNurbsCurve", nurb)
+        if rest:
+            raise TypeError("gluNurbsCurve: takes (nurb, knots, control, type), PyOpenGL's form")
+        if r.kind == "surface":
+            raise unsupported("gluNurbsCurve", "a trimming curve (gluNurbsCurve inside gluBeginTrim)")
+        if target not in CURVE_TARGETS:
+            raise unsupported(
+                "gluNurbsCurve",
+                f"map type {target!r} (the GL_MAP1_* vertex, normal, colour and texture maps are)",
+            )
+        control = np.asarray(control, np.float32)
+        knots = np.asarray(knots, np.float32).ravel()
+        if control.ndim != 2 or len(knots) <= control.shape[0]:
+            raise ValueError(
+                "gluNurbsCurve: control must be (count, coordinates) with more knots than points"
+            )
+        if r.kind != "curve":
+            self.gluBeginCurve(r)
+            r.maps.append(nurbs.Map(CURVE_TARGETS[target], (knots,), control))
+            return self.gluEndCurve(r)
+        r.maps.append(nurbs.Map(CURVE_TARGETS[target], (knots,), control))
+
+    def gluEndSurface(self, nurb) -> None:
+        r = _renderer("gluEndSurface", nurb)
+        maps, r.kind, r.maps = r.maps, None, []
+        if r.display != FILL:
+            name = "GLU_OUTLINE_PATCH" if r.display == C["GLU_OUTLINE_PATCH"] else "GLU_OUTLINE_POLYGON"
+            raise unsupported("gluEndSurface", f"GLU_DISPLAY_MODE {name} (GLU_FILL is)")
+        self._draw_nurbs("gluEndSurface", r, maps, nurbs.surface)
+
+    def gluEndCurve(self, nurb) -> None:
+        r = _renderer("gluEndCurve", nurb)
+        maps, r.kind, r.maps = r.maps, None, []
+        self._draw_nurbs("gluEndCurve", r, maps, nurbs.curve)
+
+    def _draw_nurbs(self, function, r: NurbsRenderer, maps, tessellate) -> None:
+        if self.assembly.mode is not None:
+            return self.errors.record("GL_INVALID_OPERATION", f"{function} between glBegin and glEnd")
+        if GL["GL_AUTO_NORMAL"] in self.state.enabled:
+            raise unsupported(function, "GL_AUTO_NORMAL")
+        if r.auto_load or r.smat is None:
+            smat, cmat = _matrices(self.state.clip_from_object(), self.state.viewport)
+        else:
+            smat, cmat = r.smat, r.cmat
+        try:
+            primitives = tessellate(maps, r.sampling, smat, cmat, r.culling)
+        except nurbs.Unsupported as e:
+            raise unsupported(function, str(e)) from None
+        self._issue_nurbs(primitives)
+
+    def _issue_nurbs(self, primitives) -> None:
+        """Each primitive through glBegin/glEnd, per vertex what Mesa's glEvalCoord issues: the
+        attribute maps' values (normal, colour, texture coordinate), then the vertex."""
+        for mode, values in primitives:
+            calls = []
+            for target, v in values.items():
+                if target == "normal":
+                    calls.append((self.glNormal3f, v[:, :3]))
+                elif target == "color4":
+                    calls.append((self.glColor4f, v[:, :4]))
+                elif target.startswith("texcoord"):
+                    calls.append((getattr(self, f"glTexCoord{target[-1]}f"), v))
+            if "vertex4" in values:
+                calls.append((self.glVertex4f, values["vertex4"][:, :4]))
+            else:
+                calls.append((self.glVertex3f, values["vertex3"][:, :3]))
+            columns = [(f, a.astype(np.float32).tolist()) for f, a in calls]
+            self.glBegin(GL[mode])
+            for k in range(len(columns[-1][1])):
+                for f, a in columns:
+                    f(*a[k])
+            self.glEnd()

@@ -1,0 +1,86 @@
+"""Bezier pieces of B-splines and their evaluation, with numpy: the control points of each Bezier
+segment of a B-spline (blossoming, which gives the same points as libGLU's knot insertion), halves
+of a Bezier curve (de Casteljau), and the Bernstein evaluation of a Bezier patch or curve at many
+parameters at once (what a GL evaluator map computes for glEvalCoord)."""
+
+from __future__ import annotations
+
+from math import comb
+
+import numpy as np
+
+
+def breakpoints(knots: np.ndarray, order: int) -> list[float]:
+    """The distinct knots of the B-spline's valid range [knots[order-1], knots[n]] (n control
+    points), in order: the ends of its Bezier segments."""
+    n = len(knots) - order
+    lo, hi = float(knots[order - 1]), float(knots[n])
+    out: list[float] = []
+    for k in knots[order - 1 : n + 1]:
+        k = float(k)
+        if lo <= k <= hi and (not out or k > out[-1]):
+            out.append(k)
+    return out
+
+
+def _blossom(knots: np.ndarray, order: int, points: np.ndarray, span: int, args) -> np.ndarray:
+    """The B-spline's blossom at `args` (order-1 parameters) on knot span `span`
+    (knots[span] <= t < knots[span+1]), by de Boor's triangle with one argument per level."""
+    p = order - 1
+    d = [points[span - p + i].astype(np.float64) for i in range(p + 1)]
+    for r in range(1, p + 1):
+        t = args[r - 1]
+        for i in range(p, r - 1, -1):
+            k = span - p + i
+            denom = knots[k + p - r + 1] - knots[k]
+            alpha = 0.0 if denom == 0 else (t - knots[k]) / denom
+            d[i] = (1.0 - alpha) * d[i - 1] + alpha * d[i]
+    return d[p]
+
+
+def bezier_segments(knots, order: int, points: np.ndarray) -> list[np.ndarray]:
+    """The Bezier control points (order, ...) of each segment between consecutive breakpoints of
+    the B-spline with these knots and control points (axis 0 of `points`)."""
+    knots = np.asarray(knots, np.float64)
+    bps = breakpoints(knots, order)
+    n = len(knots) - order
+    segments = []
+    for a, b in zip(bps, bps[1:], strict=False):
+        span = max(i for i in range(order - 1, n) if knots[i] <= a and knots[i + 1] > a)
+        segments.append(
+            np.stack(
+                [_blossom(knots, order, points, span, [a] * (order - 1 - j) + [b] * j) for j in range(order)]
+            )
+        )
+    return segments
+
+
+def bernstein(order: int, t: np.ndarray) -> np.ndarray:
+    """The Bernstein basis of degree order-1 at the parameters t (in [0, 1]): shape (len(t), order)."""
+    t = np.asarray(t, np.float64)[:, None]
+    i = np.arange(order)[None, :]
+    binom = np.array([comb(order - 1, k) for k in range(order)], np.float64)[None, :]
+    return binom * t**i * (1.0 - t) ** (order - 1 - i)
+
+
+def evaluate_patch(points: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """The patch with control points (uorder, vorder, dim) at (u[k], v[k]), both in [0, 1]."""
+    bu = bernstein(points.shape[0], u)
+    bv = bernstein(points.shape[1], v)
+    return np.einsum("ki,kj,ijd->kd", bu, bv, points.astype(np.float64))
+
+
+def evaluate_curve(points: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """The curve with control points (order, dim) at u[k] in [0, 1]."""
+    return bernstein(points.shape[0], u) @ points.astype(np.float64)
+
+
+def split_curve(points: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
+    """The two halves of a Bezier curve (control points along axis 0) at parameter t (de Casteljau)."""
+    pts = points.astype(np.float64)
+    lower, upper = [pts[0]], [pts[-1]]
+    while len(pts) > 1:
+        pts = (1.0 - t) * pts[:-1] + t * pts[1:]
+        lower.append(pts[0])
+        upper.append(pts[-1])
+    return np.stack(lower), np.stack(upper[::-1])

@@ -1,0 +1,178 @@
+"""A GLU NURBS surface or curve as the primitives libGLU draws for it, evaluated: each map
+(gluNurbsSurface/gluNurbsCurve call) cut into Bezier pieces at its breakpoints
+(app/models/bezier.py), each piece sampled as libnurbs does (app/models/nurbs_sampling.py) and
+tessellated as its slicer does (app/models/nurbs_tessellation.py), then every map evaluated at the
+primitives' parameters as Mesa's glEvalCoord does: the parameter mapped into the piece's domain,
+the Bernstein sum. The patch order is libnurbs' (subdivider.cc: s outer, t inner, ascending)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from app.models import bezier
+from app.models.nurbs_sampling import (
+    DOMAIN_DISTANCE,
+    Sampling,
+    curve_step,
+    patch_steps,
+    sampling_points,
+)
+from app.models.nurbs_tessellation import mesh_rows, patch_primitives
+
+F = np.float32
+VERTEX_TARGETS = ("vertex4", "vertex3")  # Mesa evaluates GL_MAP2_VERTEX_4 when both are on
+
+
+@dataclass
+class Map:
+    """One gluNurbsSurface (two knot vectors) or gluNurbsCurve (one) call."""
+
+    target: str  # vertex3, vertex4, normal, color4, texcoord1..4
+    knots: tuple[np.ndarray, ...]
+    control: np.ndarray  # (s count[, t count], dim)
+
+    @property
+    def orders(self) -> tuple[int, ...]:
+        return tuple(len(k) - n for k, n in zip(self.knots, self.control.shape, strict=False))
+
+
+class Unsupported(ValueError):
+    """A surface the emulation does not tessellate as libGLU would (the caller names it)."""
+
+
+def _pieces_1d(knots, order, control):
+    bps = bezier.breakpoints(np.asarray(knots, np.float64), order)
+    return bps, bezier.bezier_segments(knots, order, control)
+
+
+def _surface_pieces(m: Map):
+    """The map's Bezier patches: s breakpoints, t breakpoints, patches[i][j] (so, to, dim) float32."""
+    so, to = m.orders
+    s_bps, rows = _pieces_1d(m.knots[0], so, m.control.astype(np.float64))
+    t_bps = bezier.breakpoints(np.asarray(m.knots[1], np.float64), to)
+    patches = []
+    for row in rows:  # row: (so, t count, dim); cut each along t
+        cut = bezier.bezier_segments(m.knots[1], to, np.swapaxes(row, 0, 1))
+        patches.append([np.swapaxes(c, 0, 1).astype(F) for c in cut])
+    return s_bps, t_bps, patches
+
+
+def _clipbits_reject(points: np.ndarray, cmat: np.ndarray) -> bool:
+    """Mapdesc::cullCheck's trivial reject: no control point inside one of the six clip planes."""
+    p = points.reshape(-1, points.shape[-1]).astype(F)
+    if p.shape[1] == 3:
+        p = np.concatenate([p, np.ones((len(p), 1), F)], axis=1)
+    c = p @ cmat.astype(F)
+    w = c[:, 3:4]
+    inside = np.where(w > 0, np.concatenate([c[:, :3] >= -w, c[:, :3] <= w], 1), False)
+    inside |= (w < 0) & np.concatenate([c[:, :3] >= w, c[:, :3] <= -w], 1)
+    inside |= w == 0
+    return not inside.any(axis=0).all()
+
+
+def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
+    """[(GL mode, {target: values (n, dim)})] for the maps of one gluBeginSurface/gluEndSurface."""
+    vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
+    if vertex is None:
+        return []
+    pieces = {m.target: _surface_pieces(m) for m in maps}
+    s_bps, t_bps, vpatches = pieces[vertex.target]
+    for target, (sb, tb, _) in pieces.items():
+        if sb != s_bps or tb != t_bps:
+            raise Unsupported(f"maps with different breakpoints ({target})")
+    if culling and all(
+        _clipbits_reject(np.stack([p for row in ps for p in row]), cmat)
+        for _, _, ps in [pieces[vertex.target]]
+    ):
+        return []
+    so, to = vertex.orders
+    out = []
+    for i in range(len(s_bps) - 1):
+        for j in range(len(t_bps) - 1):
+            u0, u1, v0, v1 = (F(x) for x in (s_bps[i], s_bps[i + 1], t_bps[j], t_bps[j + 1]))
+            patch = vpatches[i][j]
+            if culling and _clipbits_reject(patch, cmat):
+                continue
+            if sampling.method == DOMAIN_DISTANCE:
+                nu = max(1, int(F(F(sampling.u_step) * F(u1 - u0))))
+                nv = max(1, int(F(F(sampling.v_step) * F(v1 - v0))))
+                prims = mesh_rows(u0, u1, nu, v1, v0, nv)
+            else:
+                s, t = patch_steps(sampling_points(patch, smat), (float(u1 - u0), float(v1 - v0)), sampling)
+                if s.subdivide:
+                    raise Unsupported(
+                        "a patch libGLU would subdivide (more than GLU_U_STEP samples across it)"
+                    )
+                prims = patch_primitives(u0, u1, v0, v1, s, t, so == 2, to == 2)
+            for mode, uv in prims:
+                uv = np.array(uv, np.float64).reshape(-1, 2)
+                values = {}
+                for target, (_, _, ps) in pieces.items():
+                    uu = (uv[:, 0] - float(u0)) / (float(u1) - float(u0))
+                    vv = (uv[:, 1] - float(v0)) / (float(v1) - float(v0))
+                    values[target] = bezier.evaluate_patch(ps[i][j], uu, vv)
+                out.append((mode, values))
+    return out
+
+
+def curve(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
+    """[(GL_LINE_STRIP, {target: values})] for one gluBeginCurve/gluEndCurve: per Bezier segment a
+    glMapGrid1f + glEvalMesh1(GL_LINE) over the range libnurbs' samplingSplit (curvesub.cc) leaves."""
+    vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
+    if vertex is None:
+        return []
+    pieces = {m.target: _pieces_1d(m.knots[0], m.orders[0], m.control.astype(np.float64)) for m in maps}
+    bps, vsegs = pieces[vertex.target]
+    for target, (b, _) in pieces.items():
+        if b != bps:
+            raise Unsupported(f"maps with different breakpoints ({target})")
+    out = []
+    for i in range(len(bps) - 1):
+        a, b = F(bps[i]), F(bps[i + 1])
+        seg = vsegs[i].astype(F)
+        if culling and _clipbits_reject(seg, cmat):
+            continue
+        for lo, hi in _curve_ranges(seg, float(a), float(b), sampling, smat, 6):
+            step = _curve_step_of(seg, float(a), float(b), lo, hi, sampling, smat)
+            nu = 1 + int(F(F(hi - lo) / F(step)))
+            du = F(F(F(hi) - F(lo)) / F(nu))
+            us, u = [], F(lo)
+            for _ in range(nu + 1):
+                us.append(u)
+                u = F(u + du)
+            t = (np.array(us, np.float64) - float(a)) / (float(b) - float(a))
+            values = {k: bezier.evaluate_curve(segs[i], t) for k, (_, segs) in pieces.items()}
+            out.append(("GL_LINE_STRIP", values))
+    return out
+
+
+def _sub_segment(seg, a, b, lo, hi):
+    """The control points of the segment's piece over [lo, hi] (in its domain [a, b])."""
+    pts = seg.astype(np.float64)
+    if hi < b:
+        pts, _ = bezier.split_curve(pts, (hi - a) / (b - a))
+        b = hi
+    if lo > a:
+        _, pts = bezier.split_curve(pts, (lo - a) / (b - a))
+    return pts.astype(F)
+
+
+def _curve_step_of(seg, a, b, lo, hi, sampling, smat):
+    pts = _sub_segment(seg, a, b, lo, hi)
+    return curve_step(sampling_points(pts, smat), float(F(hi - lo)), sampling)[0]
+
+
+def _curve_ranges(seg, a, b, sampling, smat, subdivisions, lo=None, hi=None):
+    """samplingSplit's ranges: halved while the step is below the minimum, at most 6 times."""
+    lo = a if lo is None else lo
+    hi = b if hi is None else hi
+    pts = _sub_segment(seg, a, b, lo, hi)
+    _, split = curve_step(sampling_points(pts, smat), float(F(hi - lo)), sampling)
+    if split and subdivisions > 0:
+        mid = float(F(F(F(lo) + F(hi)) * F(0.5)))
+        return _curve_ranges(seg, a, b, sampling, smat, subdivisions - 1, lo, mid) + _curve_ranges(
+            seg, a, b, sampling, smat, subdivisions - 1, mid, hi
+        )
+    return [(lo, hi)]
