@@ -17,9 +17,11 @@ from app.models.nurbs_sampling import (
     Sampling,
     curve_step,
     patch_steps,
+    project,
     sampling_points,
+    sampling_transform,
 )
-from app.models.nurbs_tessellation import mesh_rows, patch_primitives
+from app.models.nurbs_tessellation import mesh_rows, patch_primitives, split_side, tessellate_sides
 
 F = np.float32
 VERTEX_TARGETS = ("vertex4", "vertex3")  # Mesa evaluates GL_MAP2_VERTEX_4 when both are on
@@ -100,12 +102,9 @@ def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
                 nv = max(1, int(F(F(sampling.v_step) * F(v1 - v0))))
                 prims = mesh_rows(u0, u1, nu, v1, v0, nv)
             else:
-                s, t = patch_steps(sampling_points(patch, smat), (float(u1 - u0), float(v1 - v0)), sampling)
-                if s.subdivide:
-                    raise Unsupported(
-                        "a patch libGLU would subdivide (more than GLU_U_STEP samples across it)"
-                    )
-                prims = patch_primitives(u0, u1, v0, v1, s, t, so == 2, to == 2)
+                prims = []
+                h = sampling_transform(patch, smat)
+                _sampling_split((u0, u1, v0, v1), h, [None] * 4, sampling, 6, 0, (so, to), prims)
             for mode, uv in prims:
                 uv = np.array(uv, np.float64).reshape(-1, 2)
                 values = {}
@@ -176,3 +175,48 @@ def _curve_ranges(seg, a, b, sampling, smat, subdivisions, lo=None, hi=None):
             seg, a, b, sampling, smat, subdivisions - 1, mid, hi
         )
     return [(lo, hi)]
+
+
+def _sampling_split(rect, h, sides, sampling, subdivisions, param, orders, out):
+    """Subdivider::samplingSplit for one untrimmed patch: the patch's steps; its unsampled sides
+    sampled at them; while libGLU's test asks for it (the s step below the U_STEP minimum, which
+    libnurbs' Patchlist reads for both directions), the rectangle and its sampling-space control
+    points `h` halved, t first and then alternating, the lower half first; at the end the slicer."""
+    u0, u1, v0, v1 = rect
+    s, t = patch_steps(project(h), (float(F(u1 - u0)), float(F(v1 - v0))), sampling)
+    sides = tessellate_sides(u0, u1, v0, v1, sides, s, t)
+    if not (s.subdivide and subdivisions > 0):
+        out += patch_primitives(u0, u1, v0, v1, s, t, orders[0] == 2, orders[1] == 2, sides)
+        return
+    param = 1 - param
+    bottom, right, top, left = sides
+    if param == 1:
+        mid = F(F(v0 + v1) * F(0.5))
+        lower_h, upper_h = _halves(h, 1, F(F(mid - v0) / F(v1 - v0)))
+        right_lo, right_hi = split_side(right, 1, mid)
+        left_hi, left_lo = split_side(left, 1, mid)
+        halves = [
+            ((u0, u1, v0, mid), lower_h, [bottom, right_lo, None, left_lo]),
+            ((u0, u1, mid, v1), upper_h, [None, right_hi, top, left_hi]),
+        ]
+    else:
+        mid = F(F(u0 + u1) * F(0.5))
+        lower_h, upper_h = _halves(h, 0, F(F(mid - u0) / F(u1 - u0)))
+        bottom_lo, bottom_hi = split_side(bottom, 0, mid)
+        top_hi, top_lo = split_side(top, 0, mid)
+        halves = [
+            ((u0, mid, v0, v1), lower_h, [bottom_lo, None, top_lo, left]),
+            ((mid, u1, v0, v1), upper_h, [bottom_hi, right, top_hi, None]),
+        ]
+    for r, hh, ss in halves:
+        _sampling_split(r, hh, ss, sampling, subdivisions - 1, param, orders, out)
+
+
+def _halves(h, axis, d):
+    """Mapdesc::subdivide: the patch's control points split at fraction d along `axis`."""
+    moved = np.moveaxis(h, axis, 0)
+    lower, upper = bezier.split_curve(moved, float(d))
+    return (
+        np.moveaxis(lower, 0, axis).astype(F),
+        np.moveaxis(upper, 0, axis).astype(F),
+    )

@@ -36,19 +36,28 @@ class Steps:
     subdivide: bool = False
 
 
-def sampling_points(points: np.ndarray, smat: np.ndarray) -> np.ndarray | None:
-    """Control points (..., 3 or 4: x y z [w]) through the sampling matrix (row vectors, as libnurbs
-    multiplies them) and projected (x/w, y/w); None where their w's signs differ (libnurbs then
-    falls back to the U/V step counts)."""
+def sampling_transform(points: np.ndarray, smat: np.ndarray) -> np.ndarray:
+    """Control points (..., 3 or 4: x y z [w]) through the sampling matrix, as homogeneous row
+    vectors (Mapdesc::xformSampling): what libnurbs subdivides."""
     p = points.astype(F)
     if p.shape[-1] == 3:
         p = np.concatenate([p, np.ones(p.shape[:-1] + (1,), F)], axis=-1)
-    h = (p @ smat.astype(F)).astype(F)
+    return (p @ smat.astype(F)).astype(F)
+
+
+def project(h: np.ndarray) -> np.ndarray | None:
+    """Mapdesc::project: (x/w, y/w, z/w); None where the w's signs differ (libnurbs then falls
+    back to the U/V step counts)."""
     w = h[..., 3]
     s = np.sign(w.flat[0])
     if np.any(np.sign(w) != s):
         return None
     return (h[..., :3] / w[..., None]).astype(F)
+
+
+def sampling_points(points: np.ndarray, smat: np.ndarray) -> np.ndarray | None:
+    """Control points in sampling space, projected: pixels from the viewport's centre."""
+    return project(sampling_transform(points, smat))
 
 
 def _velocity(p: np.ndarray, s_partial: int, t_partial: int, s_range: float, t_range: float):

@@ -44,9 +44,31 @@ def border(u0, u1, v0, v1, s: Steps, t: Steps):
     return bottom, right, top, left
 
 
-def patch_primitives(u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear: bool):
-    """What Slicer::slice_new draws for the rectangle [u0, u1] x [v0, v1]."""
-    bottom, right, top, left = border(u0, u1, v0, v1, s, t)
+def tessellate_sides(u0, u1, v0, v1, sides, s: Steps, t: Steps):
+    """Subdivider::tessellate: the sides still unsampled (None) sampled at these side steps."""
+    made = border(u0, u1, v0, v1, s, t)
+    return [made[k] if side is None else side for k, side in enumerate(sides)]
+
+
+def split_side(points, axis: int, value):
+    """Subdivider::arc_split for a straight side: its two pieces at `value` of coordinate `axis`,
+    sharing the vertex there (a new one when no vertex lies on it), in the side's direction."""
+    for k, p in enumerate(points):
+        if p[axis] == value:
+            return points[: k + 1], points[k:]
+    for k in range(len(points) - 1):
+        a, b = points[k][axis], points[k + 1][axis]
+        if (a - value) * (b - value) < 0:
+            new = list(points[k])
+            new[axis] = F(value)
+            return points[: k + 1] + [tuple(new)], [tuple(new)] + points[k + 1 :]
+    raise ValueError("the side does not cross the split")
+
+
+def patch_primitives(u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear: bool, sides=None):
+    """What Slicer::slice_new draws for the rectangle [u0, u1] x [v0, v1] with these sides
+    (bottom, right, top, left; the border trim when not given)."""
+    bottom, right, top, left = sides or border(u0, u1, v0, v1, s, t)
     du, dv = abs(s.step), abs(t.step)
     urange, vrange = F(F(u1) - F(u0)), F(F(v1) - F(v0))
     num_u = 2 if du > urange else 3 + int(F(urange / F(du)))

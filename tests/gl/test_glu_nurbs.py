@@ -60,7 +60,7 @@ def surface(gl, pts, knots=KNOTS, properties=(), normal_map=True, tknots=None):
     gl.gluDeleteNurbsRenderer(n)
 
 
-@pytest.mark.parametrize("tolerance", [50.0, 20.0, 5.0, 3.0])
+@pytest.mark.parametrize("tolerance", [50.0, 20.0, 5.0, 3.0, 1.0, 0.5])
 def test_a_hill_matches_libglu(tolerance):
     assert_matches(
         lambda gl: (lit(gl), surface(gl, hill(), properties=[("GLU_SAMPLING_TOLERANCE", tolerance)])),
