@@ -277,3 +277,12 @@ class GluNurbsCalls:
                 for f, a in columns:
                     f(*a[k])
             self.glEnd()
+        # What Mesa leaves current after evaluating an attribute map is zero (measured: colour
+        # (0, 0, 0, 0), normal (0, 0, 0), texture coordinate (0, 0, 0, 1)), not the last value
+        targets = {t for _, values in primitives for t in values}
+        if "normal" in targets:
+            self.glNormal3f(0.0, 0.0, 0.0)
+        if "color4" in targets:
+            self.glColor4f(0.0, 0.0, 0.0, 0.0)
+        if any(t.startswith("texcoord") for t in targets):
+            self.glTexCoord4f(0.0, 0.0, 0.0, 1.0)

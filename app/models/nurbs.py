@@ -160,7 +160,8 @@ def _sub_segment(seg, a, b, lo, hi):
 
 def _curve_step_of(seg, a, b, lo, hi, sampling, smat):
     pts = _sub_segment(seg, a, b, lo, hi)
-    return curve_step(sampling_points(pts, smat), float(F(hi - lo)), sampling)[0]
+    # Curvelist::getstepsize starts from the range: never a step longer than the piece
+    return min(curve_step(sampling_points(pts, smat), float(F(hi - lo)), sampling)[0], float(F(hi - lo)))
 
 
 def _curve_ranges(seg, a, b, sampling, smat, subdivisions, lo=None, hi=None):

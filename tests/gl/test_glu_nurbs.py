@@ -9,6 +9,8 @@ import numpy as np
 import pytest
 from lighting_harness import assert_matches, camera
 
+import app
+
 KNOTS = (0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0)
 
 
@@ -66,3 +68,198 @@ def test_a_hill_matches_libglu(tolerance):
         lambda gl: (lit(gl), surface(gl, hill(), properties=[("GLU_SAMPLING_TOLERANCE", tolerance)])),
         (32, 32),
     )
+
+
+def test_molehill_s_display_list_matches_libglu():
+    """molehill's way: the surfaces compiled into a list (the tessellation is the compile time's),
+    the normal map the control points themselves, GL_NORMALIZE on."""
+
+    def program(gl):
+        lit(gl)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.7, 0.0, 0.1, 1.0))
+        surface(gl, hill(), properties=[("GLU_SAMPLING_TOLERANCE", 5.0)])
+        gl.glEndList()
+        gl.glCallList(lst)
+
+    assert_matches(program, (32, 32))
+
+
+@pytest.mark.parametrize("tolerance", [50.0, 10.0, 2.0])
+def test_a_b_spline_of_several_patches_matches_libglu(tolerance):
+    props = [("GLU_SAMPLING_TOLERANCE", tolerance)]
+    assert_matches(lambda gl: (lit(gl), surface(gl, wave(), WAVE_KNOTS, props)), (32, 32))
+
+
+@pytest.mark.parametrize(
+    "properties",
+    [
+        [("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR")],
+        [("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR"), ("GLU_PARAMETRIC_TOLERANCE", 0.1)],
+        [("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE")],
+        [("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 7.0), ("GLU_V_STEP", 3.0)],
+        [("GLU_U_STEP", 5.0), ("GLU_V_STEP", 8.0), ("GLU_SAMPLING_TOLERANCE", 1.0)],
+    ],
+    ids=["parametric", "parametric-fine", "domain", "domain-steps", "path-steps"],
+)
+def test_sampling_methods_match_libglu(properties):
+    assert_matches(lambda gl: (lit(gl), surface(gl, hill(), properties=properties)), (32, 32))
+
+
+def test_a_rational_surface_matches_libglu():
+    """GL_MAP2_VERTEX_4: homogeneous control points, weights that pull the middle up."""
+    pts = np.concatenate([hill(), np.ones((4, 4, 1), np.float32)], axis=2)
+    pts[1:3, 1:3] *= 2.5  # weight 2.5 on the middle points (homogeneous: x w, y w, z w, w)
+
+    def program(gl):
+        lit(gl)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluBeginSurface(n)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_NORMAL)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, pts, gl.GL_MAP2_VERTEX_4)
+        gl.gluEndSurface(n)
+
+    assert_matches(program, (32, 32))
+
+
+def test_colour_and_texture_maps_match_libglu():
+    """An unlit surface coloured by a GL_MAP2_COLOR_4 map, then one textured through a
+    GL_MAP2_TEXTURE_COORD_2 map with GL_NEAREST (texel fetches exact)."""
+    colours = np.random.default_rng(3).random((4, 4, 4)).astype(np.float32)
+    texcoords = np.stack(np.meshgrid(np.linspace(0, 2, 4), np.linspace(0, 3, 4), indexing="ij"), -1)
+
+    def program(gl):
+        camera(gl, 14.0)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glRotatef(-40.0, 1.0, 0.0, 0.0)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluBeginSurface(n)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, colours, gl.GL_MAP2_COLOR_4)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(2.0), gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(n)
+        image = (np.indices((4, 4)).sum(0) % 2 * 255).astype(np.uint8).repeat(3).reshape(4, 4, 3)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 4, 4, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, image)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTranslatef(0.0, 0.0, -4.0)
+        gl.gluBeginSurface(n)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, texcoords.astype(np.float32), gl.GL_MAP2_TEXTURE_COORD_2)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(-2.0), gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(n)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+
+    assert_matches(program, (32, 32))
+
+
+def curve_scene(gl, properties=(), knots=(0, 0, 0, 0, 1, 2, 3, 3, 3, 3)):
+    camera(gl, 6.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glColor3f(1.0, 0.8, 0.2)
+    pts = np.array(
+        [[-2, -1.5, 0], [-1.5, 2, 0], [0, -2, 0], [0.5, 2, 0], [1.5, -1, 0], [2, 1.5, 0]], np.float32
+    )
+    n = gl.gluNewNurbsRenderer()
+    for name, value in properties:
+        gl.gluNurbsProperty(n, getattr(gl, name), value if not isinstance(value, str) else getattr(gl, value))
+    gl.gluBeginCurve(n)
+    gl.gluNurbsCurve(n, np.array(knots, np.float32), pts, gl.GL_MAP1_VERTEX_3)
+    gl.gluEndCurve(n)
+
+
+@pytest.mark.parametrize(
+    "properties",
+    [
+        [],
+        [("GLU_SAMPLING_TOLERANCE", 5.0)],
+        [("GLU_SAMPLING_TOLERANCE", 0.5)],
+        [("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR")],
+        [("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 4.0)],
+    ],
+    ids=["default", "tolerance-5", "subdivided", "parametric", "domain"],
+)
+def test_curves_match_libglu(properties):
+    assert_matches(lambda gl: curve_scene(gl, properties), (32, 32))
+
+
+def test_culling_drops_a_surface_outside_the_view():
+    def program(gl):
+        lit(gl)
+        surface(gl, hill(), properties=[("GLU_CULLING", 1.0)])  # inside: drawn
+        gl.glTranslatef(40.0, 0.0, 0.0)
+        surface(gl, hill(), properties=[("GLU_CULLING", 1.0)])  # outside: culled
+
+    assert_matches(program, (32, 32))
+
+
+def test_sampling_matrices_loaded_by_hand_match_libglu():
+    """GLU_AUTO_LOAD_MATRIX off and gluLoadSamplingMatrices with a viewport four times the
+    window's: a finer tessellation than the window's own would give."""
+
+    def program(gl):
+        lit(gl)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluNurbsProperty(n, gl.GLU_AUTO_LOAD_MATRIX, 0.0)
+        model = gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+        projection = gl.glGetFloatv(gl.GL_PROJECTION_MATRIX)
+        gl.gluLoadSamplingMatrices(n, model, projection, (0, 0, 128, 128))
+        gl.gluBeginSurface(n)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_NORMAL)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(n)
+
+    assert_matches(program, (32, 32))
+
+
+def test_properties_read_back_as_libglu_reports_them():
+    with app.headless((8, 8), backend="auto", fixed_function="emulated") as gl:
+        n = gl.gluNewNurbsRenderer()
+        assert gl.gluGetNurbsProperty(n, gl.GLU_SAMPLING_TOLERANCE) == 50.0
+        assert gl.gluGetNurbsProperty(n, gl.GLU_SAMPLING_METHOD) == gl.GLU_PATH_LENGTH
+        assert gl.gluGetNurbsProperty(n, gl.GLU_DISPLAY_MODE) == gl.GLU_FILL
+        assert gl.gluGetNurbsProperty(n, gl.GLU_U_STEP) == 100.0
+        assert gl.gluGetNurbsProperty(n, gl.GLU_AUTO_LOAD_MATRIX) == 1.0
+        assert gl.gluGetNurbsProperty(n, gl.GLU_CULLING) == 0.0
+        gl.gluNurbsProperty(n, gl.GLU_SAMPLING_TOLERANCE, 7.5)
+        gl.gluNurbsProperty(n, gl.GLU_SAMPLING_METHOD, gl.GLU_DOMAIN_DISTANCE)
+        gl.gluNurbsProperty(n, gl.GLU_V_STEP, 12.0)
+        gl.gluNurbsProperty(n, gl.GLU_CULLING, 1.0)
+        assert gl.gluGetNurbsProperty(n, gl.GLU_SAMPLING_TOLERANCE) == 7.5
+        assert gl.gluGetNurbsProperty(n, gl.GLU_SAMPLING_METHOD) == gl.GLU_DOMAIN_DISTANCE
+        assert gl.gluGetNurbsProperty(n, gl.GLU_V_STEP) == 12.0
+        assert gl.gluGetNurbsProperty(n, gl.GLU_CULLING) == 1.0
+        gl.gluDeleteNurbsRenderer(n)
+        assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+@pytest.mark.parametrize(
+    "call, named",
+    [
+        (lambda gl, n: gl.gluBeginTrim(n), "gluBeginTrim"),
+        (
+            lambda gl, n: gl.gluNurbsProperty(n, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR),
+            "GLU_NURBS_TESSELLATOR",
+        ),
+        (
+            lambda gl, n: (
+                gl.gluNurbsProperty(n, gl.GLU_DISPLAY_MODE, gl.GLU_OUTLINE_POLYGON),
+                surface_on(gl, n),
+            ),
+            "GLU_OUTLINE_POLYGON",
+        ),
+    ],
+    ids=["trim", "tessellator", "outline-polygon"],
+)
+def test_what_the_emulation_refuses_is_named(call, named):
+    with app.headless((8, 8), backend="auto", fixed_function="emulated") as gl:
+        n = gl.gluNewNurbsRenderer()
+        with pytest.raises(NotImplementedError, match=named):
+            call(gl, n)
+
+
+def surface_on(gl, n):
+    gl.gluBeginSurface(n)
+    gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_VERTEX_3)
+    gl.gluEndSurface(n)
