@@ -5,7 +5,7 @@ drawn through glBegin/glNormal/glColor/glTexCoord/glVertex with the values Mesa'
 compute, so it goes where libGLU's goes: into the batch, or into the display list being compiled.
 
 Not emulated, refused by name: trimming (gluBeginTrim, gluPwlCurve), GLU_NURBS_TESSELLATOR and its
-callbacks, GLU_OUTLINE_POLYGON, patches libGLU would subdivide for sampling, GL_AUTO_NORMAL."""
+callbacks, GL_AUTO_NORMAL."""
 
 from __future__ import annotations
 
@@ -37,9 +37,14 @@ NURBS_CONSTANTS = {
     "GLU_OUTLINE_PATCH": 100241,
     "GLU_MAP1_TRIM_2": 100210,
     "GLU_MAP1_TRIM_3": 100211,
+    "GLU_NURBS_ERROR": 100103,
+    "GLU_NURBS_BEGIN": 100164,
+    "GLU_NURBS_VERTEX": 100165,
+    "GLU_NURBS_END": 100169,
 }
 C = NURBS_CONSTANTS
 FILL = 100012  # GLU_FILL
+DISPLAY = {FILL: "fill", C["GLU_OUTLINE_POLYGON"]: "polygon", C["GLU_OUTLINE_PATCH"]: "patch"}
 METHODS = {
     C["GLU_PATH_LENGTH"]: PATH_LENGTH,
     C["GLU_PARAMETRIC_ERROR"]: PARAMETRIC_ERROR,
@@ -74,6 +79,13 @@ class NurbsRenderer:
     cmat: np.ndarray | None = None
     kind: str | None = None  # "surface" or "curve" between its begin and end
     maps: list = field(default_factory=list)
+
+
+@dataclass
+class _Current:
+    color: tuple
+    normal: tuple
+    texcoord: tuple
 
 
 def _renderer(function: str, nurb) -> NurbsRenderer:
@@ -230,10 +242,20 @@ class GluNurbsCalls:
     def gluEndSurface(self, nurb) -> None:
         r = _renderer("gluEndSurface", nurb)
         maps, r.kind, r.maps = r.maps, None, []
-        if r.display != FILL:
-            name = "GLU_OUTLINE_PATCH" if r.display == C["GLU_OUTLINE_PATCH"] else "GLU_OUTLINE_POLYGON"
-            raise unsupported("gluEndSurface", f"GLU_DISPLAY_MODE {name} (GLU_FILL is)")
-        self._draw_nurbs("gluEndSurface", r, maps, nurbs.surface)
+        display = DISPLAY[r.display]
+        # libGLU sets both polygon modes for the surface (glsurfeval.cc: polymode), GL_FILL for
+        # GLU_FILL, and puts back the front and back modes it read before (endmap2f)
+        saved = self.state.polygon_mode
+        wanted = GL["GL_FILL"] if display == "fill" else GL["GL_LINE"]
+        always = self.lists.compiling is not None  # a list keeps libGLU's calls
+        if always or saved != (wanted, wanted):
+            self.glPolygonMode(GL["GL_FRONT_AND_BACK"], wanted)
+        try:
+            self._draw_nurbs("gluEndSurface", r, maps, lambda *a: nurbs.surface(*a, display=display))
+        finally:
+            if always or saved != (wanted, wanted):
+                self.glPolygonMode(GL["GL_FRONT"], saved[0])
+                self.glPolygonMode(GL["GL_BACK"], saved[1])
 
     def gluEndCurve(self, nurb) -> None:
         r = _renderer("gluEndCurve", nurb)
@@ -258,6 +280,8 @@ class GluNurbsCalls:
     def _issue_nurbs(self, primitives) -> None:
         """Each primitive through glBegin/glEnd, per vertex what Mesa's glEvalCoord issues: the
         attribute maps' values (normal, colour, texture coordinate), then the vertex."""
+        current = self.current
+        before = _Current(current.color, current.normal, tuple(current.texcoord))
         for mode, values in primitives:
             calls = []
             for target, v in values.items():
@@ -277,12 +301,8 @@ class GluNurbsCalls:
                 for f, a in columns:
                     f(*a[k])
             self.glEnd()
-        # What Mesa leaves current after evaluating an attribute map is zero (measured: colour
-        # (0, 0, 0, 0), normal (0, 0, 0), texture coordinate (0, 0, 0, 1)), not the last value
-        targets = {t for _, values in primitives for t in values}
-        if "normal" in targets:
-            self.glNormal3f(0.0, 0.0, 0.0)
-        if "color4" in targets:
-            self.glColor4f(0.0, 0.0, 0.0, 0.0)
-        if any(t.startswith("texcoord") for t in targets):
-            self.glTexCoord4f(0.0, 0.0, 0.0, 1.0)
+        # GL's evaluators do not change the current values (Mesa saves and restores its vertex
+        # around each glEvalCoord): put back what was current (in a list its view, so what it left
+        # unknown stays unknown and the list does not set it)
+        current.load(before.color, before.normal)
+        current.set_texcoord(before.texcoord)

@@ -21,7 +21,14 @@ from app.models.nurbs_sampling import (
     sampling_points,
     sampling_transform,
 )
-from app.models.nurbs_tessellation import mesh_rows, patch_primitives, split_side, tessellate_sides
+from app.models.nurbs_tessellation import (
+    Refused,
+    mesh_rows,
+    outline_patch,
+    patch_primitives,
+    split_side,
+    tessellate_sides,
+)
 
 F = np.float32
 VERTEX_TARGETS = ("vertex4", "vertex3")  # Mesa evaluates GL_MAP2_VERTEX_4 when both are on
@@ -74,8 +81,9 @@ def _clipbits_reject(points: np.ndarray, cmat: np.ndarray) -> bool:
     return not inside.any(axis=0).all()
 
 
-def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
-    """[(GL mode, {target: values (n, dim)})] for the maps of one gluBeginSurface/gluEndSurface."""
+def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool, display: str = "fill"):
+    """[(GL mode, {target: values (n, dim)})] for the maps of one gluBeginSurface/gluEndSurface;
+    `display` fill, polygon (GLU_OUTLINE_POLYGON) or patch (GLU_OUTLINE_PATCH)."""
     vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
     if vertex is None:
         return []
@@ -97,14 +105,17 @@ def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
             patch = vpatches[i][j]
             if culling and _clipbits_reject(patch, cmat):
                 continue
-            if sampling.method == DOMAIN_DISTANCE:
+            if sampling.method == DOMAIN_DISTANCE and display != "patch":
                 nu = max(1, int(F(F(sampling.u_step) * F(u1 - u0))))
                 nv = max(1, int(F(F(sampling.v_step) * F(v1 - v0))))
-                prims = mesh_rows(u0, u1, nu, v1, v0, nv)
+                prims = mesh_rows(u0, u1, nu, v1, v0, nv, display == "polygon")
             else:
                 prims = []
                 h = sampling_transform(patch, smat)
-                _sampling_split((u0, u1, v0, v1), h, [None] * 4, sampling, 6, 0, (so, to), prims)
+                try:
+                    _sampling_split((u0, u1, v0, v1), h, [None] * 4, sampling, 6, 0, (so, to), prims, display)
+                except Refused as e:
+                    raise Unsupported(str(e)) from None
             for mode, uv in prims:
                 uv = np.array(uv, np.float64).reshape(-1, 2)
                 values = {}
@@ -178,7 +189,7 @@ def _curve_ranges(seg, a, b, sampling, smat, subdivisions, lo=None, hi=None):
     return [(lo, hi)]
 
 
-def _sampling_split(rect, h, sides, sampling, subdivisions, param, orders, out):
+def _sampling_split(rect, h, sides, sampling, subdivisions, param, orders, out, display="fill"):
     """Subdivider::samplingSplit for one untrimmed patch: the patch's steps; its unsampled sides
     sampled at them; while libGLU's test asks for it (the s step below the U_STEP minimum, which
     libnurbs' Patchlist reads for both directions), the rectangle and its sampling-space control
@@ -186,8 +197,12 @@ def _sampling_split(rect, h, sides, sampling, subdivisions, param, orders, out):
     u0, u1, v0, v1 = rect
     s, t = patch_steps(project(h), (float(F(u1 - u0)), float(F(v1 - v0))), sampling)
     sides = tessellate_sides(u0, u1, v0, v1, sides, s, t)
+    if display == "patch":  # outlined before any subdivision
+        out += outline_patch(sides)
+        return
     if not (s.subdivide and subdivisions > 0):
-        out += patch_primitives(u0, u1, v0, v1, s, t, orders[0] == 2, orders[1] == 2, sides)
+        lines = display == "polygon"
+        out += patch_primitives(u0, u1, v0, v1, s, t, orders[0] == 2, orders[1] == 2, sides, lines)
         return
     param = 1 - param
     bottom, right, top, left = sides
@@ -210,7 +225,7 @@ def _sampling_split(rect, h, sides, sampling, subdivisions, param, orders, out):
             ((mid, u1, v0, v1), upper_h, [bottom_hi, right, top_hi, None]),
         ]
     for r, hh, ss in halves:
-        _sampling_split(r, hh, ss, sampling, subdivisions - 1, param, orders, out)
+        _sampling_split(r, hh, ss, sampling, subdivisions - 1, param, orders, out, display)
 
 
 def _halves(h, axis, d):

@@ -14,6 +14,7 @@ from app.models.nurbs_sampling import Steps
 
 F = np.float32
 FAN, QSTRIP, TSTRIP = "GL_TRIANGLE_FAN", "GL_QUAD_STRIP", "GL_TRIANGLE_STRIP"
+LSTRIP = "GL_LINE_STRIP"
 
 
 def _nsteps(extent, rate) -> int:
@@ -65,9 +66,16 @@ def split_side(points, axis: int, value):
     raise ValueError("the side does not cross the split")
 
 
-def patch_primitives(u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear: bool, sides=None):
+class Refused(ValueError):
+    """A case libGLU draws in a way the emulation does not reproduce (the caller names it)."""
+
+
+def patch_primitives(
+    u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear: bool, sides=None, lines=False
+):
     """What Slicer::slice_new draws for the rectangle [u0, u1] x [v0, v1] with these sides
-    (bottom, right, top, left; the border trim when not given)."""
+    (bottom, right, top, left; the border trim when not given). `lines`: GLU_OUTLINE_POLYGON,
+    whose fans GL outlines (libGLU sets GL_LINE) and whose interior mesh libGLU draws as lines."""
     bottom, right, top, left = sides or border(u0, u1, v0, v1, s, t)
     du, dv = abs(s.step), abs(t.step)
     urange, vrange = F(F(u1) - F(u0)), F(F(v1) - F(v0))
@@ -84,7 +92,7 @@ def patch_primitives(u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear:
         else:
             _rect_aux(top, bottom, left, right, out)
     else:
-        _rect_gen(u0, u1, v0, v1, bottom, right, top, left, num_u - 2, num_v - 2, out)
+        _rect_gen(u0, u1, v0, v1, bottom, right, top, left, num_u - 2, num_v - 2, out, lines)
     return out
 
 
@@ -131,7 +139,7 @@ def _rect_aux(top, bot, left, right, out):
     out.append((QSTRIP, strip))
 
 
-def _rect_gen(u0, u1, v0, v1, bottom, right, top, left, n_u, n_v, out):
+def _rect_gen(u0, u1, v0, v1, bottom, right, top, left, n_u, n_v, out, lines=False):
     """triangulateRectGen: n_u x n_v interior grid lines, fans from each side to the nearest one,
     and the interior through the evaluator's mesh."""
     u_step = F(F(F(u1) - F(u0)) / F(n_u + 1))
@@ -149,7 +157,8 @@ def _rect_gen(u0, u1, v0, v1, bottom, right, top, left, n_u, n_v, out):
     _v_strip([p[1] for p in left][::-1], F(u0), v_val, u_val[0], out)
     _v_strip(v_val, u_val[-1], [p[1] for p in right], F(u1), out)
     if n_u > 1 and n_v > 1:
-        _eval_mesh(u_val[0], u_val[-1], n_u - 1, v_val[-1], v_val[0], n_v - 1, out)
+        mesh = _mesh_lines if lines else _eval_mesh
+        mesh(u_val[0], u_val[-1], n_u - 1, v_val[-1], v_val[0], n_v - 1, out)
 
 
 def _u_strip(upper, v_upper, lower, v_lower, out):
@@ -210,9 +219,34 @@ def _eval_mesh(u1, u2, nu, v1, v2, nv, out):
         v = F(v + dv)
 
 
-def mesh_rows(u1, u2, nu, v1, v2, nv):
+def _mesh_lines(u1, u2, nu, v1, v2, nv, out):
+    """Backend::surfmesh with wireframe quads (libnurbs is built with NOWIREFRAME, so
+    glEvalMesh2(GL_LINE)) as Mesa runs it: a line strip along each grid row, then along each
+    column, u and v summed in float."""
+    du = F(F(F(u2) - F(u1)) / F(nu))
+    dv = F(F(F(v2) - F(v1)) / F(nv))
+    us, u = [], F(u1)
+    for _ in range(nu + 1):
+        us.append(u)
+        u = F(u + du)
+    vs, v = [], F(v1)
+    for _ in range(nv + 1):
+        vs.append(v)
+        v = F(v + dv)
+    out += [(LSTRIP, [(u, v) for u in us]) for v in vs]
+    out += [(LSTRIP, [(u, v) for v in vs]) for u in us]
+
+
+def outline_patch(sides):
+    """Subdivider::outline for GLU_OUTLINE_PATCH: each side of the border trim as a line strip, its
+    points last to first, the sides walked backwards from the bottom."""
+    bottom, right, top, left = sides
+    return [(LSTRIP, side[::-1]) for side in (bottom, left, top, right)]
+
+
+def mesh_rows(u1, u2, nu, v1, v2, nv, lines=False):
     """The domain-distance path's mesh (subdivider.cc's untrimmed optimisation): the same evaluator
-    mesh over the whole patch, v from its upper end down."""
+    mesh over the whole patch, v from its upper end down (lines for GLU_OUTLINE_POLYGON)."""
     out: list = []
-    _eval_mesh(u1, u2, nu, v1, v2, nv, out)
+    (_mesh_lines if lines else _eval_mesh)(u1, u2, nu, v1, v2, nv, out)
     return out

@@ -131,6 +131,7 @@ def test_colour_and_texture_maps_match_libglu():
 
     def program(gl):
         camera(gl, 14.0)
+        gl.glColor4f(1.0, 1.0, 1.0, 1.0)  # set once: Mesa's fresh context slips (see below)
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         gl.glRotatef(-40.0, 1.0, 0.0, 0.0)
@@ -242,15 +243,9 @@ def test_properties_read_back_as_libglu_reports_them():
             lambda gl, n: gl.gluNurbsProperty(n, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR),
             "GLU_NURBS_TESSELLATOR",
         ),
-        (
-            lambda gl, n: (
-                gl.gluNurbsProperty(n, gl.GLU_DISPLAY_MODE, gl.GLU_OUTLINE_POLYGON),
-                surface_on(gl, n),
-            ),
-            "GLU_OUTLINE_POLYGON",
-        ),
+        (lambda gl, n: gl.gluNurbsCallback(n, gl.GLU_NURBS_BEGIN, print), "callbacks"),
     ],
-    ids=["trim", "tessellator", "outline-polygon"],
+    ids=["trim", "tessellator", "callback"],
 )
 def test_what_the_emulation_refuses_is_named(call, named):
     with app.headless((8, 8), backend="auto", fixed_function="emulated") as gl:
@@ -263,3 +258,84 @@ def surface_on(gl, n):
     gl.gluBeginSurface(n)
     gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_VERTEX_3)
     gl.gluEndSurface(n)
+
+
+@pytest.mark.parametrize(
+    "properties",
+    [
+        [("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH")],
+        [("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"), ("GLU_SAMPLING_TOLERANCE", 2.0)],
+        [("GLU_DISPLAY_MODE", "GLU_OUTLINE_POLYGON")],
+        [("GLU_DISPLAY_MODE", "GLU_OUTLINE_POLYGON"), ("GLU_SAMPLING_TOLERANCE", 5.0)],
+        [("GLU_DISPLAY_MODE", "GLU_OUTLINE_POLYGON"), ("GLU_SAMPLING_TOLERANCE", 1.0)],
+        [
+            ("GLU_DISPLAY_MODE", "GLU_OUTLINE_POLYGON"),
+            ("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"),
+            ("GLU_U_STEP", 6.0),
+            ("GLU_V_STEP", 4.0),
+        ],
+        [("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH"), ("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE")],
+    ],
+    ids=[
+        "patch",
+        "patch-fine",
+        "polygon-coarse",
+        "polygon",
+        "polygon-subdivided",
+        "polygon-domain",
+        "patch-domain",
+    ],
+)
+def test_outline_display_modes_match_libglu(properties):
+    def program(gl):
+        lit(gl)
+        surface(gl, hill(), properties=properties)
+        surface(gl, wave(), WAVE_KNOTS, properties)
+
+    assert_matches(program, (32, 32))
+
+
+def test_a_surface_is_filled_whatever_the_polygon_mode_and_the_mode_comes_back():
+    """libGLU sets GL_FILL on both faces for the surface and restores what it read: the line mode
+    the program set applies to the quad after it, in immediate mode and from a list."""
+
+    def program(gl):
+        lit(gl)
+        gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        surface(gl, hill(), properties=[("GLU_SAMPLING_TOLERANCE", 5.0)])
+        gl.glEndList()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        gl.glCallList(lst)  # back to (GL_LINE, GL_FILL), the modes at compile time
+        gl.glNormal3f(0.0, 0.0, 1.0)  # Mesa's normal after a normal map slips (see below)
+        gl.glRectf(-3.0, -3.0, 3.0, -1.0)
+        gl.glTranslatef(0.0, 0.0, 2.0)
+        surface(gl, hill(-2.0))
+
+    assert_matches(program, (32, 32))
+
+
+def test_the_current_colour_after_a_colour_map_is_the_one_before():
+    """GL's evaluators leave the current values alone (Mesa saves and restores its vertex around
+    each glEvalCoord). Mesa slips where its vertex layout changes: with a normal map its current
+    normal becomes the colour's red, green and blue, and a colour map after a three-component
+    colour (or none) leaves zeros; the emulation keeps what GL specifies (README)."""
+    colours = np.random.default_rng(3).random((4, 4, 4)).astype(np.float32)
+    seen = {}
+    for pipeline in ("emulated", "native"):
+        with app.headless((8, 8), backend="auto", fixed_function=pipeline) as gl:
+            camera(gl, 14.0)
+            gl.glColor4f(0.2, 0.4, 0.6, 1.0)  # four components: Mesa's layout unchanged
+            gl.glNormal3f(0.0, 0.6, 0.8)
+            n = gl.gluNewNurbsRenderer()
+            gl.gluBeginSurface(n)
+            gl.gluNurbsSurface(n, KNOTS, KNOTS, colours, gl.GL_MAP2_COLOR_4)
+            gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_VERTEX_3)
+            gl.gluEndSurface(n)
+            seen[pipeline] = np.concatenate(
+                [gl.glGetFloatv(gl.GL_CURRENT_NORMAL), gl.glGetFloatv(gl.GL_CURRENT_COLOR)]
+            )
+            assert gl.glGetError() == gl.GL_NO_ERROR
+    np.testing.assert_allclose(seen["emulated"], seen["native"], atol=1e-6)
+    np.testing.assert_allclose(seen["emulated"], [0.0, 0.6, 0.8, 0.2, 0.4, 0.6, 1.0], atol=1e-6)
