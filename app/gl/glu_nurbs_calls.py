@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.enums import GL
+from app.gl.batch import LIT, LIT_TEX, TEXTURED
 from app.gl.commands import unsupported
 from app.models import nurbs
 from app.models.nurbs_sampling import DOMAIN_DISTANCE, PARAMETRIC_ERROR, PATH_LENGTH, Sampling
@@ -278,29 +279,31 @@ class GluNurbsCalls:
         self._issue_nurbs(primitives)
 
     def _issue_nurbs(self, primitives) -> None:
-        """Each primitive through glBegin/glEnd, per vertex what Mesa's glEvalCoord issues: the
-        attribute maps' values (normal, colour, texture coordinate), then the vertex."""
-        current = self.current
+        """Each primitive to assembly as one array of vertices, per vertex what Mesa's glEvalCoord
+        issues: the attribute maps' values (normal, colour, texture coordinate) in the layout's
+        columns, the current values in the others, then the vertex."""
+        current, assembly = self.current, self.assembly
         before = _Current(current.color, current.normal, tuple(current.texcoord))
         for mode, values in primitives:
-            calls = []
-            for target, v in values.items():
-                if target == "normal":
-                    calls.append((self.glNormal3f, v[:, :3]))
-                elif target == "color4":
-                    calls.append((self.glColor4f, v[:, :4]))
-                elif target.startswith("texcoord"):
-                    calls.append((getattr(self, f"glTexCoord{target[-1]}f"), v))
-            if "vertex4" in values:
-                calls.append((self.glVertex4f, values["vertex4"][:, :4]))
-            else:
-                calls.append((self.glVertex3f, values["vertex3"][:, :3]))
-            columns = [(f, a.astype(np.float32).tolist()) for f, a in calls]
-            self.glBegin(GL[mode])
-            for k in range(len(columns[-1][1])):
-                for f, a in columns:
-                    f(*a[k])
-            self.glEnd()
+            assembly.begin(GL[mode])
+            layout = assembly.layout
+            tail = np.array(current.values, dtype=np.float32)
+            vertex = values.get("vertex4", values.get("vertex3"))
+            rows = np.empty((len(vertex), 4 + tail.size), np.float32)
+            rows[:, 4:] = tail
+            rows[:, 3] = 1.0
+            rows[:, : vertex.shape[1]] = vertex
+            lit = layout in (LIT, LIT_TEX)
+            if "normal" in values:
+                at = 4 if lit else 8  # the normal's columns (app/gl/batch.py)
+                rows[:, at : at + 3] = values["normal"][:, :3]
+            if "color4" in values and not lit:
+                rows[:, 4:8] = values["color4"][:, :4]
+            coords = next((v for t, v in values.items() if t.startswith("texcoord")), None)
+            if coords is not None and layout in TEXTURED:
+                rows[:, -4:] = (0.0, 0.0, 0.0, 1.0)
+                rows[:, -4 : -4 + coords.shape[1]] = coords
+            assembly.end(vertices=rows)
         # GL's evaluators do not change the current values (Mesa saves and restores its vertex
         # around each glEvalCoord): put back what was current (in a list its view, so what it left
         # unknown stays unknown and the list does not set it)

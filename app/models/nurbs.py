@@ -22,7 +22,6 @@ from app.models.nurbs_sampling import (
     sampling_transform,
 )
 from app.models.nurbs_tessellation import (
-    Refused,
     mesh_rows,
     outline_patch,
     patch_primitives,
@@ -112,18 +111,18 @@ def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool, disp
             else:
                 prims = []
                 h = sampling_transform(patch, smat)
-                try:
-                    _sampling_split((u0, u1, v0, v1), h, [None] * 4, sampling, 6, 0, (so, to), prims, display)
-                except Refused as e:
-                    raise Unsupported(str(e)) from None
-            for mode, uv in prims:
-                uv = np.array(uv, np.float64).reshape(-1, 2)
-                values = {}
-                for target, (_, _, ps) in pieces.items():
-                    uu = (uv[:, 0] - float(u0)) / (float(u1) - float(u0))
-                    vv = (uv[:, 1] - float(v0)) / (float(v1) - float(v0))
-                    values[target] = bezier.evaluate_patch(ps[i][j], uu, vv)
-                out.append((mode, values))
+                _sampling_split((u0, u1, v0, v1), h, [None] * 4, sampling, 6, 0, (so, to), prims, display)
+            if not prims:
+                continue
+            # every primitive's parameters evaluated at once, then cut back into primitives
+            lengths = [len(uv) for _, uv in prims]
+            uv = np.array([p for _, ps in prims for p in ps], np.float64).reshape(-1, 2)
+            uu = (uv[:, 0] - float(u0)) / (float(u1) - float(u0))
+            vv = (uv[:, 1] - float(v0)) / (float(v1) - float(v0))
+            evaluated = {t: bezier.evaluate_patch(ps[i][j], uu, vv) for t, (_, _, ps) in pieces.items()}
+            ends = np.cumsum(lengths)
+            for (mode, _), end, n in zip(prims, ends, lengths, strict=True):
+                out.append((mode, {t: v[end - n : end] for t, v in evaluated.items()}))
     return out
 
 

@@ -66,10 +66,6 @@ def split_side(points, axis: int, value):
     raise ValueError("the side does not cross the split")
 
 
-class Refused(ValueError):
-    """A case libGLU draws in a way the emulation does not reproduce (the caller names it)."""
-
-
 def patch_primitives(
     u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear: bool, sides=None, lines=False
 ):
