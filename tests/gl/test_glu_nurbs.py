@@ -339,3 +339,66 @@ def test_the_current_colour_after_a_colour_map_is_the_one_before():
             assert gl.glGetError() == gl.GL_NO_ERROR
     np.testing.assert_allclose(seen["emulated"], seen["native"], atol=1e-6)
     np.testing.assert_allclose(seen["emulated"], [0.0, 0.6, 0.8, 0.2, 0.4, 0.6, 1.0], atol=1e-6)
+
+
+def ribbon(nu, nv):
+    pts = np.zeros((nu, nv, 3), np.float32)
+    for u in range(nu):
+        for v in range(nv):
+            pts[u, v] = (6.0 * u / (nu - 1) - 3.0, 6.0 * v / (nv - 1) - 3.0, 2.0 * np.cos(u + 0.7 * v))
+    return pts
+
+
+@pytest.mark.parametrize(
+    "so, to, tolerance",
+    [(3, 4, 50.0), (3, 4, 4.0), (2, 4, 50.0), (2, 4, 3.0), (4, 2, 50.0), (4, 2, 3.0), (2, 2, 10.0)],
+)
+def test_orders_and_linear_directions_match_libglu(so, to, tolerance):
+    """Quadratic and linear directions (libGLU's slicer picks its rectangle split by linearity)."""
+    nu, nv = so + 1, to + 2
+    s_knots = tuple([0.0] * so + [1.0] * (nu - so) + [2.0] * so)
+    t_knots = tuple([0.0] * to + [1.0, 2.0] + [3.0] * to)
+
+    def program(gl):
+        lit(gl)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluNurbsProperty(n, gl.GLU_SAMPLING_TOLERANCE, tolerance)
+        gl.gluBeginSurface(n)
+        gl.gluNurbsSurface(n, s_knots, t_knots, ribbon(nu, nv), gl.GL_MAP2_VERTEX_3)
+        gl.gluNurbsSurface(n, s_knots, t_knots, ribbon(nu, nv), gl.GL_MAP2_NORMAL)
+        gl.gluEndSurface(n)
+
+    assert_matches(program, (32, 32))
+
+
+def test_uniform_unclamped_knots_match_libglu():
+    knots = tuple(float(k) for k in range(9))  # 5 points, order 4: the valid range [3, 5]
+    pts = ribbon(5, 5)
+    assert_matches(lambda gl: (lit(gl), surface(gl, pts, knots, [("GLU_SAMPLING_TOLERANCE", 4.0)])), (32, 32))
+
+
+def test_a_fine_multi_patch_surface_in_a_larger_window_matches_libglu():
+    props = [("GLU_SAMPLING_TOLERANCE", 1.5)]
+    assert_matches(lambda gl: (lit(gl), surface(gl, wave(), WAVE_KNOTS, props)), (64, 64))
+
+
+def test_coloured_and_rational_curves_match_libglu():
+    knots = np.array((0, 0, 0, 1, 1, 1), np.float32)  # quadratic: a rational arc
+    arc = np.array([[1, 0, 0, 1], [1, 1, 0, 1], [0, 2, 0, 2]], np.float32) * np.array([[1], [0.7071], [1]], np.float32)
+    colours = np.array([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]], np.float32)
+
+    def program(gl):
+        camera(gl, 4.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluNurbsProperty(n, gl.GLU_SAMPLING_TOLERANCE, 2.0)
+        gl.gluBeginCurve(n)
+        gl.gluNurbsCurve(n, knots, colours, gl.GL_MAP1_COLOR_4)
+        gl.gluNurbsCurve(n, knots, arc, gl.GL_MAP1_VERTEX_4)
+        gl.gluEndCurve(n)
+        gl.glColor4f(1.0, 1.0, 0.0, 1.0)
+        gl.glTranslatef(-1.0, -0.5, 0.0)
+        gl.gluNurbsCurve(n, knots, arc[:, :3] / arc[:, 3:], gl.GL_MAP1_VERTEX_3)  # outside begin/end
+
+    assert_matches(program, (32, 32))
