@@ -5,7 +5,7 @@ drawn through glBegin/glNormal/glColor/glTexCoord/glVertex with the values Mesa'
 compute, so it goes where libGLU's goes: into the batch, or into the display list being compiled.
 
 Not emulated, refused by name: trimming (gluBeginTrim, gluPwlCurve), GLU_NURBS_TESSELLATOR and its
-callbacks, GL_AUTO_NORMAL."""
+callbacks."""
 
 from __future__ import annotations
 
@@ -65,7 +65,9 @@ CURVE_TARGETS = {GL[k.replace("MAP2", "MAP1")]: v for k, v in ((n, SURFACE_TARGE
     "GL_MAP2_VERTEX_3", "GL_MAP2_VERTEX_4", "GL_MAP2_NORMAL", "GL_MAP2_COLOR_4",
     "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2", "GL_MAP2_TEXTURE_COORD_3",
     "GL_MAP2_TEXTURE_COORD_4"))}  # fmt: skip
-DIMENSIONS = {"vertex3": 3, "vertex4": 4, "normal": 3, "color4": 4}
+# GL_AUTO_NORMAL: Mesa's evaluators derive the normal from the vertex map (glEnable'd here so
+# NURBS surfaces can use it; GL's own evaluators share it)
+NURBS_CAPS = {GL["GL_AUTO_NORMAL"]}
 
 
 @dataclass
@@ -247,12 +249,18 @@ class GluNurbsCalls:
         # libGLU sets both polygon modes for the surface (glsurfeval.cc: polymode), GL_FILL for
         # GLU_FILL, and puts back the front and back modes it read before (endmap2f)
         saved = self.state.polygon_mode
+        auto_normal = GL["GL_AUTO_NORMAL"] in self.state.enabled
         wanted = GL["GL_FILL"] if display == "fill" else GL["GL_LINE"]
         always = self.lists.compiling is not None  # a list keeps libGLU's calls
         if always or saved != (wanted, wanted):
             self.glPolygonMode(GL["GL_FRONT_AND_BACK"], wanted)
         try:
-            self._draw_nurbs("gluEndSurface", r, maps, lambda *a: nurbs.surface(*a, display=display))
+            self._draw_nurbs(
+                "gluEndSurface",
+                r,
+                maps,
+                lambda *a: nurbs.surface(*a, display=display, auto_normal=auto_normal),
+            )
         finally:
             if always or saved != (wanted, wanted):
                 self.glPolygonMode(GL["GL_FRONT"], saved[0])
@@ -266,8 +274,6 @@ class GluNurbsCalls:
     def _draw_nurbs(self, function, r: NurbsRenderer, maps, tessellate) -> None:
         if self.assembly.mode is not None:
             return self.errors.record("GL_INVALID_OPERATION", f"{function} between glBegin and glEnd")
-        if GL["GL_AUTO_NORMAL"] in self.state.enabled:
-            raise unsupported(function, "GL_AUTO_NORMAL")
         if r.auto_load or r.smat is None:
             smat, cmat = _matrices(self.state.clip_from_object(), self.state.viewport)
         else:

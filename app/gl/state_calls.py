@@ -10,6 +10,7 @@ from app.gl.client_arrays import ARRAYS as CLIENT_ARRAYS
 from app.gl.clip_planes import CLIP_PLANE_CAPS, MAX_CLIP_PLANES
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.fragment_ops import FRAGMENT_CAPS
+from app.gl.glu_nurbs_calls import NURBS_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
 
 # Capabilities the emulation implements.
@@ -23,6 +24,7 @@ CAPABILITIES = {
     *FRAGMENT_CAPS,
     *CLIP_PLANE_CAPS,
     *LIGHTING_CAPABILITIES,
+    *NURBS_CAPS,
 }
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])

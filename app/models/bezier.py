@@ -84,3 +84,21 @@ def split_curve(points: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
         lower.append(pts[0])
         upper.append(pts[-1])
     return np.stack(lower), np.stack(upper[::-1])
+
+
+def patch_normals(points: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """GL_AUTO_NORMAL's normals as Mesa computes them: the cross product of the patch's partial
+    derivatives in u and v (for homogeneous points the numerators of the quotient rule), normalised,
+    zero where it vanishes."""
+    p = points.astype(np.float64)
+    uo, vo = p.shape[0], p.shape[1]
+    value = evaluate_patch(p, u, v)
+    du = np.zeros_like(value) if uo < 2 else evaluate_patch((uo - 1) * (p[1:] - p[:-1]), u, v)
+    dv = np.zeros_like(value) if vo < 2 else evaluate_patch((vo - 1) * (p[:, 1:] - p[:, :-1]), u, v)
+    if p.shape[2] == 4:
+        w = value[:, 3:4]
+        du = du[:, :3] * w - du[:, 3:4] * value[:, :3]
+        dv = dv[:, :3] * w - dv[:, 3:4] * value[:, :3]
+    n = np.cross(du[:, :3], dv[:, :3])
+    length = np.linalg.norm(n, axis=1, keepdims=True)
+    return np.divide(n, length, out=np.zeros_like(n), where=length > 0)

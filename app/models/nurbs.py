@@ -80,9 +80,18 @@ def _clipbits_reject(points: np.ndarray, cmat: np.ndarray) -> bool:
     return not inside.any(axis=0).all()
 
 
-def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool, display: str = "fill"):
+def surface(
+    maps: list[Map],
+    sampling: Sampling,
+    smat,
+    cmat,
+    culling: bool,
+    display: str = "fill",
+    auto_normal: bool = False,
+):
     """[(GL mode, {target: values (n, dim)})] for the maps of one gluBeginSurface/gluEndSurface;
-    `display` fill, polygon (GLU_OUTLINE_POLYGON) or patch (GLU_OUTLINE_PATCH)."""
+    `display` fill, polygon (GLU_OUTLINE_POLYGON) or patch (GLU_OUTLINE_PATCH); `auto_normal`:
+    GL_AUTO_NORMAL on, whose normals replace a normal map's (Mesa computes them last)."""
     vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
     if vertex is None:
         return []
@@ -120,6 +129,8 @@ def surface(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool, disp
             uu = (uv[:, 0] - float(u0)) / (float(u1) - float(u0))
             vv = (uv[:, 1] - float(v0)) / (float(v1) - float(v0))
             evaluated = {t: bezier.evaluate_patch(ps[i][j], uu, vv) for t, (_, _, ps) in pieces.items()}
+            if auto_normal:
+                evaluated["normal"] = bezier.patch_normals(patch, uu, vv)
             ends = np.cumsum(lengths)
             for (mode, _), end, n in zip(prims, ends, lengths, strict=True):
                 out.append((mode, {t: v[end - n : end] for t, v in evaluated.items()}))

@@ -385,7 +385,9 @@ def test_a_fine_multi_patch_surface_in_a_larger_window_matches_libglu():
 
 def test_coloured_and_rational_curves_match_libglu():
     knots = np.array((0, 0, 0, 1, 1, 1), np.float32)  # quadratic: a rational arc
-    arc = np.array([[1, 0, 0, 1], [1, 1, 0, 1], [0, 2, 0, 2]], np.float32) * np.array([[1], [0.7071], [1]], np.float32)
+    arc = np.array([[1, 0, 0, 1], [1, 1, 0, 1], [0, 2, 0, 2]], np.float32) * np.array(
+        [[1], [0.7071], [1]], np.float32
+    )
     colours = np.array([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1]], np.float32)
 
     def program(gl):
@@ -400,5 +402,32 @@ def test_coloured_and_rational_curves_match_libglu():
         gl.glColor4f(1.0, 1.0, 0.0, 1.0)
         gl.glTranslatef(-1.0, -0.5, 0.0)
         gl.gluNurbsCurve(n, knots, arc[:, :3] / arc[:, 3:], gl.GL_MAP1_VERTEX_3)  # outside begin/end
+
+    assert_matches(program, (32, 32))
+
+
+@pytest.mark.parametrize("rational", [False, True])
+@pytest.mark.parametrize("normal_map", [False, True])
+def test_auto_normal_surfaces_match_libglu(rational, normal_map):
+    """GL_AUTO_NORMAL: Mesa's normals from the vertex map's partial derivatives (replacing a normal
+    map's), for a polynomial and a rational surface."""
+
+    def program(gl):
+        lit(gl)
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        pts = hill()
+        n = gl.gluNewNurbsRenderer()
+        gl.gluNurbsProperty(n, gl.GLU_SAMPLING_TOLERANCE, 5.0)
+        gl.gluBeginSurface(n)
+        if normal_map:
+            gl.gluNurbsSurface(n, KNOTS, KNOTS, wave(4), gl.GL_MAP2_NORMAL)
+        if rational:
+            h = np.concatenate([pts, np.ones((4, 4, 1), np.float32)], axis=2)
+            h[1:3, 1:3] *= 2.0
+            gl.gluNurbsSurface(n, KNOTS, KNOTS, h, gl.GL_MAP2_VERTEX_4)
+        else:
+            gl.gluNurbsSurface(n, KNOTS, KNOTS, pts, gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(n)
+        gl.glDisable(gl.GL_AUTO_NORMAL)
 
     assert_matches(program, (32, 32))
