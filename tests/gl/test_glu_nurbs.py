@@ -431,3 +431,59 @@ def test_auto_normal_surfaces_match_libglu(rational, normal_map):
         gl.glDisable(gl.GL_AUTO_NORMAL)
 
     assert_matches(program, (32, 32))
+
+
+def test_flat_and_ruled_patches_under_parametric_error_match_libglu():
+    """The parametric-error branches where a second derivative vanishes: a flat cubic patch (all
+    of them: only the twist decides) and one curved in u only."""
+    flat = np.zeros((4, 4, 3), np.float32)
+    ruled = np.zeros((4, 4, 3), np.float32)
+    for u in range(4):
+        for v in range(4):
+            flat[u, v] = (2.0 * u - 3.0, 2.0 * v - 3.0 + 0.4 * u * v, 0.0)
+            ruled[u, v] = (2.0 * u - 3.0, 2.0 * v - 3.0, 3.0 * (u in (1, 2)))
+    props = [("GLU_SAMPLING_METHOD", "GLU_PARAMETRIC_ERROR"), ("GLU_PARAMETRIC_TOLERANCE", 0.2)]
+
+    def program(gl):
+        lit(gl)
+        gl.glNormal3f(0.0, 0.3, 0.95)
+        surface(gl, flat, properties=props, normal_map=False)
+        gl.glTranslatef(0.0, 0.0, 2.0)
+        surface(gl, ruled, properties=props, normal_map=False)
+
+    assert_matches(program, (32, 32))
+
+
+def test_a_surface_reaching_behind_the_eye_matches_libglu():
+    """Control points on both sides of the eye: their w's signs differ, so libGLU samples by the
+    U/V step counts instead (GL clips what is behind)."""
+    pts = hill()
+    pts[3, :, 2] = 20.0  # the far row pulled past the eye (the camera sits at z = 14)
+
+    def program(gl):
+        lit(gl)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0.0, 0.0, -14.0)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        surface(gl, pts, properties=[("GLU_U_STEP", 6.0), ("GLU_V_STEP", 5.0)], normal_map=False)
+
+    assert_matches(program, (32, 32))
+
+
+@pytest.mark.parametrize(
+    "knots",
+    [
+        (0.0, 0.0, 0.0, 1.0, 0.5, 1.0, 1.0, 1.0),  # decreasing
+        (0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0),  # multiplicity 5 > order 4
+        (1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0),  # empty valid range
+    ],
+    ids=["decreasing", "multiplicity", "empty-range"],
+)
+def test_invalid_knots_draw_nothing_as_libglu(knots):
+    def program(gl):
+        lit(gl)
+        surface(gl, hill(), knots=KNOTS)  # drawn
+        gl.glTranslatef(0.0, 0.0, 3.0)
+        surface(gl, hill(), knots=knots)  # libGLU reports it to the error callback, draws nothing
+
+    assert_matches(program, (32, 32))
