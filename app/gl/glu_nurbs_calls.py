@@ -274,8 +274,10 @@ class GluNurbsCalls:
     def _draw_nurbs(self, function, r: NurbsRenderer, maps, tessellate) -> None:
         if self.assembly.mode is not None:
             return self.errors.record("GL_INVALID_OPERATION", f"{function} between glBegin and glEnd")
-        if r.auto_load or r.smat is None:
+        if r.auto_load:
             smat, cmat = _matrices(self.state.clip_from_object(), self.state.viewport)
+        elif r.smat is None:  # never loaded: libnurbs' identity matrices (Mapdesc::identify)
+            smat = cmat = np.eye(4, dtype=np.float32)
         else:
             smat, cmat = r.smat, r.cmat
         try:

@@ -487,3 +487,20 @@ def test_invalid_knots_draw_nothing_as_libglu(knots):
         surface(gl, hill(), knots=knots)  # libGLU reports it to the error callback, draws nothing
 
     assert_matches(program, (32, 32))
+
+
+def test_auto_load_off_without_matrices_samples_in_object_space_as_libglu():
+    """GLU_AUTO_LOAD_MATRIX off and no gluLoadSamplingMatrices: libnurbs' identity matrices, the
+    tolerance in object units (and culling against the unit cube)."""
+
+    def program(gl):
+        lit(gl)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluNurbsProperty(n, gl.GLU_AUTO_LOAD_MATRIX, 0.0)
+        gl.gluNurbsProperty(n, gl.GLU_SAMPLING_TOLERANCE, 0.5)
+        gl.gluBeginSurface(n)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_NORMAL)
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(n)
+
+    assert_matches(program, (32, 32))
