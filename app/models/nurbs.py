@@ -128,7 +128,9 @@ def surface(
         for _, _, ps in [pieces[vertex.target]]
     ):
         return []
-    so, to = vertex.orders
+    # the slicer's linear directions are read from the first map given (the head of libnurbs'
+    # patch list: its quilts are prepended, then its patches again)
+    so, to = maps[0].orders
     out = []
     for i in range(len(s_bps) - 1):
         for j in range(len(t_bps) - 1):
