@@ -67,7 +67,8 @@ def evaluate_patch(points: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarr
     """The patch with control points (uorder, vorder, dim) at (u[k], v[k]), both in [0, 1]."""
     bu = bernstein(points.shape[0], u)
     bv = bernstein(points.shape[1], v)
-    return np.einsum("ki,kj,ijd->kd", bu, bv, points.astype(np.float64))
+    weights = (bu[:, :, None] * bv[:, None, :]).reshape(len(bu), -1)
+    return weights @ points.astype(np.float64).reshape(weights.shape[1], -1)
 
 
 def evaluate_curve(points: np.ndarray, u: np.ndarray) -> np.ndarray:

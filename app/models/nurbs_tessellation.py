@@ -199,20 +199,25 @@ def _strip(a, b, pa, pb, out):
             j, most = k, pb(b[k - 1])
 
 
+def _sums(start, step, n) -> np.ndarray:
+    """start, start + step, ... (n values) summed one by one in float32, as a C loop's x += step."""
+    terms = np.full(n, F(step), F)
+    terms[0] = F(start)
+    return np.cumsum(terms, dtype=F)
+
+
 def _eval_mesh(u1, u2, nu, v1, v2, nv, out):
     """glMapGrid2d(nu, u1, u2, nv, v1, v2) and glEvalMesh2(GL_FILL, 0, nu, 0, nv) as Mesa runs
     them: per row a triangle strip of (u, v), (u, v + dv), u and v summed in float."""
     du = F(F(F(u2) - F(u1)) / F(nu))
     dv = F(F(F(v2) - F(v1)) / F(nv))
-    v = F(v1)
-    for _ in range(nv):
-        strip, u = [], F(u1)
-        vv = F(v + dv)
-        for _ in range(nu + 1):
-            strip += [(u, v), (u, vv)]
-            u = F(u + du)
+    us = _sums(u1, du, nu + 1)
+    for v in _sums(v1, dv, nv):
+        strip = np.empty((2 * (nu + 1), 2), F)
+        strip[:, 0] = np.repeat(us, 2)
+        strip[0::2, 1] = v
+        strip[1::2, 1] = F(v + dv)
         out.append((TSTRIP, strip))
-        v = F(v + dv)
 
 
 def _mesh_lines(u1, u2, nu, v1, v2, nv, out):
