@@ -45,6 +45,7 @@ NURBS_CONSTANTS = {
 }
 C = NURBS_CONSTANTS
 FILL = 100012  # GLU_FILL
+NURBS_ERROR1 = 100251  # GLU_NURBS_ERROR1: "spline order un-supported"
 DISPLAY = {FILL: "fill", C["GLU_OUTLINE_POLYGON"]: "polygon", C["GLU_OUTLINE_PATCH"]: "patch"}
 METHODS = {
     C["GLU_PATH_LENGTH"]: PATH_LENGTH,
@@ -82,6 +83,15 @@ class NurbsRenderer:
     cmat: np.ndarray | None = None
     kind: str | None = None  # "surface" or "curve" between its begin and end
     maps: list = field(default_factory=list)
+    error_callback: object = None  # gluNurbsCallback(GLU_NURBS_ERROR)
+
+    def valid(self, knots, order: int) -> bool:
+        """libGLU drops a map whose knots are invalid, reporting GLU_NURBS_ERROR1 + n - 1 to the
+        error callback (NurbsTessellator::do_check_knots)."""
+        error = nurbs.knot_error(knots, order)
+        if error and self.error_callback is not None:
+            self.error_callback(NURBS_ERROR1 + error - 1)
+        return error == 0
 
 
 @dataclass
@@ -177,7 +187,10 @@ class GluNurbsCalls:
         r.smat, r.cmat = _matrices(_column_major(projection) @ _column_major(model), list(viewport))
 
     def gluNurbsCallback(self, nurb, which, function) -> None:
-        raise unsupported("gluNurbsCallback", "NURBS callbacks")
+        r = _renderer("gluNurbsCallback", nurb)
+        if which != C["GLU_NURBS_ERROR"]:
+            raise unsupported("gluNurbsCallback", f"callback {which!r} (GLU_NURBS_ERROR is)")
+        r.error_callback = function
 
     def gluBeginSurface(self, nurb) -> None:
         r = _renderer("gluBeginSurface", nurb)
@@ -213,6 +226,8 @@ class GluNurbsCalls:
             raise ValueError(
                 "gluNurbsSurface: control must be (s count, t count, coordinates) with more knots than points each way"
             )
+        if not (r.valid(s, len(s) - control.shape[0]) and r.valid(t, len(t) - control.shape[1])):
+            return
         if r.kind != "surface":  # outside begin/end libGLU draws it as its own surface
             self.gluBeginSurface(r)
             r.maps.append(nurbs.Map(SURFACE_TARGETS[target], (s, t), control))
@@ -236,6 +251,8 @@ class GluNurbsCalls:
             raise ValueError(
                 "gluNurbsCurve: control must be (count, coordinates) with more knots than points"
             )
+        if not r.valid(knots, len(knots) - control.shape[0]):
+            return
         if r.kind != "curve":
             self.gluBeginCurve(r)
             r.maps.append(nurbs.Map(CURVE_TARGETS[target], (knots,), control))

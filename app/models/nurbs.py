@@ -46,25 +46,29 @@ class Map:
         return tuple(len(k) - n for k, n in zip(self.knots, self.control.shape, strict=False))
 
 
-def knots_valid(knots, order: int) -> bool:
-    """Knotvector::validate: an order libnurbs handles (1 to 24), at least 2 x order knots, a
-    non-empty valid range, no decreasing knot, no interior multiplicity above the order (within
-    libnurbs' 1e-5). libGLU draws nothing of a surface or curve with one invalid map."""
+def knot_error(knots, order: int) -> int:
+    """Knotvector::validate: 0 for a valid knot vector, else libnurbs' error number (1: an order it
+    does not handle, 2: fewer than 2 x order knots, 3: an empty valid range, 4: a decreasing knot,
+    5: a multiplicity above the order, within its 1e-5); GLU reports GLU_NURBS_ERROR1 + n - 1."""
     k = np.asarray(knots, np.float32)
     n = len(k)
-    if not 1 <= order <= 24 or n < 2 * order:
-        return False
-    if k[n - 1 - (order - 1)] - k[order - 1] < 1e-5 or np.any(k[1:] < k[:-1]):
-        return False
+    if not 1 <= order <= 24:
+        return 1
+    if n < 2 * order:
+        return 2
+    if k[n - 1 - (order - 1)] - k[order - 1] < 1e-5:
+        return 3
+    if np.any(k[1:] < k[:-1]):
+        return 4
     multi = 1
     for i in range(n - 1, 0, -1):
         if k[i] - k[i - 1] < 1e-5:
             multi += 1
             continue
         if multi > order:
-            return False
+            return 5
         multi = 1
-    return multi <= order
+    return 5 if multi > order else 0
 
 
 class Unsupported(ValueError):
@@ -114,9 +118,7 @@ def surface(
     `display` fill, polygon (GLU_OUTLINE_POLYGON) or patch (GLU_OUTLINE_PATCH); `auto_normal`:
     GL_AUTO_NORMAL on, whose normals replace a normal map's (Mesa computes them last)."""
     vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
-    if vertex is None or not all(
-        knots_valid(k, o) for m in maps for k, o in zip(m.knots, m.orders, strict=True)
-    ):
+    if vertex is None:
         return []
     pieces = {m.target: _surface_pieces(m) for m in maps}
     s_bps, t_bps, vpatches = pieces[vertex.target]
@@ -166,7 +168,7 @@ def curve(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
     """[(GL_LINE_STRIP, {target: values})] for one gluBeginCurve/gluEndCurve: per Bezier segment a
     glMapGrid1f + glEvalMesh1(GL_LINE) over the range libnurbs' samplingSplit (curvesub.cc) leaves."""
     vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
-    if vertex is None or not all(knots_valid(m.knots[0], m.orders[0]) for m in maps):
+    if vertex is None:
         return []
     pieces = {m.target: _pieces_1d(m.knots[0], m.orders[0], m.control.astype(np.float64)) for m in maps}
     bps, vsegs = pieces[vertex.target]

@@ -243,7 +243,7 @@ def test_properties_read_back_as_libglu_reports_them():
             lambda gl, n: gl.gluNurbsProperty(n, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR),
             "GLU_NURBS_TESSELLATOR",
         ),
-        (lambda gl, n: gl.gluNurbsCallback(n, gl.GLU_NURBS_BEGIN, print), "callbacks"),
+        (lambda gl, n: gl.gluNurbsCallback(n, gl.GLU_NURBS_BEGIN, print), "gluNurbsCallback"),
     ],
     ids=["trim", "tessellator", "callback"],
 )
@@ -479,14 +479,32 @@ def test_a_surface_reaching_behind_the_eye_matches_libglu():
     ],
     ids=["decreasing", "multiplicity", "empty-range"],
 )
-def test_invalid_knots_draw_nothing_as_libglu(knots):
+def test_invalid_knots_drop_the_map_as_libglu(knots):
     def program(gl):
         lit(gl)
         surface(gl, hill(), knots=KNOTS)  # drawn
         gl.glTranslatef(0.0, 0.0, 3.0)
-        surface(gl, hill(), knots=knots)  # libGLU reports it to the error callback, draws nothing
+        surface(gl, hill(), knots=knots)  # both maps dropped: nothing drawn
+        gl.glTranslatef(0.0, 0.0, -6.0)
+        gl.glNormal3f(0.0, 0.6, 0.8)  # Mesa's normal after a normal map slips (README)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluBeginSurface(n)
+        gl.gluNurbsSurface(n, knots, KNOTS, hill(), gl.GL_MAP2_NORMAL)  # dropped: no normals
+        gl.gluNurbsSurface(n, KNOTS, KNOTS, hill(), gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(n)
 
     assert_matches(program, (32, 32))
+
+
+def test_the_error_callback_gets_libglu_s_knot_errors():
+    errors = []
+    with app.headless((8, 8), backend="auto", fixed_function="emulated") as gl:
+        n = gl.gluNewNurbsRenderer()
+        gl.gluNurbsCallback(n, gl.GLU_NURBS_ERROR, errors.append)
+        gl.gluNurbsSurface(n, (0.0, 0.0, 1.0, 0.5, 1.0, 1.0, 1.0, 1.0), KNOTS, hill(), gl.GL_MAP2_VERTEX_3)
+        gl.gluNurbsCurve(n, np.zeros(4, np.float32), np.zeros((1, 3), np.float32), gl.GL_MAP1_VERTEX_3)
+        assert gl.glGetError() == gl.GL_NO_ERROR
+    assert errors == [100254, 100252]  # GLU_NURBS_ERROR4 (decreasing), GLU_NURBS_ERROR2 (too few knots)
 
 
 def test_auto_load_off_without_matrices_samples_in_object_space_as_libglu():
