@@ -1,11 +1,11 @@
 """GLU's NURBS renderer on the emulated namespace, with PyOpenGL's names: gluNewNurbsRenderer and
 its properties, gluBeginSurface/gluNurbsSurface/gluEndSurface and gluBeginCurve/gluNurbsCurve/
-gluEndCurve. At the end call the surface is tessellated as libGLU does it (app/models/nurbs.py) and
-drawn through glBegin/glNormal/glColor/glTexCoord/glVertex with the values Mesa's evaluators would
+gluEndCurve, the GLU_NURBS_ERROR callback. At the end call the surface is tessellated as libGLU does
+it (app/models/nurbs.py) and handed to primitive assembly with the values Mesa's evaluators would
 compute, so it goes where libGLU's goes: into the batch, or into the display list being compiled.
 
-Not emulated, refused by name: trimming (gluBeginTrim, gluPwlCurve), GLU_NURBS_TESSELLATOR and its
-callbacks."""
+Not emulated, refused by name: trimming (gluBeginTrim, gluPwlCurve), GLU_NURBS_TESSELLATOR and the
+other callbacks."""
 
 from __future__ import annotations
 
