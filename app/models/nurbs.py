@@ -92,17 +92,24 @@ def _surface_pieces(m: Map):
     return s_bps, t_bps, patches
 
 
-def _clipbits_reject(points: np.ndarray, cmat: np.ndarray) -> bool:
-    """Mapdesc::cullCheck's trivial reject: no control point inside one of the six clip planes."""
-    p = points.reshape(-1, points.shape[-1]).astype(F)
-    if p.shape[1] == 3:
-        p = np.concatenate([p, np.ones((len(p), 1), F)], axis=1)
-    c = p @ cmat.astype(F)
+def _culling_points(points: np.ndarray, cmat: np.ndarray) -> np.ndarray:
+    """Control points (..., 3 or 4) in clip coordinates, homogeneous (Mapdesc::xformCulling)."""
+    return sampling_transform(points, cmat)
+
+
+def _rejected(c: np.ndarray) -> bool:
+    """Mapdesc::cullCheck's trivial reject of clip-space points: one of the six clip planes has
+    none of them inside (a point with w = 0 counts as inside all)."""
+    c = c.reshape(-1, 4)
     w = c[:, 3:4]
     inside = np.where(w > 0, np.concatenate([c[:, :3] >= -w, c[:, :3] <= w], 1), False)
     inside |= (w < 0) & np.concatenate([c[:, :3] >= w, c[:, :3] <= -w], 1)
     inside |= w == 0
     return not inside.any(axis=0).all()
+
+
+def _clipbits_reject(points: np.ndarray, cmat: np.ndarray) -> bool:
+    return _rejected(_culling_points(points, cmat))
 
 
 def surface(
@@ -147,7 +154,10 @@ def surface(
             else:
                 prims = []
                 h = sampling_transform(patch, smat)
-                _sampling_split((u0, u1, v0, v1), h, [None] * 4, sampling, 6, 0, (so, to), prims, display)
+                c = _culling_points(patch, cmat) if culling else None
+                _sampling_split(
+                    (u0, u1, v0, v1), (h, c), [None] * 4, sampling, 6, 0, (so, to), prims, display
+                )
             if not prims:
                 continue
             # every primitive's parameters evaluated at once, then cut back into primitives
@@ -226,12 +236,16 @@ def _curve_ranges(seg, a, b, sampling, smat, subdivisions, lo=None, hi=None):
     return [(lo, hi)]
 
 
-def _sampling_split(rect, h, sides, sampling, subdivisions, param, orders, out, display="fill"):
+def _sampling_split(rect, points, sides, sampling, subdivisions, param, orders, out, display="fill"):
     """Subdivider::samplingSplit for one untrimmed patch: the patch's steps; its unsampled sides
     sampled at them; while libGLU's test asks for it (the s step below the U_STEP minimum, which
     libnurbs' Patchlist reads for both directions), the rectangle and its sampling-space control
-    points `h` halved, t first and then alternating, the lower half first; at the end the slicer."""
+    points `h` halved, t first and then alternating, the lower half first; at the end the slicer.
+    With culling, `c` the clip-space control points: a half outside the view is dropped."""
     u0, u1, v0, v1 = rect
+    h, c = points
+    if c is not None and _rejected(c):
+        return
     s, t = patch_steps(project(h), (float(F(u1 - u0)), float(F(v1 - v0))), sampling)
     sides = tessellate_sides(u0, u1, v0, v1, sides, s, t)
     if display == "patch":  # outlined before any subdivision
@@ -245,21 +259,25 @@ def _sampling_split(rect, h, sides, sampling, subdivisions, param, orders, out, 
     bottom, right, top, left = sides
     if param == 1:
         mid = F(F(v0 + v1) * F(0.5))
-        lower_h, upper_h = _halves(h, 1, F(F(mid - v0) / F(v1 - v0)))
+        d = F(F(mid - v0) / F(v1 - v0))
+        lower_h, upper_h = _halves(h, 1, d)
+        lower_c, upper_c = _halves(c, 1, d) if c is not None else (None, None)
         right_lo, right_hi = split_side(right, 1, mid)
         left_hi, left_lo = split_side(left, 1, mid)
         halves = [
-            ((u0, u1, v0, mid), lower_h, [bottom, right_lo, None, left_lo]),
-            ((u0, u1, mid, v1), upper_h, [None, right_hi, top, left_hi]),
+            ((u0, u1, v0, mid), (lower_h, lower_c), [bottom, right_lo, None, left_lo]),
+            ((u0, u1, mid, v1), (upper_h, upper_c), [None, right_hi, top, left_hi]),
         ]
     else:
         mid = F(F(u0 + u1) * F(0.5))
-        lower_h, upper_h = _halves(h, 0, F(F(mid - u0) / F(u1 - u0)))
+        d = F(F(mid - u0) / F(u1 - u0))
+        lower_h, upper_h = _halves(h, 0, d)
+        lower_c, upper_c = _halves(c, 0, d) if c is not None else (None, None)
         bottom_lo, bottom_hi = split_side(bottom, 0, mid)
         top_hi, top_lo = split_side(top, 0, mid)
         halves = [
-            ((u0, mid, v0, v1), lower_h, [bottom_lo, None, top_lo, left]),
-            ((mid, u1, v0, v1), upper_h, [bottom_hi, right, top_hi, None]),
+            ((u0, mid, v0, v1), (lower_h, lower_c), [bottom_lo, None, top_lo, left]),
+            ((mid, u1, v0, v1), (upper_h, upper_c), [bottom_hi, right, top_hi, None]),
         ]
     for r, hh, ss in halves:
         _sampling_split(r, hh, ss, sampling, subdivisions - 1, param, orders, out, display)

@@ -522,3 +522,16 @@ def test_auto_load_off_without_matrices_samples_in_object_space_as_libglu():
         gl.gluEndSurface(n)
 
     assert_matches(program, (32, 32))
+
+
+def test_culling_drops_the_subdivided_halves_outside_the_view_as_libglu():
+    """A finely sampled hill half out of the view: libGLU drops the halves its sampling split
+    leaves outside, as the emulation does; what is culled lies outside the view, so the picture
+    is the same either way and this pins that the culling loses nothing inside it."""
+
+    def program(gl):
+        lit(gl)
+        gl.glTranslatef(2.5, 1.0, 0.0)
+        surface(gl, hill(), properties=[("GLU_CULLING", 1.0), ("GLU_SAMPLING_TOLERANCE", 0.7)])
+
+    assert_matches(program, (32, 32))
