@@ -535,3 +535,12 @@ def test_culling_drops_the_subdivided_halves_outside_the_view_as_libglu():
         surface(gl, hill(), properties=[("GLU_CULLING", 1.0), ("GLU_SAMPLING_TOLERANCE", 0.7)])
 
     assert_matches(program, (32, 32))
+
+
+def test_the_nurbs_constants_are_glu_s():
+    from OpenGL import GLU
+
+    from app.gl.glu_nurbs_calls import NURBS_CONSTANTS
+
+    for name, value in NURBS_CONSTANTS.items():
+        assert int(getattr(GLU, name)) == value, name
