@@ -52,20 +52,21 @@ METHODS = {
     C["GLU_PARAMETRIC_ERROR"]: PARAMETRIC_ERROR,
     C["GLU_DOMAIN_DISTANCE"]: DOMAIN_DISTANCE,
 }
-SURFACE_TARGETS = {
-    GL["GL_MAP2_VERTEX_3"]: "vertex3",
-    GL["GL_MAP2_VERTEX_4"]: "vertex4",
-    GL["GL_MAP2_NORMAL"]: "normal",
-    GL["GL_MAP2_COLOR_4"]: "color4",
-    GL["GL_MAP2_TEXTURE_COORD_1"]: "texcoord1",
-    GL["GL_MAP2_TEXTURE_COORD_2"]: "texcoord2",
-    GL["GL_MAP2_TEXTURE_COORD_3"]: "texcoord3",
-    GL["GL_MAP2_TEXTURE_COORD_4"]: "texcoord4",
+MAPS = {
+    "VERTEX_3": "vertex3",
+    "VERTEX_4": "vertex4",
+    "NORMAL": "normal",
+    "COLOR_4": "color4",
+    "TEXTURE_COORD_1": "texcoord1",
+    "TEXTURE_COORD_2": "texcoord2",
+    "TEXTURE_COORD_3": "texcoord3",
+    "TEXTURE_COORD_4": "texcoord4",
 }
-CURVE_TARGETS = {GL[k.replace("MAP2", "MAP1")]: v for k, v in ((n, SURFACE_TARGETS[GL[n]]) for n in (
-    "GL_MAP2_VERTEX_3", "GL_MAP2_VERTEX_4", "GL_MAP2_NORMAL", "GL_MAP2_COLOR_4",
-    "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2", "GL_MAP2_TEXTURE_COORD_3",
-    "GL_MAP2_TEXTURE_COORD_4"))}  # fmt: skip
+SURFACE_TARGETS = {GL[f"GL_MAP2_{name}"]: target for name, target in MAPS.items()}
+CURVE_TARGETS = {GL[f"GL_MAP1_{name}"]: target for name, target in MAPS.items()}
+PROPERTIES = ", ".join(
+    name for name in C if name.endswith(("MATRIX", "CULLING", "TOLERANCE", "MODE", "METHOD", "_STEP"))
+)
 # GL_AUTO_NORMAL: Mesa's evaluators derive the normal from the vertex map (glEnable'd here so
 # NURBS surfaces can use it; GL's own evaluators share it)
 NURBS_CAPS = {GL["GL_AUTO_NORMAL"]}
@@ -160,7 +161,7 @@ class GluNurbsCalls:
             if value == C["GLU_NURBS_TESSELLATOR"]:
                 raise unsupported("gluNurbsProperty", "GLU_NURBS_MODE GLU_NURBS_TESSELLATOR")
         else:
-            raise ValueError(f"gluNurbsProperty: property {prop!r} is not a GLU NURBS property")
+            raise ValueError(f"gluNurbsProperty: property {prop!r} is not one of {PROPERTIES}")
 
     def gluGetNurbsProperty(self, nurb, prop, value=None) -> float:
         r = _renderer("gluGetNurbsProperty", nurb)
@@ -177,7 +178,7 @@ class GluNurbsCalls:
             C["GLU_NURBS_MODE"]: float(C["GLU_NURBS_RENDERER"]),
         }
         if prop not in table:
-            raise ValueError(f"gluGetNurbsProperty: property {prop!r} is not a GLU NURBS property")
+            raise ValueError(f"gluGetNurbsProperty: property {prop!r} is not one of {PROPERTIES}")
         if value is not None:
             value[0] = table[prop]
         return table[prop]
