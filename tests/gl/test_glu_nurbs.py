@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from lighting_harness import assert_matches, camera
+from lighting_harness import assert_matches, camera, render
 
 import app
 
@@ -544,3 +544,31 @@ def test_the_nurbs_constants_are_glu_s():
 
     for name, value in NURBS_CONSTANTS.items():
         assert int(getattr(GLU, name)) == value, name
+
+
+def _listed_surface(mode, replay):
+    def program(gl):
+        lit(gl)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, getattr(gl, mode))
+        surface(gl, wave(), WAVE_KNOTS, [("GLU_SAMPLING_TOLERANCE", 8.0)])
+        gl.glEndList()
+        if replay:
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+            gl.glTranslatef(0.0, 0.0, -3.0)
+            gl.glRotatef(30.0, 0.0, 0.0, 1.0)
+            gl.glCallList(lst)  # the tessellation of compile time, under the new matrices
+
+    return program
+
+
+def test_a_surface_in_a_compile_and_execute_list_matches_libglu_and_replays_as_compiled():
+    """Executed while compiling it matches Mesa; called again it draws what GL_COMPILE's list
+    draws (GL: the same list). Mesa's replay of a GL_COMPILE_AND_EXECUTE list with a normal map
+    differs from its GL_COMPILE one (about 4 % of the pixels here, its evaluator's vertex-layout
+    slip recorded into the list); the emulation keeps GL's (README)."""
+    assert_matches(_listed_surface("GL_COMPILE_AND_EXECUTE", False), (32, 32))
+    assert_matches(_listed_surface("GL_COMPILE", True), (32, 32))
+    compiled = render(_listed_surface("GL_COMPILE", True), (32, 32))
+    executed = render(_listed_surface("GL_COMPILE_AND_EXECUTE", True), (32, 32))
+    assert np.array_equal(compiled, executed)
