@@ -572,3 +572,50 @@ def test_a_surface_in_a_compile_and_execute_list_matches_libglu_and_replays_as_c
     compiled = render(_listed_surface("GL_COMPILE", True), (32, 32))
     executed = render(_listed_surface("GL_COMPILE_AND_EXECUTE", True), (32, 32))
     assert np.array_equal(compiled, executed)
+
+
+def _random_surface(seed):
+    """A seeded random B-spline surface: orders 2 to 4 each way, random interior knots (repeated
+    ones included), heights, sampling method, tolerances, step counts, display mode and view."""
+    rng = np.random.default_rng(seed)
+    so, to = (int(x) for x in rng.integers(2, 5, 2))
+    nu, nv = so + int(rng.integers(0, 3)), to + int(rng.integers(0, 3))
+
+    def knots(order, n):
+        inner = sorted(rng.choice([0.5, 1.0, 1.5, 2.0, 2.5], n - order)) if n > order else []
+        return tuple([0.0] * order + [float(k) for k in inner] + [3.0] * order)
+
+    sk, tk = knots(so, nu), knots(to, nv)
+    pts = np.zeros((nu, nv, 3), np.float32)
+    for i in range(nu):
+        for j in range(nv):
+            pts[i, j] = (6 * i / (nu - 1) - 3, 6 * j / (nv - 1) - 3, rng.uniform(-2, 3))
+    props = [
+        (
+            "GLU_SAMPLING_METHOD",
+            str(rng.choice(["GLU_PATH_LENGTH", "GLU_PARAMETRIC_ERROR", "GLU_DOMAIN_DISTANCE"])),
+        ),
+        (
+            "GLU_DISPLAY_MODE",
+            str(rng.choice(["GLU_FILL", "GLU_FILL", "GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])),
+        ),
+        ("GLU_SAMPLING_TOLERANCE", float(rng.choice([50, 10, 3, 1]))),
+        ("GLU_PARAMETRIC_TOLERANCE", float(rng.choice([0.5, 0.1]))),
+        ("GLU_U_STEP", float(rng.integers(2, 12))),
+        ("GLU_V_STEP", float(rng.integers(2, 12))),
+    ]
+    rx, ry = rng.uniform(-80, 80, 2)
+
+    def program(gl):
+        lit(gl)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glRotatef(rx, 1.0, 0.0, 0.0)
+        gl.glRotatef(ry, 0.0, 1.0, 0.0)
+        surface(gl, pts, sk, props, tknots=tk)
+
+    return program
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_random_surfaces_match_libglu(seed):
+    assert_matches(_random_surface(seed), (32, 32))
