@@ -619,3 +619,42 @@ def _random_surface(seed):
 @pytest.mark.parametrize("seed", range(12))
 def test_random_surfaces_match_libglu(seed):
     assert_matches(_random_surface(seed), (32, 32))
+
+
+def _random_curve(seed):
+    """A seeded random curve: order 2 to 5, random interior knots, polynomial or rational, each
+    sampling method at a random tolerance and step count."""
+    rng = np.random.default_rng(seed)
+    order = int(rng.integers(2, 6))
+    n = order + int(rng.integers(0, 5))
+    inner = sorted(rng.choice([0.5, 1.0, 1.5, 2.0, 2.5], n - order)) if n > order else []
+    knots = np.array([0.0] * order + [float(k) for k in inner] + [3.0] * order, np.float32)
+    rational = bool(rng.random() < 0.4)
+    pts = rng.uniform(-2, 2, (n, 4)).astype(np.float32)
+    pts[:, 2] = rng.uniform(-1, 1, n)
+    pts[:, 3] = rng.uniform(0.5, 2.0, n) if rational else 1.0
+    pts[:, :3] *= pts[:, 3:]
+    method = str(rng.choice(["GLU_PATH_LENGTH", "GLU_PARAMETRIC_ERROR", "GLU_DOMAIN_DISTANCE"]))
+    tolerance, u_step = float(rng.choice([50, 10, 2, 0.5])), float(rng.integers(1, 20))
+
+    def program(gl):
+        camera(gl, 5.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glColor3f(1.0, 1.0, 0.5)
+        nurb = gl.gluNewNurbsRenderer()
+        gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_METHOD, getattr(gl, method))
+        gl.gluNurbsProperty(nurb, gl.GLU_SAMPLING_TOLERANCE, tolerance)
+        gl.gluNurbsProperty(nurb, gl.GLU_U_STEP, u_step)
+        gl.gluBeginCurve(nurb)
+        if rational:
+            gl.gluNurbsCurve(nurb, knots, pts, gl.GL_MAP1_VERTEX_4)
+        else:
+            gl.gluNurbsCurve(nurb, knots, pts[:, :3].copy(), gl.GL_MAP1_VERTEX_3)
+        gl.gluEndCurve(nurb)
+
+    return program
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_random_curves_match_libglu(seed):
+    assert_matches(_random_curve(seed), (32, 32))
