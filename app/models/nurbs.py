@@ -120,6 +120,7 @@ def surface(
     culling: bool,
     display: str = "fill",
     auto_normal: bool = False,
+    tessellator: bool = False,
 ):
     """[(GL mode, {target: values (n, dim)})] for the maps of one gluBeginSurface/gluEndSurface;
     `display` fill, polygon (GLU_OUTLINE_POLYGON) or patch (GLU_OUTLINE_PATCH); `auto_normal`:
@@ -150,14 +151,14 @@ def surface(
             if sampling.method == DOMAIN_DISTANCE and display != "patch":
                 nu = max(1, int(F(F(sampling.u_step) * F(u1 - u0))))
                 nv = max(1, int(F(F(sampling.v_step) * F(v1 - v0))))
-                prims = mesh_rows(u0, u1, nu, v1, v0, nv, display == "polygon")
+                prims = mesh_rows(u0, u1, nu, v1, v0, nv, _mesh(display, tessellator))
             else:
                 prims = []
                 h = sampling_transform(patch, smat)
                 c = _culling_points(patch, cmat) if culling else None
-                _sampling_split(
-                    (u0, u1, v0, v1), (h, c), [None] * 4, sampling, 6, 0, (so, to), prims, display
-                )
+                mesh = _mesh(display, tessellator)
+                rect = (u0, u1, v0, v1)
+                _sampling_split(rect, (h, c), [None] * 4, sampling, 6, 0, (so, to), prims, display, mesh)
             if not prims:
                 continue
             # every primitive's parameters evaluated at once, then cut back into primitives
@@ -236,7 +237,13 @@ def _curve_ranges(seg, a, b, sampling, smat, subdivisions, lo=None, hi=None):
     return [(lo, hi)]
 
 
-def _sampling_split(rect, points, sides, sampling, subdivisions, param, orders, out, display="fill"):
+def _mesh(display: str, tessellator: bool) -> str:
+    return "glu" if tessellator else "line" if display == "polygon" else "fill"
+
+
+def _sampling_split(
+    rect, points, sides, sampling, subdivisions, param, orders, out, display="fill", mesh="fill"
+):
     """Subdivider::samplingSplit for one untrimmed patch: the patch's steps; its unsampled sides
     sampled at them; while libGLU's test asks for it (the s step below the U_STEP minimum, which
     libnurbs' Patchlist reads for both directions), the rectangle and its sampling-space control
@@ -252,8 +259,7 @@ def _sampling_split(rect, points, sides, sampling, subdivisions, param, orders, 
         out += outline_patch(sides)
         return
     if not (s.subdivide and subdivisions > 0):
-        lines = display == "polygon"
-        out += patch_primitives(u0, u1, v0, v1, s, t, orders[0] == 2, orders[1] == 2, sides, lines)
+        out += patch_primitives(u0, u1, v0, v1, s, t, orders[0] == 2, orders[1] == 2, sides, mesh)
         return
     param = 1 - param
     bottom, right, top, left = sides
@@ -280,7 +286,7 @@ def _sampling_split(rect, points, sides, sampling, subdivisions, param, orders, 
             ((mid, u1, v0, v1), (upper_h, upper_c), [bottom_hi, right, top_hi, None]),
         ]
     for r, hh, ss in halves:
-        _sampling_split(r, hh, ss, sampling, subdivisions - 1, param, orders, out, display)
+        _sampling_split(r, hh, ss, sampling, subdivisions - 1, param, orders, out, display, mesh)
 
 
 def _halves(h, axis, d):

@@ -67,11 +67,12 @@ def split_side(points, axis: int, value):
 
 
 def patch_primitives(
-    u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear: bool, sides=None, lines=False
+    u0, u1, v0, v1, s: Steps, t: Steps, ulinear: bool, vlinear: bool, sides=None, mesh="fill"
 ):
     """What Slicer::slice_new draws for the rectangle [u0, u1] x [v0, v1] with these sides
-    (bottom, right, top, left; the border trim when not given). `lines`: GLU_OUTLINE_POLYGON,
-    whose fans GL outlines (libGLU sets GL_LINE) and whose interior mesh libGLU draws as lines."""
+    (bottom, right, top, left; the border trim when not given). `mesh`: how the interior grid is
+    drawn (MESHES): Mesa's glEvalMesh2 GL_FILL, its GL_LINE (GLU_OUTLINE_POLYGON, whose fans GL
+    outlines as libGLU sets GL_LINE), or libGLU's own quad strips (GLU_NURBS_TESSELLATOR)."""
     bottom, right, top, left = sides or border(u0, u1, v0, v1, s, t)
     du, dv = abs(s.step), abs(t.step)
     urange, vrange = F(F(u1) - F(u0)), F(F(v1) - F(v0))
@@ -88,7 +89,7 @@ def patch_primitives(
         else:
             _rect_aux(top, bottom, left, right, out)
     else:
-        _rect_gen(u0, u1, v0, v1, bottom, right, top, left, num_u - 2, num_v - 2, out, lines)
+        _rect_gen(u0, u1, v0, v1, bottom, right, top, left, num_u - 2, num_v - 2, out, mesh)
     return out
 
 
@@ -135,7 +136,7 @@ def _rect_aux(top, bot, left, right, out):
     out.append((QSTRIP, strip))
 
 
-def _rect_gen(u0, u1, v0, v1, bottom, right, top, left, n_u, n_v, out, lines=False):
+def _rect_gen(u0, u1, v0, v1, bottom, right, top, left, n_u, n_v, out, mesh="fill"):
     """triangulateRectGen: n_u x n_v interior grid lines, fans from each side to the nearest one,
     and the interior through the evaluator's mesh."""
     u_step = F(F(F(u1) - F(u0)) / F(n_u + 1))
@@ -153,8 +154,7 @@ def _rect_gen(u0, u1, v0, v1, bottom, right, top, left, n_u, n_v, out, lines=Fal
     _v_strip([p[1] for p in left][::-1], F(u0), v_val, u_val[0], out)
     _v_strip(v_val, u_val[-1], [p[1] for p in right], F(u1), out)
     if n_u > 1 and n_v > 1:
-        mesh = _mesh_lines if lines else _eval_mesh
-        mesh(u_val[0], u_val[-1], n_u - 1, v_val[-1], v_val[0], n_v - 1, out)
+        MESHES[mesh](u_val[0], u_val[-1], n_u - 1, v_val[-1], v_val[0], n_v - 1, out)
 
 
 def _u_strip(upper, v_upper, lower, v_lower, out):
@@ -245,9 +245,40 @@ def outline_patch(sides):
     return [(LSTRIP, side[::-1]) for side in (bottom, left, top, right)]
 
 
-def mesh_rows(u1, u2, nu, v1, v2, nv, lines=False):
+def _glu_mesh(u0, u1, nu, v0, v1, nv, out):
+    """OpenGLSurfaceEvaluator::mapmesh2f in GLU_NURBS_TESSELLATOR mode: libGLU's own quad strips,
+    one per column (more columns than rows) or per row, from the grid's far end back; a grid
+    value is u0 + i du (the last exactly u1), in float."""
+    du = F(F(F(u1) - F(u0)) / F(nu))
+    dv = F(F(F(v1) - F(v0)) / F(nv))
+
+    def at(i, n, a, b, d):
+        return F(b) if i == n else F(F(a) + F(F(i) * d))
+
+    if nu >= nv:
+        for i in range(nu):
+            ua, ub = at(i, nu, u0, u1, du), at(i + 1, nu, u0, u1, du)
+            strip = []
+            for j in range(nv, -1, -1):
+                v = at(j, nv, v0, v1, dv)
+                strip += [(ua, v), (ub, v)]
+            out.append((QSTRIP, strip))
+    else:
+        for i in range(nv):
+            va, vb = at(i, nv, v0, v1, dv), at(i + 1, nv, v0, v1, dv)
+            strip = []
+            for j in range(nu, -1, -1):
+                u = at(j, nu, u0, u1, du)
+                strip += [(u, vb), (u, va)]
+            out.append((QSTRIP, strip))
+
+
+MESHES = {"fill": _eval_mesh, "line": _mesh_lines, "glu": _glu_mesh}
+
+
+def mesh_rows(u1, u2, nu, v1, v2, nv, mesh="fill"):
     """The domain-distance path's mesh (subdivider.cc's untrimmed optimisation): the same evaluator
-    mesh over the whole patch, v from its upper end down (lines for GLU_OUTLINE_POLYGON)."""
+    mesh over the whole patch, v from its upper end down (MESHES)."""
     out: list = []
-    (_mesh_lines if lines else _eval_mesh)(u1, u2, nu, v1, v2, nv, out)
+    MESHES[mesh](u1, u2, nu, v1, v2, nv, out)
     return out
