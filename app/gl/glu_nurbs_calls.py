@@ -1,11 +1,12 @@
 """GLU's NURBS renderer on the emulated namespace, with PyOpenGL's names: gluNewNurbsRenderer and
 its properties, gluBeginSurface/gluNurbsSurface/gluEndSurface and gluBeginCurve/gluNurbsCurve/
-gluEndCurve, the GLU_NURBS_ERROR callback. At the end call the surface is tessellated as libGLU does
-it (app/models/nurbs.py) and handed to primitive assembly with the values Mesa's evaluators would
-compute, so it goes where libGLU's goes: into the batch, or into the display list being compiled.
+gluEndCurve, gluNurbsCallback. At the end call the surface is tessellated as libGLU does it
+(app/models/nurbs.py) and handed to primitive assembly with the values Mesa's evaluators would
+compute, so it goes where libGLU's goes: into the batch, or into the display list being compiled;
+in GLU_NURBS_TESSELLATOR mode its primitives go to the program's callbacks instead, as libGLU's own
+evaluator makes them.
 
-Not emulated, refused by name: trimming (gluBeginTrim, gluPwlCurve), GLU_NURBS_TESSELLATOR and the
-other callbacks."""
+Not emulated, refused by name: trimming (gluBeginTrim, gluPwlCurve)."""
 
 from __future__ import annotations
 
@@ -41,7 +42,22 @@ NURBS_CONSTANTS = {
     "GLU_NURBS_ERROR": 100103,
     "GLU_NURBS_BEGIN": 100164,
     "GLU_NURBS_VERTEX": 100165,
+    "GLU_NURBS_NORMAL": 100166,
+    "GLU_NURBS_COLOR": 100167,
+    "GLU_NURBS_TEXTURE_COORD": 100168,
     "GLU_NURBS_END": 100169,
+    "GLU_NURBS_BEGIN_DATA": 100170,
+    "GLU_NURBS_VERTEX_DATA": 100171,
+    "GLU_NURBS_NORMAL_DATA": 100172,
+    "GLU_NURBS_COLOR_DATA": 100173,
+    "GLU_NURBS_TEXTURE_COORD_DATA": 100174,
+    "GLU_NURBS_END_DATA": 100175,
+}
+# the tessellator's callbacks by GLU name: (kind, with the user data)
+CALLBACKS = {
+    NURBS_CONSTANTS[f"GLU_NURBS_{kind}{data}"]: (kind.lower(), bool(data))
+    for kind in ("BEGIN", "VERTEX", "NORMAL", "COLOR", "TEXTURE_COORD", "END")
+    for data in ("", "_DATA")
 }
 C = NURBS_CONSTANTS
 FILL = 100012  # GLU_FILL
@@ -85,6 +101,17 @@ class NurbsRenderer:
     kind: str | None = None  # "surface" or "curve" between its begin and end
     maps: list = field(default_factory=list)
     error_callback: object = None  # gluNurbsCallback(GLU_NURBS_ERROR)
+    tessellator: bool = False  # GLU_NURBS_MODE GLU_NURBS_TESSELLATOR: primitives to callbacks
+    callbacks: dict = field(default_factory=dict)  # (kind, with data) -> function
+    user_data: object = None  # gluNurbsCallbackData
+
+    def call(self, kind: str, *args) -> None:
+        """libGLU's OpenGLSurfaceEvaluator::*CallBack: the _DATA callback if set, else the plain."""
+        function = self.callbacks.get((kind, True))
+        if function is not None:
+            function(*args, self.user_data)
+        elif (function := self.callbacks.get((kind, False))) is not None:
+            function(*args)
 
     def valid(self, knots, order: int) -> bool:
         """libGLU drops a map whose knots are invalid, reporting GLU_NURBS_ERROR1 + n - 1 to the
@@ -158,8 +185,8 @@ class GluNurbsCalls:
         elif prop == C["GLU_V_STEP"]:
             r.sampling.v_step = max(value, 0.0)
         elif prop == C["GLU_NURBS_MODE"]:
-            if value == C["GLU_NURBS_TESSELLATOR"]:
-                raise unsupported("gluNurbsProperty", "GLU_NURBS_MODE GLU_NURBS_TESSELLATOR")
+            if value in (C["GLU_NURBS_TESSELLATOR"], C["GLU_NURBS_RENDERER"]):
+                r.tessellator = value == C["GLU_NURBS_TESSELLATOR"]
         else:
             raise ValueError(f"gluNurbsProperty: property {prop!r} is not one of {PROPERTIES}")
 
@@ -175,7 +202,7 @@ class GluNurbsCalls:
             C["GLU_DISPLAY_MODE"]: float(r.display),
             C["GLU_U_STEP"]: r.sampling.u_step,
             C["GLU_V_STEP"]: r.sampling.v_step,
-            C["GLU_NURBS_MODE"]: float(C["GLU_NURBS_RENDERER"]),
+            C["GLU_NURBS_MODE"]: float(C["GLU_NURBS_TESSELLATOR" if r.tessellator else "GLU_NURBS_RENDERER"]),
         }
         if prop not in table:
             raise ValueError(f"gluGetNurbsProperty: property {prop!r} is not one of {PROPERTIES}")
@@ -189,9 +216,17 @@ class GluNurbsCalls:
 
     def gluNurbsCallback(self, nurb, which, function) -> None:
         r = _renderer("gluNurbsCallback", nurb)
-        if which != C["GLU_NURBS_ERROR"]:
-            raise unsupported("gluNurbsCallback", f"callback {which!r} (GLU_NURBS_ERROR is)")
-        r.error_callback = function
+        if which == C["GLU_NURBS_ERROR"]:
+            r.error_callback = function
+        elif which in CALLBACKS:
+            r.callbacks[CALLBACKS[which]] = function
+        else:
+            raise ValueError(f"gluNurbsCallback: {which!r} is not a GLU_NURBS_* callback name")
+
+    def gluNurbsCallbackData(self, nurb, data) -> None:
+        _renderer("gluNurbsCallbackData", nurb).user_data = data
+
+    gluNurbsCallbackDataEXT = gluNurbsCallbackData
 
     def gluBeginSurface(self, nurb) -> None:
         r = _renderer("gluBeginSurface", nurb)
@@ -264,6 +299,18 @@ class GluNurbsCalls:
         r = _renderer("gluEndSurface", nurb)
         maps, r.kind, r.maps = r.maps, None, []
         display = DISPLAY[r.display]
+        if r.tessellator:  # no GL drawing: libGLU's own strips to the callbacks
+            normals = ("normal", False) in r.callbacks or ("normal", True) in r.callbacks
+            has_map = any(m.target == "normal" for m in maps)
+            return self._call_back_nurbs(
+                "gluEndSurface",
+                r,
+                maps,
+                lambda *a: nurbs.surface(
+                    *a, display=display, auto_normal=normals and not has_map, tessellator=True
+                ),
+                surface=True,
+            )
         # libGLU sets both polygon modes for the surface (glsurfeval.cc: polymode), GL_FILL for
         # GLU_FILL, and puts back the front and back modes it read before (endmap2f)
         saved = self.state.polygon_mode
@@ -287,11 +334,12 @@ class GluNurbsCalls:
     def gluEndCurve(self, nurb) -> None:
         r = _renderer("gluEndCurve", nurb)
         maps, r.kind, r.maps = r.maps, None, []
+        if r.tessellator:
+            tessellate = lambda *a: nurbs.curve(*a, tessellator=True)  # noqa: E731
+            return self._call_back_nurbs("gluEndCurve", r, maps, tessellate, surface=False)
         self._draw_nurbs("gluEndCurve", r, maps, nurbs.curve)
 
-    def _draw_nurbs(self, function, r: NurbsRenderer, maps, tessellate) -> None:
-        if self.assembly.mode is not None:
-            return self.errors.record("GL_INVALID_OPERATION", f"{function} between glBegin and glEnd")
+    def _tessellate_nurbs(self, function, r: NurbsRenderer, maps, tessellate):
         if r.auto_load:
             smat, cmat = _matrices(self.state.clip_from_object(), self.state.viewport)
         elif r.smat is None:  # never loaded: libnurbs' identity matrices (Mapdesc::identify)
@@ -299,10 +347,38 @@ class GluNurbsCalls:
         else:
             smat, cmat = r.smat, r.cmat
         try:
-            primitives = tessellate(maps, r.sampling, smat, cmat, r.culling)
+            return tessellate(maps, r.sampling, smat, cmat, r.culling)
         except nurbs.Unsupported as e:
             raise unsupported(function, str(e)) from None
-        self._issue_nurbs(primitives)
+
+    def _call_back_nurbs(self, function, r: NurbsRenderer, maps, tessellate, surface: bool) -> None:
+        """GLU_NURBS_TESSELLATOR: each primitive to the callbacks as libGLU's inBPMEvalEM (surfaces)
+        and inMapMesh1f (curves) make them: begin(mode), per vertex the texture coordinate, colour
+        and normal callbacks, then the vertex (a surface's divided by w), then end."""
+        for mode, values in self._tessellate_nurbs(function, r, maps, tessellate):
+            r.call("begin", GL[mode])
+            vertex = values.get("vertex4", values.get("vertex3")).astype(np.float32)
+            if surface and vertex.shape[1] == 4:
+                vertex = vertex[:, :3] / vertex[:, 3:]
+            columns = [
+                (kind, values[t].astype(np.float32))
+                for kind, t in (
+                    ("texture_coord", next((t for t in values if t.startswith("texcoord")), None)),
+                    ("color", "color4"),
+                    ("normal", "normal"),
+                )
+                if t in values
+            ]
+            for k in range(len(vertex)):
+                for kind, a in columns:
+                    r.call(kind, a[k].copy())
+                r.call("vertex", vertex[k].copy())
+            r.call("end")
+
+    def _draw_nurbs(self, function, r: NurbsRenderer, maps, tessellate) -> None:
+        if self.assembly.mode is not None:
+            return self.errors.record("GL_INVALID_OPERATION", f"{function} between glBegin and glEnd")
+        self._issue_nurbs(self._tessellate_nurbs(function, r, maps, tessellate))
 
     def _issue_nurbs(self, primitives) -> None:
         """Each primitive to assembly as one array of vertices, per vertex what Mesa's glEvalCoord

@@ -124,7 +124,9 @@ def surface(
 ):
     """[(GL mode, {target: values (n, dim)})] for the maps of one gluBeginSurface/gluEndSurface;
     `display` fill, polygon (GLU_OUTLINE_POLYGON) or patch (GLU_OUTLINE_PATCH); `auto_normal`:
-    GL_AUTO_NORMAL on, whose normals replace a normal map's (Mesa computes them last)."""
+    derivative normals, replacing a normal map's (GL_AUTO_NORMAL: Mesa computes them last);
+    `tessellator`: GLU_NURBS_TESSELLATOR's primitives (libGLU's own interior strips, the patches
+    last to first)."""
     vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
     if vertex is None:
         return []
@@ -170,14 +172,21 @@ def surface(
             if auto_normal:
                 evaluated["normal"] = bezier.patch_normals(patch, uu, vv)
             ends = np.cumsum(lengths)
-            for (mode, _), end, n in zip(prims, ends, lengths, strict=True):
-                out.append((mode, {t: v[end - n : end] for t, v in evaluated.items()}))
-    return out
+            out.append(
+                [
+                    (mode, {t: v[end - n : end] for t, v in evaluated.items()})
+                    for (mode, _), end, n in zip(prims, ends, lengths, strict=True)
+                ]
+            )
+    if tessellator:  # its patch meshes are prepended to a list, then called back from its head
+        out.reverse()
+    return [primitive for patch in out for primitive in patch]
 
 
-def curve(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
+def curve(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool, tessellator: bool = False):
     """[(GL_LINE_STRIP, {target: values})] for one gluBeginCurve/gluEndCurve: per Bezier segment a
-    glMapGrid1f + glEvalMesh1(GL_LINE) over the range libnurbs' samplingSplit (curvesub.cc) leaves."""
+    glMapGrid1f + glEvalMesh1(GL_LINE) over the range libnurbs' samplingSplit (curvesub.cc) leaves
+    (with `tessellator` libGLU's own line: u0 + i du, the last exactly u1, not sums)."""
     vertex = next((m for t in VERTEX_TARGETS for m in maps if m.target == t), None)
     if vertex is None:
         return []
@@ -197,7 +206,9 @@ def curve(maps: list[Map], sampling: Sampling, smat, cmat, culling: bool):
             nu = 1 + int(F(F(hi - lo) / F(step)))
             du = F(F(F(hi) - F(lo)) / F(nu))
             us, u = [], F(lo)
-            for _ in range(nu + 1):
+            for k in range(nu + 1):
+                if tessellator:
+                    u = F(hi) if k == nu else F(F(lo) + F(F(k) * du))
                 us.append(u)
                 u = F(u + du)
             t = (np.array(us, np.float64) - float(a)) / (float(b) - float(a))
@@ -254,6 +265,7 @@ def _sampling_split(
     if c is not None and _rejected(c):
         return
     s, t = patch_steps(project(h), (float(F(u1 - u0)), float(F(v1 - v0))), sampling)
+    cut = [k for k, side in enumerate(sides) if side is None]  # the last split's new side
     sides = tessellate_sides(u0, u1, v0, v1, sides, s, t)
     if display == "patch":  # outlined before any subdivision
         out += outline_patch(sides)
@@ -263,13 +275,17 @@ def _sampling_split(
         return
     param = 1 - param
     bottom, right, top, left = sides
+    pieces = {}
     if param == 1:
         mid = F(F(v0 + v1) * F(0.5))
         d = F(F(mid - v0) / F(v1 - v0))
         lower_h, upper_h = _halves(h, 1, d)
         lower_c, upper_c = _halves(c, 1, d) if c is not None else (None, None)
-        right_lo, right_hi = split_side(right, 1, mid)
-        left_hi, left_lo = split_side(left, 1, mid)
+        crossing = (3, 1)  # the sides split: left and right
+        pieces[1] = split_side(right, 1, mid)  # lower piece first
+        hi, lo, tri = split_side(left, 1, mid)
+        pieces[3] = (lo, hi, tri)
+        (right_lo, right_hi, _), (left_lo, left_hi, _) = pieces[1], pieces[3]
         halves = [
             ((u0, u1, v0, mid), (lower_h, lower_c), [bottom, right_lo, None, left_lo]),
             ((u0, u1, mid, v1), (upper_h, upper_c), [None, right_hi, top, left_hi]),
@@ -279,12 +295,20 @@ def _sampling_split(
         d = F(F(mid - u0) / F(u1 - u0))
         lower_h, upper_h = _halves(h, 0, d)
         lower_c, upper_c = _halves(c, 0, d) if c is not None else (None, None)
-        bottom_lo, bottom_hi = split_side(bottom, 0, mid)
-        top_hi, top_lo = split_side(top, 0, mid)
+        crossing = (2, 0)  # top and bottom
+        pieces[0] = split_side(bottom, 0, mid)
+        hi, lo, tri = split_side(top, 0, mid)
+        pieces[2] = (lo, hi, tri)
+        (bottom_lo, bottom_hi, _), (top_lo, top_hi, _) = pieces[0], pieces[2]
         halves = [
             ((u0, mid, v0, v1), (lower_h, lower_c), [bottom_lo, None, top_lo, left]),
             ((mid, u1, v0, v1), (upper_h, upper_c), [bottom_hi, right, top_hi, None]),
         ]
+    # the degenerate triangles of the split, in libnurbs' partition order: its bin is a stack, so
+    # the side the last split made comes first; at the start the border's left before its right
+    for k in sorted(crossing, key=lambda k: k not in cut):
+        if pieces[k][2] is not None:
+            out.append(pieces[k][2])
     for r, hh, ss in halves:
         _sampling_split(r, hh, ss, sampling, subdivisions - 1, param, orders, out, display, mesh)
 

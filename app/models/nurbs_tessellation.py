@@ -53,16 +53,20 @@ def tessellate_sides(u0, u1, v0, v1, sides, s: Steps, t: Steps):
 
 def split_side(points, axis: int, value):
     """Subdivider::arc_split for a straight side: its two pieces at `value` of coordinate `axis`,
-    sharing the vertex there (a new one when no vertex lies on it), in the side's direction."""
+    sharing the vertex there (a new one when no vertex lies on it), in the side's direction; and
+    the degenerate triangle libnurbs issues for a new vertex (showingDegenerate: the vertex after
+    it, the new one, the one before), or None."""
     for k, p in enumerate(points):
         if p[axis] == value:
-            return points[: k + 1], points[k:]
+            return points[: k + 1], points[k:], None
     for k in range(len(points) - 1):
         a, b = points[k][axis], points[k + 1][axis]
         if (a - value) * (b - value) < 0:
             new = list(points[k])
             new[axis] = F(value)
-            return points[: k + 1] + [tuple(new)], [tuple(new)] + points[k + 1 :]
+            new = tuple(new)
+            triangle = (FAN, [points[k + 1], new, points[k]])
+            return points[: k + 1] + [new], [new] + points[k + 1 :], triangle
     raise ValueError("the side does not cross the split")
 
 
@@ -240,9 +244,10 @@ def _mesh_lines(u1, u2, nu, v1, v2, nv, out):
 
 def outline_patch(sides):
     """Subdivider::outline for GLU_OUTLINE_PATCH: each side of the border trim as a line strip, its
-    points last to first, the sides walked backwards from the bottom."""
+    points last to first, the sides walked backwards from the bin's first arc, the left one (its
+    arcs are pushed bottom, right, top, left)."""
     bottom, right, top, left = sides
-    return [(LSTRIP, side[::-1]) for side in (bottom, left, top, right)]
+    return [(LSTRIP, side[::-1]) for side in (left, top, right, bottom)]
 
 
 def _glu_mesh(u0, u1, nu, v0, v1, nv, out):

@@ -239,13 +239,9 @@ def test_properties_read_back_as_libglu_reports_them():
     "call, named",
     [
         (lambda gl, n: gl.gluBeginTrim(n), "gluBeginTrim"),
-        (
-            lambda gl, n: gl.gluNurbsProperty(n, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR),
-            "GLU_NURBS_TESSELLATOR",
-        ),
-        (lambda gl, n: gl.gluNurbsCallback(n, gl.GLU_NURBS_BEGIN, print), "gluNurbsCallback"),
+        (lambda gl, n: gl.gluPwlCurve(n, np.zeros((3, 2), np.float32), gl.GLU_MAP1_TRIM_2), "gluPwlCurve"),
     ],
-    ids=["trim", "tessellator", "callback"],
+    ids=["trim", "pwl"],
 )
 def test_what_the_emulation_refuses_is_named(call, named):
     with app.headless((8, 8), backend="auto", fixed_function="emulated") as gl:
@@ -658,3 +654,102 @@ def _random_curve(seed):
 @pytest.mark.parametrize("seed", range(8))
 def test_random_curves_match_libglu(seed):
     assert_matches(_random_curve(seed), (32, 32))
+
+
+def _callbacks(pipeline, draw, data=False):
+    """The GLU_NURBS_TESSELLATOR callbacks' sequence for `draw` on one pipeline: ("begin", mode),
+    ("vertex" | "normal" | "color" | "texture_coord", values) and ("end",)."""
+    events = []
+
+    def record(kind):
+        def callback(*args):
+            if data:
+                assert args[-1] == "the data"
+                args = args[:-1]
+            events.append((kind, *(np.array(a[:4] if kind == "color" else a[:3], np.float64) for a in args)))
+
+        return callback
+
+    with app.headless((32, 32), backend="auto", fixed_function=pipeline) as gl:
+        lit(gl)
+        n = gl.gluNewNurbsRenderer()
+        gl.gluNurbsProperty(n, gl.GLU_NURBS_MODE, gl.GLU_NURBS_TESSELLATOR)
+        suffix = "_DATA" if data else ""
+        if data:
+            gl.gluNurbsCallbackData(n, "the data")
+        gl.gluNurbsCallback(
+            n, getattr(gl, f"GLU_NURBS_BEGIN{suffix}"), lambda m, *d: events.append(("begin", int(m)))
+        )
+        gl.gluNurbsCallback(n, getattr(gl, f"GLU_NURBS_END{suffix}"), lambda *d: events.append(("end",)))
+        for kind in ("VERTEX", "NORMAL", "COLOR"):
+            gl.gluNurbsCallback(n, getattr(gl, f"GLU_NURBS_{kind}{suffix}"), record(kind.lower()))
+        draw(gl, n)
+        assert gl.glGetError() == gl.GL_NO_ERROR
+        assert not gl.read_image()[..., :3].any()  # nothing drawn
+    return events
+
+
+def _surface_calls(pts, knots=KNOTS, properties=(), maps=("vertex3",)):
+    def draw(gl, n):
+        for name, value in properties:
+            gl.gluNurbsProperty(
+                n, getattr(gl, name), value if not isinstance(value, str) else getattr(gl, value)
+            )
+        gl.gluBeginSurface(n)
+        if "normal" in maps:
+            gl.gluNurbsSurface(n, knots, knots, pts, gl.GL_MAP2_NORMAL)
+        if "color" in maps:
+            colours = np.random.default_rng(5).random(pts.shape[:2] + (4,)).astype(np.float32)
+            gl.gluNurbsSurface(n, knots, knots, colours, gl.GL_MAP2_COLOR_4)
+        if "vertex4" in maps:
+            h = np.concatenate([pts, np.ones(pts.shape[:2] + (1,), np.float32)], axis=2)
+            h[1:3, 1:3] *= 2.0
+            gl.gluNurbsSurface(n, knots, knots, h, gl.GL_MAP2_VERTEX_4)
+        else:
+            gl.gluNurbsSurface(n, knots, knots, pts, gl.GL_MAP2_VERTEX_3)
+        gl.gluEndSurface(n)
+
+    return draw
+
+
+TESSELLATOR_CASES = {
+    "hill": _surface_calls(hill()),
+    "hill-fine": _surface_calls(hill(), properties=[("GLU_SAMPLING_TOLERANCE", 4.0)]),
+    "hill-subdivided": _surface_calls(hill(), properties=[("GLU_SAMPLING_TOLERANCE", 0.8)]),
+    "normal-map": _surface_calls(hill(), properties=[("GLU_SAMPLING_TOLERANCE", 5.0)], maps=("normal",)),
+    "colour-map": _surface_calls(hill(), maps=("color",)),
+    "rational": _surface_calls(hill(), properties=[("GLU_SAMPLING_TOLERANCE", 5.0)], maps=("vertex4",)),
+    "wave": _surface_calls(wave(), WAVE_KNOTS, [("GLU_SAMPLING_TOLERANCE", 6.0)]),
+    "domain": _surface_calls(
+        hill(),
+        properties=[("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 3.0), ("GLU_V_STEP", 7.0)],
+    ),
+    "outline-patch": _surface_calls(hill(), properties=[("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH")]),
+    "curve": lambda gl, n: (
+        gl.gluBeginCurve(n),
+        gl.gluNurbsCurve(
+            n, np.array((0, 0, 0, 0, 1, 2, 3, 3, 3, 3), np.float32), wave()[:, 2], gl.GL_MAP1_VERTEX_3
+        ),
+        gl.gluEndCurve(n),
+    ),
+}
+
+
+@pytest.mark.parametrize("case", TESSELLATOR_CASES)
+def test_the_tessellator_calls_back_what_libglu_does(case):
+    """GLU_NURBS_TESSELLATOR: the same callbacks in the same order with the same values (within
+    float rounding): libGLU's own strips, the patches last to first, derivative normals when a
+    normal callback is set and no normal map, a surface's vertices divided by w."""
+    emulated = _callbacks("emulated", TESSELLATOR_CASES[case])
+    native = _callbacks("native", TESSELLATOR_CASES[case])
+    assert [e[0] for e in emulated] == [e[0] for e in native]
+    for a, b in zip(emulated, native, strict=True):
+        for x, y in zip(a[1:], b[1:], strict=True):
+            np.testing.assert_allclose(x, y, atol=2e-4)
+
+
+def test_the_tessellator_s_data_callbacks_get_the_user_data():
+    draw = TESSELLATOR_CASES["normal-map"]
+    emulated = _callbacks("emulated", draw, data=True)
+    native = _callbacks("native", draw, data=True)
+    assert [e[0] for e in emulated] == [e[0] for e in native]
