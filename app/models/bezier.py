@@ -87,11 +87,9 @@ def split_curve(points: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray]:
     return np.stack(lower), np.stack(upper[::-1])
 
 
-def patch_normals(points: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """GL_AUTO_NORMAL's normals as Mesa computes them: the cross product of the patch's partial
-    derivatives in u and v (for homogeneous points the numerators of the quotient rule), normalised,
-    zero where it vanishes."""
-    p = points.astype(np.float64)
+def _partials(p: np.ndarray, u: np.ndarray, v: np.ndarray):
+    """The patch's value and its partial derivatives in u and v (for homogeneous points the
+    numerators of the quotient rule, as Mesa's and libGLU's evaluators take them)."""
     uo, vo = p.shape[0], p.shape[1]
     value = evaluate_patch(p, u, v)
     du = np.zeros_like(value) if uo < 2 else evaluate_patch((uo - 1) * (p[1:] - p[:-1]), u, v)
@@ -100,6 +98,25 @@ def patch_normals(points: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarra
         w = value[:, 3:4]
         du = du[:, :3] * w - du[:, 3:4] * value[:, :3]
         dv = dv[:, :3] * w - dv[:, 3:4] * value[:, :3]
-    n = np.cross(du[:, :3], dv[:, :3])
+    return value, du[:, :3], dv[:, :3]
+
+
+def patch_normals(points: np.ndarray, u: np.ndarray, v: np.ndarray, avoid_zero=False) -> np.ndarray:
+    """GL_AUTO_NORMAL's normals as Mesa computes them: the cross product of the patch's partial
+    derivatives in u and v, normalised, zero where it vanishes. `avoid_zero`: libGLU's own
+    evaluator (AVOID_ZERO_NORMAL in insurfeval.cc) takes a vanishing partial a thousandth of the
+    domain away, inward."""
+    p = points.astype(np.float64)
+    _, du, dv = _partials(p, u, v)
+    if avoid_zero:
+        flat_v = np.all(np.abs(dv) <= 1e-6, axis=1)
+        flat_u = ~flat_v & np.all(np.abs(du) <= 1e-6, axis=1)
+        if flat_v.any():
+            uu = np.where(u[flat_v] - 0.001 < 0.0, u[flat_v] + 0.001, u[flat_v] - 0.001)
+            dv[flat_v] = _partials(p, uu, v[flat_v])[2]
+        if flat_u.any():
+            vv = np.where(v[flat_u] - 0.001 < 0.0, v[flat_u] + 0.001, v[flat_u] - 0.001)
+            du[flat_u] = _partials(p, u[flat_u], vv)[1]
+    n = np.cross(du, dv)
     length = np.linalg.norm(n, axis=1, keepdims=True)
     return np.divide(n, length, out=np.zeros_like(n), where=length > 0)

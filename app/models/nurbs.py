@@ -170,7 +170,7 @@ def surface(
             vv = (uv[:, 1] - float(v0)) / (float(v1) - float(v0))
             evaluated = {t: bezier.evaluate_patch(ps[i][j], uu, vv) for t, (_, _, ps) in pieces.items()}
             if auto_normal:
-                evaluated["normal"] = bezier.patch_normals(patch, uu, vv)
+                evaluated["normal"] = bezier.patch_normals(patch, uu, vv, avoid_zero=tessellator)
             ends = np.cumsum(lengths)
             out.append(
                 [

@@ -38,6 +38,13 @@ def wave(n=6):
 WAVE_KNOTS = (0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0)
 
 
+def cone():
+    """A patch whose first row collapses to one point (a zero u-derivative along that edge)."""
+    pts = hill()
+    pts[0, :] = (-3.0, 0.0, 4.0)
+    return pts
+
+
 def lit(gl, distance=14.0):
     camera(gl, distance)
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
@@ -725,6 +732,8 @@ TESSELLATOR_CASES = {
         properties=[("GLU_SAMPLING_METHOD", "GLU_DOMAIN_DISTANCE"), ("GLU_U_STEP", 3.0), ("GLU_V_STEP", 7.0)],
     ),
     "outline-patch": _surface_calls(hill(), properties=[("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH")]),
+    "wave-subdivided": _surface_calls(wave(), WAVE_KNOTS, [("GLU_SAMPLING_TOLERANCE", 0.6)]),
+    "collapsed-edge": _surface_calls(cone(), properties=[("GLU_SAMPLING_TOLERANCE", 5.0)]),
     "curve": lambda gl, n: (
         gl.gluBeginCurve(n),
         gl.gluNurbsCurve(
@@ -753,3 +762,26 @@ def test_the_tessellator_s_data_callbacks_get_the_user_data():
     emulated = _callbacks("emulated", draw, data=True)
     native = _callbacks("native", draw, data=True)
     assert [e[0] for e in emulated] == [e[0] for e in native]
+
+
+def _strips(events):
+    strips, current = [], None
+    for e in events:
+        if e[0] == "begin":
+            current = [e[1]]
+        elif e[0] == "vertex":
+            current.append(tuple(np.round(e[1], 3)))
+        elif e[0] == "end":
+            strips.append(tuple(current))
+    return strips
+
+
+def test_the_tessellator_s_outline_patch_of_several_patches_calls_back_libglu_s_strips():
+    """GLU_OUTLINE_PATCH over a 3 x 3 patch B-spline: per patch the same four border strips as
+    libGLU, patch by patch in its order; which side a patch's four start from follows libnurbs'
+    bin history (its splits at the breakpoints), which the emulation does not replay (README)."""
+    draw = _surface_calls(wave(), WAVE_KNOTS, [("GLU_DISPLAY_MODE", "GLU_OUTLINE_PATCH")])
+    emulated, native = _strips(_callbacks("emulated", draw)), _strips(_callbacks("native", draw))
+    assert len(emulated) == len(native) == 36
+    for k in range(0, 36, 4):
+        assert sorted(emulated[k : k + 4]) == sorted(native[k : k + 4])
