@@ -52,6 +52,7 @@ from app.gl.glsl_calls import GlslCalls
 from app.gl.glsl_source import stage_source as glsl_stage_source
 from app.gl.glu_calls import GluCalls
 from app.gl.glu_image_calls import GluImageCalls
+from app.gl.glu_nurbs_calls import NURBS_CONSTANTS, GluNurbsCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
 from app.gl.immediate import ImmediateCalls
@@ -90,6 +91,7 @@ class EmulatedGL(
     GluCalls,
     GluImageCalls,
     GluQuadricCalls,
+    GluNurbsCalls,
     GlutCalls,
     RasterCalls,
     VertexArrayCalls,
@@ -234,6 +236,8 @@ class EmulatedGL(
 for _name, _value in GL.items():
     setattr(EmulatedGL, _name, _value)
 for _name, _value in GLU_CONSTANTS.items():
+    setattr(EmulatedGL, _name, _value)
+for _name, _value in NURBS_CONSTANTS.items():
     setattr(EmulatedGL, _name, _value)
 for _name in extensions.NAMES:
     setattr(EmulatedGL, _name, getattr(extensions, _name))

@@ -12,6 +12,7 @@ from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.evaluator_state import EVALUATOR_CAPS, EVALUATOR_QUERIES
 from app.gl.fragment_ops import FRAGMENT_CAPS
 from app.gl.glsl_objects import GLSL_QUERIES
+from app.gl.glu_nurbs_calls import NURBS_CAPS
 from app.gl.lighting import LIGHTING_CAPABILITIES
 from app.gl.line_stipple import LINE_STIPPLE_CAPS, LINE_STIPPLE_QUERIES
 from app.gl.state_queries import NAMESPACE_QUERIES, UNIMPLEMENTED_CAPS, to_integers
@@ -32,6 +33,7 @@ CAPABILITIES = {
     *LIGHTING_CAPABILITIES,
     *EVALUATOR_CAPS,
     *LINE_STIPPLE_CAPS,
+    *NURBS_CAPS,
 }
 FACES = (GL["GL_FRONT"], GL["GL_BACK"], GL["GL_FRONT_AND_BACK"])
 POLYGON_MODES = (GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"])
