@@ -52,7 +52,7 @@ def test_a_program_that_fails_leaves_the_folder_as_it_was(tmp_path, capsys):
     (out / "index.png").write_bytes(b"old sheet")
     assert main(["render-all", str(GLUT / "hello.py"), str(GLUT / "missing.py"), "-o", str(out)]) == 2
     error = capsys.readouterr().err.strip().splitlines()[-1]  # after hello.png's progress line
-    assert error.startswith("datorgrafik: error: glPassThrough (missing.py:9) is not emulated yet")
+    assert error.startswith("datorgrafik: error: glClearAccum (missing.py:9) is not emulated yet")
     assert sorted(p.name for p in out.iterdir()) == ["index.png"]
 
 

@@ -44,7 +44,7 @@ def test_corpus_tables_what_runs_what_matches_and_what_is_missing(tmp_path):
     )
     assert not rows["missing.py"]["runs_emulated"]
     assert rows["missing.py"]["emulated_missing"].startswith(
-        "glPassThrough (missing.py:9) is not emulated yet"
+        "glClearAccum (missing.py:9) is not emulated yet"
     )
     table = (tmp_path / "out" / "corpus.md").read_text()
     assert "| `hello.py` | yes | ✓ 100.00% | ✓ 100.00% |  |" in table
@@ -53,7 +53,7 @@ def test_corpus_tables_what_runs_what_matches_and_what_is_missing(tmp_path):
     assert text.startswith("before\n<!-- begin:corpus -->\n") and text.endswith(
         "<!-- end:corpus -->\nafter\n"
     )
-    assert "old" not in text and "| `missing.py` | no | — | — | glPassThrough (missing.py:9)" in text
+    assert "old" not in text and "| `missing.py` | no | — | — | glClearAccum (missing.py:9)" in text
 
 
 def test_corpus_needs_a_folder_or_download(tmp_path):

@@ -97,7 +97,7 @@ def test_sys_exit_in_a_callback_ends_the_program_and_keeps_its_last_frame():
 
 
 def test_a_call_the_emulation_lacks_stops_the_program_naming_call_and_line():
-    with pytest.raises(NotImplementedError, match=r"glPassThrough \(missing\.py:9\) is not emulated yet"):
+    with pytest.raises(NotImplementedError, match=r"glClearAccum \(missing\.py:9\) is not emulated yet"):
         frames("missing")
 
 

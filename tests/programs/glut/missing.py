@@ -1,4 +1,4 @@
-"""A program calling what the emulation lacks (glPassThrough, a feedback-mode call): it must stop, naming the call and line."""
+"""A program calling what the emulation lacks (glClearAccum, the accumulation buffer, which it leaves out): it must stop, naming the call and line."""
 
 from OpenGL.GL import *
 from OpenGL.GLUT import *
@@ -6,7 +6,7 @@ from OpenGL.GLUT import *
 
 def display():
     glClear(GL_COLOR_BUFFER_BIT)
-    glPassThrough(1.0)
+    glClearAccum(0.0, 0.0, 0.0, 0.0)
     glRectf(-0.5, -0.5, 0.5, 0.5)
     glFlush()
 
