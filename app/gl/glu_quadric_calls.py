@@ -16,8 +16,9 @@ from functools import lru_cache
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT
+from app.gl.batch import LIT, LIT_TEX, TEXTURED
 from app.gl.commands import unsupported
+from app.gl.primitives import assemble
 from app.models import quadrics
 
 GLU_CONSTANTS = {
@@ -79,10 +80,59 @@ def _primitive_arrays(mode, calls):
     )
 
 
+@lru_cache(maxsize=64)
+def joined_arrays(shade_model: int, shape: str, *args) -> tuple | None:
+    """The shape's primitives as one: (kind, positions, normals, indices into them, the last normal
+    set), each primitive's triangles (or lines) in libGLU's order with its provoking vertex, so the
+    batch draws the shape in one add instead of one per strip (33 for a 32 × 32 sphere). None where
+    that would change the picture: a vertex takes the current normal of its moment (GLU_NONE, a
+    GLU_FLAT fan's first vertices), or the primitives are of different kinds."""
+    kinds, positions, normals, indices = set(), [], [], []
+    count, last = 0, None
+    for mode, p, n, missing, set_last in primitive_arrays(shape, *args):
+        if mode is not None:
+            if missing is not None:
+                return None
+            kind, part = assemble(mode, len(p), shade_model)
+            kinds.add(kind)
+            positions.append(p)
+            normals.append(n)
+            indices.append(np.asarray(part, np.uint32).reshape(-1) + np.uint32(count))
+            count += len(p)
+        if set_last is not None:
+            last = set_last
+    if len(kinds) != 1:
+        return None
+    joined = (np.concatenate(positions), np.concatenate(normals), np.concatenate(indices))
+    for array in joined:
+        array.flags.writeable = False
+    return (kinds.pop(), *joined, last)
+
+
 def _quadric(function: str, quad) -> Quadric:
     if not isinstance(quad, Quadric):
         raise TypeError(f"{function}: {quad!r} is not a quadric; accepted: what gluNewQuadric returned")
     return quad
+
+
+def _normal_at(layout: str) -> int:
+    """The normal's first column in the layout (app/gl/batch.py): after the position where the
+    vertices carry no colour (LIT, LIT_TEX), after position and colour otherwise."""
+    return 4 if layout in (LIT, LIT_TEX) else 8
+
+
+def _rows(positions: np.ndarray, normals, values, layout: str) -> np.ndarray:
+    """(n, floats of the layout) float32: the positions (w 1), then the current attributes, with
+    `normals` in the normal's place where given."""
+    values = np.array(values, dtype=np.float32)
+    rows = np.empty((len(positions), 4 + values.size), np.float32)
+    rows[:, 4:] = values
+    rows[:, :3] = positions
+    rows[:, 3] = 1.0
+    if normals is not None:
+        at = _normal_at(layout)
+        rows[:, at : at + 3] = normals
+    return rows
 
 
 class GluQuadricCalls:
@@ -127,15 +177,25 @@ class GluQuadricCalls:
         current, assembly = self.current, self.assembly
         if assembly.mode is not None:  # glBegin inside glBegin: GL's error, as libGLU's would get
             return self.errors.record("GL_INVALID_OPERATION", "a GLU quadric between glBegin and glEnd")
+        sink, state = assembly.sink, self.state
+        if not sink.wants_edge_flags(state):  # no edge flags to keep per strip: one add for the shape
+            joined = joined_arrays(state.shade_model, shape, *args)
+            if joined is not None:
+                kind, positions, normals, indices, last = joined
+                layout = sink.layout_for(state)
+                # glBegin's choice of what each vertex carries (app/gl/current.py), then glEnd's
+                current.start(layout not in (LIT, LIT_TEX), layout in TEXTURED)
+                rows = _rows(positions, normals, current.values, layout)
+                current.take()
+                sink.add(kind, layout, rows, indices)
+                if last is not None:
+                    current.set_normal(last)
+                return
         for mode, positions, normals, missing, last in primitive_arrays(shape, *args):
             if mode is not None:
                 assembly.begin(mode)
-                values = np.array(current.values, dtype=np.float32)
-                rows = np.empty((len(positions), 4 + values.size), np.float32)
-                rows[:, 4:] = values
-                rows[:, :3] = positions
-                rows[:, 3] = 1.0
-                at = 4 if assembly.layout == LIT else 8  # the normal's columns in the layout
+                rows = _rows(positions, None, current.values, assembly.layout)
+                at = _normal_at(assembly.layout)
                 if missing is None:
                     rows[:, at : at + 3] = normals
                 else:

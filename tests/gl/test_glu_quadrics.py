@@ -140,3 +140,21 @@ def test_the_current_normal_after_a_quadric_is_libglus_last(shape):
         gl.glEnd()
 
     assert_matches(program, (32, 32))
+
+
+@pytest.mark.parametrize("shape", ["sphere", "cylinder"])
+def test_a_lit_quadric_under_texturing_keeps_its_normals_and_the_current_texcoord(shape):
+    """Texturing on, gluQuadricTexture off: the vertices carry the current texture coordinate after
+    their normals (the lit+tex layout), so the normals light and the texel is the current one's."""
+
+    def program(gl):
+        texels = bytes([255, 40, 40, 255, 40, 255, 40, 255, 40, 40, 255, 255, 255, 255, 40, 255])
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, texels)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTexCoord2f(0.75, 0.25)
+        scene(gl, shape)
+
+    assert_matches(program, (32, 32))
