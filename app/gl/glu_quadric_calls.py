@@ -86,13 +86,16 @@ def joined_arrays(shade_model: int, shape: str, *args) -> tuple | None:
     set), each primitive's triangles (or lines) in libGLU's order with its provoking vertex, so the
     batch draws the shape in one add instead of one per strip (33 for a 32 × 32 sphere). None where
     that would change the picture: a vertex takes the current normal of its moment (GLU_NONE, a
-    GLU_FLAT fan's first vertices), or the primitives are of different kinds."""
+    GLU_FLAT fan's first vertices) before libGLU has set any, or the primitives are of different kinds."""
     kinds, positions, normals, indices = set(), [], [], []
     count, last = 0, None
     for mode, p, n, missing, set_last in primitive_arrays(shape, *args):
         if mode is not None:
             if missing is not None:
-                return None
+                if last is None:  # the caller's normal, known only when drawn
+                    return None
+                n = n.copy()
+                n[missing] = last  # libGLU's normal set before this primitive's glBegin
             kind, part = assemble(mode, len(p), shade_model)
             kinds.add(kind)
             positions.append(p)
