@@ -5,7 +5,8 @@ same vertices in immediate mode, and GLU's sphere and cylinder, emulated and on 
 The sphere is a latitude-longitude grid of `SLICES` × `STACKS` quads as triangles (6 vertices each,
 6144 for 32 × 32), with unit normals. The emulation reads an array draw with numpy in one pass
 (app/gl/vertex_array_calls.py), where immediate mode makes one Python call per glNormal and
-glVertex. Rows follow app/bench/harness.py; `ratio` is the emulation's arrays over Mesa's arrays."""
+glVertex. Rows follow app/bench/harness.py: each row's methods are "emulated" and "native", `ratio`
+emulated / native; the last row compares the emulation's arrays with its own immediate mode."""
 
 from __future__ import annotations
 
@@ -113,28 +114,30 @@ def quadric(gl):
     return _QUADRICS[key]
 
 
-def bench_geometry(repeats: int = 20) -> list[dict]:
+def bench_geometry(repeats: int = 20, rounds: int = 3) -> list[dict]:
+    """The two pipelines take turns `rounds` times (a slow spell of the shared machine then falls on
+    both); each row pools its `repeats` × `rounds` frames per pipeline."""
     positions, normals = sphere_triangles()
     methods = _methods(positions, normals)
-    samples: dict[str, list[float]] = {}
-    for pipeline in ("emulated", "native"):
-        with open_headless(SIZE, fixed_function=pipeline) as gl:
-            _setup(gl)
-            for name, frame in methods.items():
-                label = name if pipeline == "emulated" else f"native {name}"
-                samples[label] = measure(lambda frame=frame, gl=gl: frame(gl), gl.glFinish, repeats)
-            _QUADRICS.pop(id(gl), None)
+    samples: dict[str, dict[str, list[float]]] = {name: {"emulated": [], "native": []} for name in methods}
+    for _ in range(rounds):
+        for pipeline in ("emulated", "native"):
+            with open_headless(SIZE, fixed_function=pipeline) as gl:
+                _setup(gl)
+                for name, frame in methods.items():
+                    timed = measure(lambda frame=frame, gl=gl: frame(gl), gl.glFinish, repeats)
+                    samples[name][pipeline] += timed
+                _QUADRICS.pop(id(gl), None)
     rows = []
     for name in methods:
-        pair = {name: samples[name], f"native {name}": samples[f"native {name}"]}
         label = (
             name
             if name.startswith("glu")
             else f"sphere {SLICES}x{STACKS} ({len(positions)} vertices), {name}"
         )
-        rows.append(row(label, f"native {name}", pair))
-    side = {"glDrawArrays": samples["glDrawArrays"], "immediate": samples["immediate"]}
-    rows.append(row("emulated: vertex arrays vs immediate", "immediate", side))
+        rows.append(row(label, "native", samples[name]))
+    side = {"emulated": samples["glDrawArrays"]["emulated"], "immediate": samples["immediate"]["emulated"]}
+    rows.append(row("emulated: glDrawArrays (emulated) vs immediate mode", "immediate", side))
     return rows
 
 

@@ -67,22 +67,27 @@ class Pointer:
         return np.ascontiguousarray(array).reshape(-1).view(np.uint8)
 
     def read(self, indices: np.ndarray, function: str) -> np.ndarray:
-        """(len(indices), size) float64: the elements at `indices`, integers normalised as given
+        """(len(indices), size) float64: the elements at `indices` (an index array, or a range of
+        them read as one slice), integers normalised as given
         (no normalisation: positions and texture coordinates keep their integer values)."""
         dtype = np.dtype(TYPES[self.type][0])
         raw = self.raw()[self.offset :]
         element = self.size * dtype.itemsize
         stride = self.stride or element
         available = 0 if raw.size < element else (raw.size - element) // stride + 1
-        if indices.size and int(indices.max()) >= available:
-            raise ValueError(
-                f"{function}: the array holds {available} elements, the draw reads element "
-                f"{int(indices.max())}; accepted: indices below the array's length"
-            )
+        span = isinstance(indices, range)  # glDrawArrays: a slice of the array, no gather
+        if len(indices):
+            largest = indices[-1] if span else int(indices.max())
+            if largest >= available:
+                raise ValueError(
+                    f"{function}: the array holds {available} elements, the draw reads element "
+                    f"{largest}; accepted: indices below the array's length"
+                )
         if available == 0:
             return np.zeros((0, self.size))
         view = np.ndarray((available, self.size), dtype, buffer=raw, strides=(stride, dtype.itemsize))
-        return view[indices].astype(np.float64)
+        chosen = view[indices.start : indices.stop] if span else view[indices]
+        return chosen.astype(np.float64)
 
     def normalised(self, indices: np.ndarray, function: str) -> np.ndarray:
         """As `read`, integers mapped to [0, 1] or [-1, 1] as GL maps colours and normals."""

@@ -116,7 +116,9 @@ class VertexArrayCalls:
             return False
         return True
 
-    def _draw_elements_of(self, function: str, mode, indices: np.ndarray, indexed: bool = False) -> None:
+    def _draw_elements_of(
+        self, function: str, mode, indices: np.ndarray | range, indexed: bool = False
+    ) -> None:
         """One primitive of `mode` whose vertices are the arrays' elements at `indices`. `indexed`
         (glDrawElements, glDrawRangeElements): Mesa splits their smooth quads along the 1–3
         diagonal even where the draw is not clipped, unlike glDrawArrays' 0–2 (measured with
@@ -128,16 +130,16 @@ class VertexArrayCalls:
             return
         vertices = None
         try:
-            if vertex is not None and indices.size:
+            if vertex is not None and len(indices):
                 vertices = self._vertices(function, vertex, indices)
         finally:  # an array too short raises with the primitive closed and empty
             assembly.end(split_as_clipped=indexed, vertices=vertices)
 
-    def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray) -> np.ndarray:
+    def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray | range) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled
         arrays' values in their place."""
         values = np.array(self.current.values, dtype=np.float64)
-        out = np.empty((indices.size, 4 + values.size), np.float32)
+        out = np.empty((len(indices), 4 + values.size), np.float32)
         out[:, 4:] = values
         out[:, 2:4] = (0.0, 1.0)
         out[:, : vertex.size] = vertex.read(indices, function)
@@ -163,7 +165,7 @@ class VertexArrayCalls:
             return
         if first < 0 or count < 0:
             return self.errors.record("GL_INVALID_VALUE", f"glDrawArrays: first {first}, count {count}")
-        self._draw_elements_of("glDrawArrays", mode, np.arange(int(first), int(first) + int(count)))
+        self._draw_elements_of("glDrawArrays", mode, range(int(first), int(first) + int(count)))
 
     def _indices(self, function: str, count, type_, indices) -> np.ndarray | None:
         if count < 0:
