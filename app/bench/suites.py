@@ -20,6 +20,7 @@ SUITES = {
     "scenes": "app.bench.scenes:bench_scenes",
     "startup": "app.bench.startup:bench_startup",
     "geometry": "app.bench.geometry:bench_geometry",
+    "fragments": "app.bench.fragments:bench_fragments",
 }
 
 

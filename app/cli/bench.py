@@ -1,4 +1,4 @@
-"""`bench [raster|lighting|shading|raytrace|viewer|scenes|startup|all]`: run benchmark suites, write
+"""`bench [raster|lighting|shading|raytrace|viewer|scenes|startup|geometry|fragments|all]`: run benchmark suites, write
 out/bench-<suite>.json and print each table (the suites and their runner: app/bench/suites.py)."""
 
 from __future__ import annotations

@@ -28,7 +28,17 @@ PICTURES = {
         None,
     ),
 }
-BENCH_SUITES = ("raster", "lighting", "shading", "raytrace", "viewer", "scenes", "startup")
+BENCH_SUITES = (
+    "raster",
+    "lighting",
+    "shading",
+    "raytrace",
+    "viewer",
+    "scenes",
+    "startup",
+    "geometry",
+    "fragments",
+)
 
 
 def add_arguments(parser) -> None:

@@ -106,10 +106,25 @@ def joined_arrays(shade_model: int, shape: str, *args) -> tuple | None:
             last = set_last
     if len(kinds) != 1:
         return None
-    joined = (np.concatenate(positions), np.concatenate(normals), np.concatenate(indices))
+    joined = _shared(np.concatenate(positions), np.concatenate(normals), np.concatenate(indices))
     for array in joined:
         array.flags.writeable = False
     return (kinds.pop(), *joined, last)
+
+
+def _shared(positions: np.ndarray, normals: np.ndarray, indices: np.ndarray) -> tuple:
+    """The vertices once each: a quad strip repeats the ring its neighbour ends with (a sphere's
+    rings are in two strips), and a vertex with the same position and normal is lit and
+    transformed to the same result, so the triangles index one copy and the rasteriser's vertex
+    stage does half the work. The triangles, their order and provoking vertices are unchanged."""
+    rows = np.ascontiguousarray(np.concatenate([positions, normals], axis=1), np.float32)
+    keys = rows.view(np.dtype((np.void, rows.dtype.itemsize * rows.shape[1]))).reshape(-1)
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    order = np.argsort(first)  # the kept vertices in their first use's order
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    kept = first[order]
+    return positions[kept], normals[kept], rank[inverse.reshape(-1)][indices].astype(np.uint32)
 
 
 def _quadric(function: str, quad) -> Quadric:
