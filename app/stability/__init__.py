@@ -19,6 +19,7 @@ FAMILIES = (
     "app.stability.raytrace",  # 13
     "app.stability.hidden_faces",  # 14
     "app.stability.fragment_ops",  # 20–22
+    "app.stability.texture_clip",  # 23–24
 )
 
 
