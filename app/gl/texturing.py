@@ -115,4 +115,9 @@ def upload_texgen(program, state) -> None:
         ("u_texgen_normal_matrix", np.ascontiguousarray(np.linalg.inv(modelview[:3, :3]), np.float32)),
     ):
         if name in program:
-            program[name].write(value.tobytes())
+            uniform = program[name]
+            if name in ("u_texgen_object", "u_texgen_eye"):
+                # A plane array the compiler cut to the planes the variant reads: with only s's
+                # plane read (index 0) the array has one element, and two would not fit
+                value = value[: uniform.array_length]
+            uniform.write(value.tobytes())

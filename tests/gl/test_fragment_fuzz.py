@@ -7,15 +7,15 @@ from __future__ import annotations
 import numpy as np
 
 from tests.gl.test_lighting_fuzz import random_program
-from tests.lighting_harness import match
+from tests.lighting_harness import match, sphere
 
 STATES = 60
 SEED = 20261217
 FACTORS = ("GL_ONE", "GL_ZERO", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DST_COLOR", "GL_CONSTANT_COLOR")
 
 
-def mixed_program(rng: np.random.Generator):
-    lit = random_program(rng)
+def mixed_program(rng: np.random.Generator, shape=sphere):
+    lit = random_program(rng, shape)
     fog = str(rng.choice(["none", "GL_LINEAR", "GL_EXP", "GL_EXP2"]))
     fog_values = tuple(float(v) for v in rng.uniform(0.1, 1.0, 4))
     planes = [tuple(float(v) for v in rng.uniform(-1, 1, 3)) + (float(rng.uniform(0.0, 1.0)),)]

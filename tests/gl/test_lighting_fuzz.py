@@ -13,7 +13,10 @@ STATES = 220
 SEED = 20050301
 
 
-def random_program(rng: np.random.Generator):
+def random_program(rng: np.random.Generator, shape=sphere):
+    """One random lighting state drawing `shape(gl, radius, slices, stacks)` (the harness's
+    quad-strip sphere unless given: the texture fuzz gives one with texture coordinates)."""
+
     def colour(low=0.0, high=1.0):
         return tuple(float(v) for v in rng.uniform(low, high, 3)) + (1.0,)
 
@@ -103,7 +106,7 @@ def random_program(rng: np.random.Generator):
         gl.glRotatef(options["angles"][0], 1.0, 0.0, 0.0)
         gl.glRotatef(options["angles"][1], 0.0, 1.0, 0.0)
         gl.glScalef(*options["scale"])
-        sphere(gl, 1.0, options["slices"], max(options["slices"] - 2, 4))
+        shape(gl, 1.0, options["slices"], max(options["slices"] - 2, 4))
 
     program.description = {"lights": lights, "materials": materials, "options": options}
     return program
