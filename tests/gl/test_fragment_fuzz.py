@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.context.shared import shared_contexts
 from tests.gl.test_lighting_fuzz import random_program
 from tests.lighting_harness import match, sphere
 
@@ -54,6 +55,7 @@ def mixed_program(rng: np.random.Generator, shape=sphere):
 
 def test_random_mixed_states_match_native():
     rng = np.random.default_rng(SEED)
-    fractions = np.array([match(mixed_program(rng), size=(32, 32))[0] for _ in range(STATES)])
+    with shared_contexts():  # one EGL context for every emulated render (app/context/shared.py)
+        fractions = np.array([match(mixed_program(rng), size=(32, 32))[0] for _ in range(STATES)])
     bad = np.nonzero(fractions < 0.995)[0]
     assert not len(bad), f"states {bad.tolist()} match only {fractions[bad].round(4).tolist()}"

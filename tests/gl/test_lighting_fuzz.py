@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.context.shared import shared_contexts
 from tests.lighting_harness import camera, match, sphere
 
 STATES = 220
@@ -115,9 +116,10 @@ def random_program(rng: np.random.Generator, shape=sphere):
 def test_random_states_match_native():
     rng = np.random.default_rng(SEED)
     fractions = []
-    for _ in range(STATES):
-        fraction, _, _ = match(random_program(rng), size=(32, 32))
-        fractions.append(fraction)
+    with shared_contexts():  # one EGL context for every emulated render: half the time per state
+        for _ in range(STATES):
+            fraction, _, _ = match(random_program(rng), size=(32, 32))
+            fractions.append(fraction)
     fractions = np.array(fractions)
     bad = np.nonzero(fractions < 0.995)[0]
     assert len(fractions) >= 200
