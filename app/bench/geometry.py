@@ -32,6 +32,20 @@ def sphere_triangles(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.nda
     return triangles, triangles.copy()
 
 
+def sphere_grid(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.ndarray, np.ndarray]:
+    """(points (float32, ((stacks + 1) · (slices + 1), 3)), uint16 indices of the same triangles as
+    `sphere_triangles`): each corner stored once and shared by up to six triangles, as an indexed
+    mesh is."""
+    lat = np.linspace(-np.pi / 2, np.pi / 2, stacks + 1)
+    lon = np.linspace(0.0, 2 * np.pi, slices + 1)
+    la, lo = np.meshgrid(lat, lon, indexing="ij")
+    points = np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)], axis=-1)
+    i, j = np.meshgrid(np.arange(stacks), np.arange(slices), indexing="ij")
+    corners = [(i, j), (i, j + 1), (i + 1, j + 1), (i, j), (i + 1, j + 1), (i + 1, j)]
+    indices = np.stack([a * (slices + 1) + b for a, b in corners], axis=2).reshape(-1)
+    return points.reshape(-1, 3).astype(np.float32), indices.astype(np.uint16)
+
+
 def _setup(gl) -> None:
     w, h = SIZE
     gl.glViewport(0, 0, w, h)
@@ -74,6 +88,18 @@ def _methods(positions: np.ndarray, normals: np.ndarray):
         gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
         gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
+    grid, grid_indices = sphere_grid()
+
+    def shared_elements(gl):
+        clear(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, grid)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, grid)
+        gl.glDrawElements(gl.GL_TRIANGLES, len(grid_indices), gl.GL_UNSIGNED_SHORT, grid_indices)
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
     def immediate(gl):
         clear(gl)
         normal, vertex = gl.glNormal3f, gl.glVertex3f
@@ -97,6 +123,7 @@ def _methods(positions: np.ndarray, normals: np.ndarray):
     return {
         "glDrawArrays": arrays,
         "glDrawElements": elements,
+        f"glDrawElements, {len(grid)} shared vertices": shared_elements,
         "immediate": immediate,
         f"gluSphere {SLICES}x{STACKS}": glu_sphere,
         f"gluCylinder {SLICES}x8": glu_cylinder,

@@ -50,11 +50,12 @@ class PrimitiveAssembly:
         self.layout = self.sink.layout_for(self.state)
         self.current.start(self.layout not in (LIT, LIT_TEX), self.layout in TEXTURED)
 
-    def end(self, split_as_clipped: bool = False, vertices=None) -> None:
+    def end(self, split_as_clipped: bool = False, vertices=None, remap=None) -> None:
         """`split_as_clipped`: smooth GL_QUADS take the clipped draw's diagonal whether or not the
         draw is clipped, as Mesa splits glDrawElements' quads; `vertices`: the primitive's vertices
         as one (n, floats of the layout) float32 array instead of the glVertex calls' list (both from
-        the vertex-array draws, app/gl/vertex_array_calls.py)."""
+        the vertex-array draws, app/gl/vertex_array_calls.py); `remap`: with `vertices`, the row of
+        each of the primitive's vertices in them (an indexed draw's elements, each stored once)."""
         if self.mode is None:
             return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
         mode, taken = self.mode, self.current.take()
@@ -71,7 +72,12 @@ class PrimitiveAssembly:
             layout = MATERIAL_TEX if layout == BASIC_TEX else WITH_MATERIAL
         if not len(vertices):
             return
-        count = len(vertices) if isinstance(vertices, np.ndarray) else len(vertices) // FLOATS[layout]
+        if remap is not None:
+            count = len(remap)
+        elif isinstance(vertices, np.ndarray):
+            count = len(vertices)
+        else:
+            count = len(vertices) // FLOATS[layout]
         shade_model = self.state.shade_model
         kind, indices = self.indices.get(mode, count, shade_model)
         if indices.size:
@@ -80,6 +86,9 @@ class PrimitiveAssembly:
             if split_as_clipped and clipped is not None:
                 indices, clipped = clipped, None
                 edges = None if edges is None else (edges[1], None)
+            if remap is not None:  # positions in the primitive -> rows of the stored elements
+                indices = remap[indices]
+                clipped = None if clipped is None else remap[clipped]
             self.sink.add(kind, layout, vertices, indices, clipped, edges)
 
     def _edge_flags(self, mode: int, count: int, shade_model: int, has_clipped: bool):

@@ -203,7 +203,7 @@ class GluQuadricCalls:
                 layout = sink.layout_for(state)
                 # glBegin's choice of what each vertex carries (app/gl/current.py), then glEnd's
                 current.start(layout not in (LIT, LIT_TEX), layout in TEXTURED)
-                rows = _rows(positions, normals, current.values, layout)
+                rows = self._joined_rows(joined, current.values, layout)
                 current.take()
                 sink.add(kind, layout, rows, indices)
                 if last is not None:
@@ -221,6 +221,19 @@ class GluQuadricCalls:
                 assembly.end(vertices=rows)
             if last is not None:
                 current.set_normal(last)
+
+    def _joined_rows(self, joined: tuple, values: tuple, layout: str) -> np.ndarray:
+        """`_rows` for a joined shape, kept while the same shape is drawn with the same current
+        attributes (a program's gluSphere every frame, or nine of them under other matrices):
+        read-only, as the batch and the stream only read it."""
+        key = (id(joined), values, layout)
+        kept = getattr(self, "_quadric_rows", None)
+        if kept is not None and kept[0] == key and kept[1] is joined:
+            return kept[2]
+        rows = _rows(joined[1], joined[2], values, layout)
+        rows.flags.writeable = False
+        self._quadric_rows = (key, joined, rows)
+        return rows
 
     def gluSphere(self, quad, radius, slices, stacks) -> None:
         q = self._drawable("gluSphere", quad)

@@ -128,12 +128,18 @@ class VertexArrayCalls:
         assembly.begin(mode)
         if assembly.mode is None:  # refused: an invalid mode
             return
-        vertices = None
+        vertices = remap = None
         try:
             if vertex is not None and len(indices):
-                vertices = self._vertices(function, vertex, indices)
+                elements = indices
+                if indexed and int(indices.max()) + 1 < indices.size:
+                    # Elements repeat (a mesh's shared corners): each is read, transformed and lit
+                    # once, and the triangles index them, as Mesa's index buffer does
+                    elements, remap = np.unique(indices, return_inverse=True)
+                    remap = remap.reshape(-1).astype(np.uint32)
+                vertices = self._vertices(function, vertex, elements)
         finally:  # an array too short raises with the primitive closed and empty
-            assembly.end(split_as_clipped=indexed, vertices=vertices)
+            assembly.end(split_as_clipped=indexed, vertices=vertices, remap=remap)
 
     def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray | range) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled

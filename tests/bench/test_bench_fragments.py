@@ -26,7 +26,7 @@ def test_fragment_rows_follow_the_schema_and_match_mesa():
 
 def test_geometry_rows_pair_the_pipelines():
     rows = bench_geometry(repeats=1, rounds=1)
-    assert len(rows) == 6
+    assert len(rows) == 7
     for r in rows[:-1]:
         assert set(r["ms"]) == {"emulated", "native"}
     assert set(rows[-1]["ms"]) == {"emulated", "immediate"}
