@@ -64,7 +64,9 @@ def test_every_listed_key_changes_what_the_window_shows(name, private_display, t
         extra += ["--set", "period=0"]  # still at first: space must start it turning
     window = RunningWindow(name, tmp_path / "shot.png", *extra, cwd=tmp_path)
     try:
-        before = still_shot(window)
+        # The settled picture before the next key: the last key's settled "after" while nothing
+        # else has happened since (None: take a fresh one), which saves a settle and a shot a key.
+        settled = still_shot(window)
         assert window.alive()
         for label in cls.keys:
             for key in key_names(label):
@@ -74,22 +76,24 @@ def test_every_listed_key_changes_what_the_window_shows(name, private_display, t
                     assert_moving(window, True, f"{name} after space")
                     window.key("space")
                     assert_moving(window, False, f"{name} after space again")
-                    before = still_shot(window)
+                    settled = None
                     continue
                 arrow = key in ("Left", "Right", "Up", "Down")
-                for step in PREPARE.get((name, label), []):
+                prepare = PREPARE.get((name, label), [])
+                for step in prepare:
                     window.key(step)
                 if arrow:
                     window.key("F2")  # the panel takes the arrows while it is open
-                before = still_shot(window)
+                before = settled if settled is not None and not prepare and not arrow else still_shot(window)
                 window.key(key)
                 after = still_shot(window)
                 assert not np.array_equal(before, after), (
                     f"{name}: key {key!r} ({cls.keys[label]}) changed nothing"
                 )
+                settled = after
                 if arrow:
                     window.key("F2")
-                    time.sleep(SETTLE_S)
+                    settled = None
         assert window.alive()
     finally:
         status = window.close()
