@@ -67,8 +67,9 @@ class Pointer:
         return np.ascontiguousarray(array).reshape(-1).view(np.uint8)
 
     def read(self, indices: np.ndarray, function: str) -> np.ndarray:
-        """(len(indices), size) float64: the elements at `indices` (an index array, or a range of
-        them read as one slice), integers normalised as given
+        """(len(indices), size) float64 (float32 for a float32 array, which every reader stores as
+        float32 anyway): the elements at `indices` (an index array, or a range of them read as one
+        slice), integers normalised as given
         (no normalisation: positions and texture coordinates keep their integer values)."""
         dtype = np.dtype(TYPES[self.type][0])
         raw = self.raw()[self.offset :]
@@ -86,7 +87,9 @@ class Pointer:
         if available == 0:
             return np.zeros((0, self.size))
         view = np.ndarray((available, self.size), dtype, buffer=raw, strides=(stride, dtype.itemsize))
-        chosen = view[indices.start : indices.stop] if span else view[indices]
+        chosen = view[indices.start : indices.stop] if span else np.take(view, indices, axis=0)
+        if dtype == np.float32:  # float32 already: what every reader stores it as (no rounding)
+            return chosen
         return chosen.astype(np.float64)
 
     def normalised(self, indices: np.ndarray, function: str) -> np.ndarray:

@@ -182,7 +182,7 @@ class VertexArrayCalls:
             return None
         if indices is None or isinstance(indices, int):
             raise unsupported(function, "a buffer-object offset as the indices")
-        read = Pointer(1, int(type_), 0, indices).read(np.arange(int(count)), function)
+        read = Pointer(1, int(type_), 0, indices).read(range(int(count)), function)  # one slice
         return read[:, 0].astype(np.int64)
 
     def glDrawElements(self, mode, count, type, indices) -> None:  # noqa: A002
