@@ -37,6 +37,23 @@ DEPTH_MARGIN = 2.0**-14
 # gl-ljus's of 1332 and 2162 9% faster.
 MIN_TRIANGLES = 1024
 _DEPTH_FUNCS = (GL["GL_LESS"], GL["GL_LEQUAL"])
+# Per-fragment work under which a back face leaves a trace although its fragments are hidden, or
+# shows where the front's do not: blending and logic ops (a back face drawn before the front is mixed
+# into the colour), the stencil test (its depth-fail and depth-pass ops count the back faces), and
+# what discards front fragments or cuts the front away: the alpha test, the polygon stipple and the
+# user's clip planes. Measured: a stencil-counted glutSolidSphere matched Mesa on 69% of pixels with
+# the back faces left out, on all of them drawn (tests/gl/test_hidden_faces_state.py).
+_REVEALING_CAPS = tuple(
+    GL[name]
+    for name in (
+        "GL_BLEND",
+        "GL_COLOR_LOGIC_OP",
+        "GL_STENCIL_TEST",
+        "GL_ALPHA_TEST",
+        "GL_POLYGON_STIPPLE",
+        *(f"GL_CLIP_PLANE{i}" for i in range(6)),
+    )
+)
 
 
 @dataclass(frozen=True)
@@ -86,16 +103,18 @@ def convex_solid(positions: np.ndarray, triangles: np.ndarray) -> ConvexSolid | 
 
 def state_allows(state) -> bool:
     """Whether the fragment state makes a back face's hidden fragments invisible: depth test with
-    GL_LESS or GL_LEQUAL (the emulation always writes depth and never blends), both faces filled,
-    no face culling (which decides on its own), and a depth range that keeps near in front."""
+    GL_LESS or GL_LEQUAL writing depth, both faces filled, no face culling (which decides on its
+    own), a depth range that keeps near in front, and none of `_REVEALING_CAPS`."""
     enabled = state.enabled
     near, far = state.depth_range
     return (
         GL["GL_DEPTH_TEST"] in enabled
         and state.depth_func in _DEPTH_FUNCS
+        and state.fragment.depth_mask
         and GL["GL_CULL_FACE"] not in enabled
         and state.polygon_mode == (GL["GL_FILL"], GL["GL_FILL"])
         and far > near
+        and not any(cap in enabled for cap in _REVEALING_CAPS)
     )
 
 
