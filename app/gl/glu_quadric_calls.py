@@ -16,9 +16,10 @@ from functools import lru_cache
 import numpy as np
 
 from app.enums import GL
+from app.gl import hidden_faces
 from app.gl.batch import LIT, LIT_TEX, TEXTURED
 from app.gl.commands import unsupported
-from app.gl.primitives import assemble
+from app.gl.primitives import TRIANGLES, assemble
 from app.models import quadrics
 
 GLU_CONSTANTS = {
@@ -133,6 +134,26 @@ def _quadric(function: str, quad) -> Quadric:
     return quad
 
 
+_SOLIDS: dict[int, tuple] = {}  # id(joined) -> (joined, its solid): made once per joined sphere
+
+
+def _solid(joined: tuple) -> hidden_faces.ConvexSolid | None:
+    """A joined gluSphere as the hidden-face test's convex solid (app/gl/hidden_faces.py), where it
+    has enough triangles for the test to pay; None otherwise. A sphere in GLU_FILL is closed and
+    convex whatever its normals and orientation: they change its colours, not its surface."""
+    kept = _SOLIDS.get(id(joined))
+    if kept is not None and kept[0] is joined:
+        return kept[1]
+    kind, positions, _, indices, _ = joined
+    solid = None
+    if kind == TRIANGLES and len(indices) // 3 >= hidden_faces.MIN_TRIANGLES:
+        solid = hidden_faces.convex_solid(positions, indices.reshape(-1, 3))
+    if len(_SOLIDS) >= 64:  # as many as joined_arrays keeps
+        _SOLIDS.clear()
+    _SOLIDS[id(joined)] = (joined, solid)
+    return solid
+
+
 def _normal_at(layout: str) -> int:
     """The normal's first column in the layout (app/gl/batch.py): after the position where the
     vertices carry no colour (LIT, LIT_TEX), after position and colour otherwise."""
@@ -205,6 +226,8 @@ class GluQuadricCalls:
                 current.start(layout not in (LIT, LIT_TEX), layout in TEXTURED)
                 rows = self._joined_rows(joined, current.values, layout)
                 current.take()
+                if shape == "sphere" and args[-1] == "fill":
+                    indices = self._front_of(joined, indices)
                 sink.add(kind, layout, rows, indices)
                 if last is not None:
                     current.set_normal(last)
@@ -221,6 +244,17 @@ class GluQuadricCalls:
                 assembly.end(vertices=rows)
             if last is not None:
                 current.set_normal(last)
+
+    def _front_of(self, joined: tuple, indices: np.ndarray) -> np.ndarray:
+        """The sphere's triangles less the back faces no pixel can show, as GLUT's solid sphere
+        leaves them out (app/gl/meshes.py), under the same switch (`hide_back_faces`)."""
+        if not self.meshes.hide_back_faces or not hidden_faces.state_allows(self.state):
+            return indices
+        solid = _solid(joined)
+        if solid is None:
+            return indices
+        visible = hidden_faces.visible_triangles(solid, self.state.clip_from_object(), self.state.depth_range)
+        return indices if visible is None else visible.reshape(-1)
 
     def _joined_rows(self, joined: tuple, values: tuple, layout: str) -> np.ndarray:
         """`_rows` for a joined shape, kept while the same shape is drawn with the same current
