@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT, TEXTURED
+from app.gl.batch import LIT, LIT_TEX, TEXTURED
 from app.gl.client_arrays import (
     ARRAYS,
     COLOR_ARRAY,
@@ -143,27 +143,37 @@ class VertexArrayCalls:
 
     def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray | range) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled
-        arrays' values in their place."""
-        values = np.array(self.current.values, dtype=np.float64)
-        out = np.empty((len(indices), 4 + values.size), np.float32)
-        out[:, 4:] = values
-        out[:, 2:4] = (0.0, 1.0)
+        arrays' values in their place. Each column is written once (a 6144-vertex lit draw: about
+        half the time of filling the current attributes first and the arrays over them)."""
+        values = self.current.values  # (colour,) normal, texture coordinate: as the layout carries them
+        layout = self.assembly.layout
+        out = np.empty((len(indices), 4 + len(values)), np.float32)
         out[:, : vertex.size] = vertex.read(indices, function)
-        normal_at = 4
-        if self.assembly.layout != LIT:  # the vertices carry the colour
+        if vertex.size < 4:  # z 0, w 1 where the array gives fewer
+            out[:, vertex.size : 4] = (0.0, 1.0)[vertex.size - 2 :]
+        at = 4
+        if layout not in (LIT, LIT_TEX):  # the vertices carry the colour
             color = self.client_arrays.active(COLOR_ARRAY)
-            if color is not None:
-                out[:, 7] = 1.0
+            if color is None:
+                out[:, 4:8] = values[:4]
+            else:
                 out[:, 4 : 4 + color.size] = color.normalised(indices, function)
-            normal_at = 8
+                if color.size == 3:
+                    out[:, 7] = 1.0
+            at = 8
         normal = self.client_arrays.active(NORMAL_ARRAY)
-        if normal is not None:
-            out[:, normal_at : normal_at + 3] = normal.normalised(indices, function)
-        texcoord = self.client_arrays.active(TEXTURE_COORD_ARRAY)
-        if texcoord is not None and self.assembly.layout in TEXTURED:  # s, t, r, q: the last four
-            at = out.shape[1] - 4
-            out[:, at:] = (0.0, 0.0, 0.0, 1.0)
-            out[:, at : at + texcoord.size] = texcoord.read(indices, function)
+        at_values = at - 4  # where the normal starts in `values`
+        if normal is None:
+            out[:, at : at + 3] = values[at_values : at_values + 3]
+        else:
+            out[:, at : at + 3] = normal.normalised(indices, function)
+        if layout in TEXTURED:  # s, t, r, q: the last four
+            texcoord = self.client_arrays.active(TEXTURE_COORD_ARRAY)
+            if texcoord is None:
+                out[:, -4:] = values[-4:]
+            else:
+                out[:, -4:] = (0.0, 0.0, 0.0, 1.0)
+                out[:, out.shape[1] - 4 : out.shape[1] - 4 + texcoord.size] = texcoord.read(indices, function)
         return out
 
     def glDrawArrays(self, mode, first, count) -> None:
