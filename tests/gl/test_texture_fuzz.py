@@ -147,10 +147,10 @@ def lod_dependent(texture: dict) -> bool:
 
 def test_random_textured_states_match_native():
     """Every state whose filtering does not depend on the level of detail matches Mesa on ≥ 99.5%
-    of pixels. Where it does, edge-on triangles (a sphere's silhouette, the inside seen through a
-    clip plane) differ: their texture-coordinate derivatives are huge and sensitive to the last bit
-    of the vertices' window coordinates, so λ, and with it the mipmap level or the min/mag choice,
-    differs from Mesa's on a few pixels (README, where the emulation differs from Mesa; measured
+    of pixels. Where it does, pixels whose texture coordinates change fast (a sphere's silhouette,
+    the inside seen through a clip plane) can take another λ, and with it another mipmap level or
+    min/mag choice, than Mesa's, whose buffer is upside down to the emulation's
+    (`test_the_lod_difference_is_the_buffer_orientation`; README, where the emulation differs from Mesa; measured
     over 150 states: 14 of 125 such states below 99.5%, the worst 97.75%). Those states must still
     match on ≥ 95% of pixels each, and 85% of them on ≥ 99.5%."""
     rng = np.random.default_rng(SEED)
@@ -169,3 +169,41 @@ def test_random_textured_states_match_native():
     close = np.mean([f >= 0.995 for f, _ in lod_class])
     assert close >= 0.85, f"only {close:.0%} of the LOD-dependent states match on 99.5% of pixels"
     assert len(exact_class) >= 10 and len(lod_class) >= 20  # both classes are really tried
+
+
+def test_the_lod_difference_is_the_buffer_orientation():
+    """Why the LOD-dependent states differ (README): Mesa's window-system buffer is upside down to
+    the emulation's framebuffer object, so each 2 × 2 quad takes its derivatives from the other row
+    and column. Drawn upside down (the projection flipped, the picture read back flipped), the
+    emulation is Mesa's picture exactly; drawn upright it differs at the silhouette."""
+    texels = np.random.default_rng(1).integers(0, 256, 64, dtype=np.uint8).tobytes()
+
+    def program(flip: bool):
+        def draw(gl):
+            gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+            gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+            gl.gluBuild2DMipmaps(
+                gl.GL_TEXTURE_2D, gl.GL_LUMINANCE, 8, 8, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, texels
+            )
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glLoadIdentity()
+            if flip:
+                gl.glScalef(1.0, -1.0, 1.0)
+                gl.glFrontFace(gl.GL_CW)
+            gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 20.0)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glTranslatef(0.0, 0.0, -4.0)
+            gl.glRotatef(40.0, 1.0, 0.0, 0.0)
+            textured_sphere((2.0, 2.0), (0.0, 0.0))(gl, 1.0, 12, 10)
+
+        return draw
+
+    from tests.lighting_harness import render
+
+    native = render(program(False), (32, 32), "native")
+    upright = render(program(False), (32, 32))
+    flipped = render(program(True), (32, 32))[::-1]
+    assert np.array_equal(flipped, native)
+    assert not np.array_equal(upright, native)
