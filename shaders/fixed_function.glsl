@@ -391,9 +391,7 @@ SHADE out vec4 v_back_secondary;
 
 void main() {
     gl_Position = u_clip_from_object * in_position;
-#if defined POINT_SNAP  // only points read it; written for every draw it is one more output to set up
     gl_PointSize = u_point_size;
-#endif
 #if defined POLYGON_LINES
     vs_edge_flag = in_edge_flag;
 #endif
