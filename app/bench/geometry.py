@@ -5,7 +5,8 @@ same vertices in immediate mode, and GLU's sphere and cylinder, emulated and on 
 The sphere is a latitude-longitude grid of `SLICES` × `STACKS` quads as triangles (6 vertices each,
 6144 for 32 × 32), with unit normals. The emulation reads an array draw with numpy in one pass
 (app/gl/vertex_array_calls.py), where immediate mode makes one Python call per glNormal and
-glVertex. Rows follow app/bench/harness.py; `ratio` is the emulation's arrays over Mesa's arrays."""
+glVertex. Rows follow app/bench/harness.py: each row's methods are "emulated" and "native", `ratio`
+emulated / native; the last row compares the emulation's arrays with its own immediate mode."""
 
 from __future__ import annotations
 
@@ -29,6 +30,20 @@ def sphere_triangles(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.nda
     triangles = np.stack([points[a, b] for a, b in corners], axis=2).reshape(-1, 3)
     triangles = triangles.astype(np.float32)
     return triangles, triangles.copy()
+
+
+def sphere_grid(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.ndarray, np.ndarray]:
+    """(points (float32, ((stacks + 1) · (slices + 1), 3)), uint16 indices of the same triangles as
+    `sphere_triangles`): each corner stored once and shared by up to six triangles, as an indexed
+    mesh is."""
+    lat = np.linspace(-np.pi / 2, np.pi / 2, stacks + 1)
+    lon = np.linspace(0.0, 2 * np.pi, slices + 1)
+    la, lo = np.meshgrid(lat, lon, indexing="ij")
+    points = np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)], axis=-1)
+    i, j = np.meshgrid(np.arange(stacks), np.arange(slices), indexing="ij")
+    corners = [(i, j), (i, j + 1), (i + 1, j + 1), (i, j), (i + 1, j + 1), (i + 1, j)]
+    indices = np.stack([a * (slices + 1) + b for a, b in corners], axis=2).reshape(-1)
+    return points.reshape(-1, 3).astype(np.float32), indices.astype(np.uint16)
 
 
 def _setup(gl) -> None:
@@ -73,6 +88,18 @@ def _methods(positions: np.ndarray, normals: np.ndarray):
         gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
         gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
+    grid, grid_indices = sphere_grid()
+
+    def shared_elements(gl):
+        clear(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, grid)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, grid)
+        gl.glDrawElements(gl.GL_TRIANGLES, len(grid_indices), gl.GL_UNSIGNED_SHORT, grid_indices)
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
     def immediate(gl):
         clear(gl)
         normal, vertex = gl.glNormal3f, gl.glVertex3f
@@ -96,6 +123,7 @@ def _methods(positions: np.ndarray, normals: np.ndarray):
     return {
         "glDrawArrays": arrays,
         "glDrawElements": elements,
+        f"glDrawElements, {len(grid)} shared vertices": shared_elements,
         "immediate": immediate,
         f"gluSphere {SLICES}x{STACKS}": glu_sphere,
         f"gluCylinder {SLICES}x8": glu_cylinder,
@@ -113,28 +141,30 @@ def quadric(gl):
     return _QUADRICS[key]
 
 
-def bench_geometry(repeats: int = 20) -> list[dict]:
+def bench_geometry(repeats: int = 20, rounds: int = 3) -> list[dict]:
+    """The two pipelines take turns `rounds` times (a slow spell of the shared machine then falls on
+    both); each row pools its `repeats` × `rounds` frames per pipeline."""
     positions, normals = sphere_triangles()
     methods = _methods(positions, normals)
-    samples: dict[str, list[float]] = {}
-    for pipeline in ("emulated", "native"):
-        with open_headless(SIZE, fixed_function=pipeline) as gl:
-            _setup(gl)
-            for name, frame in methods.items():
-                label = name if pipeline == "emulated" else f"native {name}"
-                samples[label] = measure(lambda frame=frame, gl=gl: frame(gl), gl.glFinish, repeats)
-            _QUADRICS.pop(id(gl), None)
+    samples: dict[str, dict[str, list[float]]] = {name: {"emulated": [], "native": []} for name in methods}
+    for _ in range(rounds):
+        for pipeline in ("emulated", "native"):
+            with open_headless(SIZE, fixed_function=pipeline) as gl:
+                _setup(gl)
+                for name, frame in methods.items():
+                    timed = measure(lambda frame=frame, gl=gl: frame(gl), gl.glFinish, repeats)
+                    samples[name][pipeline] += timed
+                _QUADRICS.pop(id(gl), None)
     rows = []
     for name in methods:
-        pair = {name: samples[name], f"native {name}": samples[f"native {name}"]}
         label = (
             name
             if name.startswith("glu")
             else f"sphere {SLICES}x{STACKS} ({len(positions)} vertices), {name}"
         )
-        rows.append(row(label, f"native {name}", pair))
-    side = {"glDrawArrays": samples["glDrawArrays"], "immediate": samples["immediate"]}
-    rows.append(row("emulated: vertex arrays vs immediate", "immediate", side))
+        rows.append(row(label, "native", samples[name]))
+    side = {"emulated": samples["glDrawArrays"]["emulated"], "immediate": samples["immediate"]["emulated"]}
+    rows.append(row("emulated: glDrawArrays (emulated) vs immediate mode", "immediate", side))
     return rows
 
 

@@ -74,6 +74,13 @@ for _plain, _one, _all in (
 FLOATS = {name: sum(n for _, n in attributes) for name, attributes in LAYOUTS.items()}
 
 
+def texcoord_columns(layout: str, unit: int = 0) -> slice:
+    """Where unit `unit`'s s, t, r, q are in a vertex of a textured layout: the units' coordinates
+    are the last 4 floats each, in unit order."""
+    start = FLOATS[layout] - 4 * (TEXCOORD_UNITS[layout] - unit)
+    return slice(start, start + 4)
+
+
 def index_dtype(vertex_count: int) -> type:
     """16-bit indices where they reach every vertex: llvmpipe's draw module splits and fetches
     them faster than 32-bit ones (about 5% of a 1000-vertex sphere's draw, measured)."""

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT, LIT_TEX, TEXTURED
+from app.gl.batch import LIT_LAYOUTS, TEXTURED, texcoord_columns
 from app.gl.commands import IMMEDIATE, command
 from app.gl.evaluation import (
     GL_FILL,
@@ -174,13 +174,13 @@ class EvaluatorCalls:
         row = np.array((0.0, 0.0, 0.0, 1.0) + tuple(self.current.values), dtype=F32)
         vertices = np.tile(row, (len(evaluated.position), 1))
         vertices[:, 0:4] = evaluated.position
-        normal_at = 4 if layout in (LIT, LIT_TEX) else 8
+        normal_at = 4 if layout in LIT_LAYOUTS else 8
         if evaluated.color is not None and normal_at == 8:
             vertices[:, 4:8] = evaluated.color
         if evaluated.normal is not None:
             vertices[:, normal_at : normal_at + 3] = evaluated.normal
         if evaluated.texcoord is not None and layout in TEXTURED:
-            vertices[:, -4:] = evaluated.texcoord
+            vertices[:, texcoord_columns(layout)] = evaluated.texcoord
         assembly.end(vertices=vertices)
 
     # --- glEvalCoord / glEvalPoint: one vertex of the open primitive ---------------------------

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import FLOATS, LIT, LIT_TEX, TEXTURED
+from app.gl.batch import FLOATS, LIT_LAYOUTS, TEXTURED, texcoord_columns
 from app.gl.evaluation import evaluate_curve, evaluate_surface
 from app.gl.evaluator_state import EVALUATOR_CAPS, Evaluators
 
@@ -77,7 +77,7 @@ def fill_evaluated(state, rows: np.ndarray, layout: str, marks: dict) -> None:
     """Write each mark's evaluation into its row: the position, and the colour, normal and texture
     coordinate where a map gave them and the layout carries them."""
     ev = state.evaluators
-    normal_at = 4 if layout in (LIT, LIT_TEX) else 8
+    normal_at = 4 if layout in LIT_LAYOUTS else 8
     for surface in (False, True):
         kinds = ("coord2", "point2") if surface else ("coord1", "point1")
         index = [i for i, mark in marks.items() if mark[0] in kinds]
@@ -90,7 +90,7 @@ def fill_evaluated(state, rows: np.ndarray, layout: str, marks: dict) -> None:
         if evaluated.normal is not None:
             rows[index, normal_at : normal_at + 3] = evaluated.normal
         if evaluated.texcoord is not None and layout in TEXTURED:
-            rows[index, -4:] = evaluated.texcoord
+            rows[index, texcoord_columns(layout)] = evaluated.texcoord
 
 
 def parameters(ev: Evaluators, marks: list, surface: bool) -> tuple[np.ndarray, np.ndarray | None]:

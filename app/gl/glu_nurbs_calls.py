@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT, LIT_TEX, TEXTURED
+from app.gl.batch import LIT_LAYOUTS, TEXTURED, texcoord_columns
 from app.gl.commands import unsupported
 from app.models import nurbs
 from app.models.nurbs_sampling import DOMAIN_DISTANCE, PARAMETRIC_ERROR, PATH_LENGTH, Sampling
@@ -395,7 +395,7 @@ class GluNurbsCalls:
             rows[:, 4:] = tail
             rows[:, 3] = 1.0
             rows[:, : vertex.shape[1]] = vertex
-            lit = layout in (LIT, LIT_TEX)
+            lit = layout in LIT_LAYOUTS
             if "normal" in values:
                 at = 4 if lit else 8  # the normal's columns (app/gl/batch.py)
                 rows[:, at : at + 3] = values["normal"][:, :3]
@@ -403,8 +403,9 @@ class GluNurbsCalls:
                 rows[:, 4:8] = values["color4"][:, :4]
             coords = next((v for t, v in values.items() if t.startswith("texcoord")), None)
             if coords is not None and layout in TEXTURED:
-                rows[:, -4:] = (0.0, 0.0, 0.0, 1.0)
-                rows[:, -4 : -4 + coords.shape[1]] = coords
+                at = texcoord_columns(layout).start
+                rows[:, at : at + 4] = (0.0, 0.0, 0.0, 1.0)
+                rows[:, at : at + coords.shape[1]] = coords
             assembly.end(vertices=rows)
         # GL's evaluators do not change the current values (Mesa saves and restores its vertex
         # around each glEvalCoord): put back what was current (in a list its view, so what it left

@@ -3,6 +3,12 @@ settings, and gluSphere, gluCylinder, gluDisk, gluPartialDisk drawn through glBe
 glVertex3f with exactly the calls libGLU makes (the tessellation is app/models/quadrics.py), so they
 go where libGLU's go: into the batch, or into the display list being compiled.
 
+In immediate mode without line-mode polygons (no edge flags to keep per strip) a shape goes to the
+batch as one primitive instead: its strips and fans joined once per parameter set, each vertex
+stored once, the triangles and their provoking vertices unchanged (`joined_arrays`), and a large
+filled sphere leaves out the back faces no pixel can show, as GLUT's solids do
+(app/gl/hidden_faces.py). Measured: a 32 × 32 gluSphere from 1.4 × Mesa's time to about 0.8 ×.
+
 GLU_FILL and GLU_LINE are drawn, GLU_SILHOUETTE for disks and for spheres without GLU_FLAT normals;
 the rest raises NotImplementedError when a shape is drawn (GLU_POINT with GLU_FLAT normals and the
 flat-normal silhouette read a normal cache libGLU never fills). Invalid sizes draw nothing, as libGLU reports them only to a GLU_ERROR callback
@@ -15,8 +21,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from app.gl.batch import LIT
+from app.gl import hidden_faces
+from app.gl.batch import LIT_LAYOUTS, TEXCOORD_UNITS
 from app.gl.commands import unsupported
+from app.gl.primitives import TRIANGLES, assemble
 from app.gl.texture_units import textured_units
 from app.models import quadrics
 
@@ -79,10 +87,97 @@ def _primitive_arrays(mode, calls):
     )
 
 
+@lru_cache(maxsize=64)
+def joined_arrays(shade_model: int, shape: str, *args) -> tuple | None:
+    """The shape's primitives as one: (kind, positions, normals, indices into them, the last normal
+    set), each primitive's triangles (or lines) in libGLU's order with its provoking vertex, so the
+    batch draws the shape in one add instead of one per strip (33 for a 32 × 32 sphere). None where
+    that would change the picture: a vertex takes the current normal of its moment (GLU_NONE, a
+    GLU_FLAT fan's first vertices) before libGLU has set any, or the primitives are of different kinds."""
+    kinds, positions, normals, indices = set(), [], [], []
+    count, last = 0, None
+    for mode, p, n, missing, set_last in primitive_arrays(shape, *args):
+        if mode is not None:
+            if missing is not None:
+                if last is None:  # the caller's normal, known only when drawn
+                    return None
+                n = n.copy()
+                n[missing] = last  # libGLU's normal set before this primitive's glBegin
+            kind, part = assemble(mode, len(p), shade_model)
+            kinds.add(kind)
+            positions.append(p)
+            normals.append(n)
+            indices.append(np.asarray(part, np.uint32).reshape(-1) + np.uint32(count))
+            count += len(p)
+        if set_last is not None:
+            last = set_last
+    if len(kinds) != 1:
+        return None
+    joined = _shared(np.concatenate(positions), np.concatenate(normals), np.concatenate(indices))
+    for array in joined:
+        array.flags.writeable = False
+    return (kinds.pop(), *joined, last)
+
+
+def _shared(positions: np.ndarray, normals: np.ndarray, indices: np.ndarray) -> tuple:
+    """The vertices once each: a quad strip repeats the ring its neighbour ends with (a sphere's
+    rings are in two strips), and a vertex with the same position and normal is lit and
+    transformed to the same result, so the triangles index one copy and the rasteriser's vertex
+    stage does half the work. The triangles, their order and provoking vertices are unchanged."""
+    rows = np.ascontiguousarray(np.concatenate([positions, normals], axis=1), np.float32)
+    keys = rows.view(np.dtype((np.void, rows.dtype.itemsize * rows.shape[1]))).reshape(-1)
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    order = np.argsort(first)  # the kept vertices in their first use's order
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    kept = first[order]
+    return positions[kept], normals[kept], rank[inverse.reshape(-1)][indices].astype(np.uint32)
+
+
 def _quadric(function: str, quad) -> Quadric:
     if not isinstance(quad, Quadric):
         raise TypeError(f"{function}: {quad!r} is not a quadric; accepted: what gluNewQuadric returned")
     return quad
+
+
+_SOLIDS: dict[int, tuple] = {}  # id(joined) -> (joined, its solid): made once per joined sphere
+
+
+def _solid(joined: tuple) -> hidden_faces.ConvexSolid | None:
+    """A joined gluSphere as the hidden-face test's convex solid (app/gl/hidden_faces.py), where it
+    has enough triangles for the test to pay; None otherwise. A sphere in GLU_FILL is closed and
+    convex whatever its normals and orientation: they change its colours, not its surface."""
+    kept = _SOLIDS.get(id(joined))
+    if kept is not None and kept[0] is joined:
+        return kept[1]
+    kind, positions, _, indices, _ = joined
+    solid = None
+    if kind == TRIANGLES and len(indices) // 3 >= hidden_faces.MIN_TRIANGLES:
+        solid = hidden_faces.convex_solid(positions, indices.reshape(-1, 3))
+    if len(_SOLIDS) >= 64:  # as many as joined_arrays keeps
+        _SOLIDS.clear()
+    _SOLIDS[id(joined)] = (joined, solid)
+    return solid
+
+
+def _normal_at(layout: str) -> int:
+    """The normal's first column in the layout (app/gl/batch.py): after the position where the
+    vertices carry no colour (LIT_LAYOUTS), after position and colour otherwise."""
+    return 4 if layout in LIT_LAYOUTS else 8
+
+
+def _rows(positions: np.ndarray, normals, values, layout: str) -> np.ndarray:
+    """(n, floats of the layout) float32: the positions (w 1), then the current attributes, with
+    `normals` in the normal's place where given."""
+    values = np.array(values, dtype=np.float32)
+    rows = np.empty((len(positions), 4 + values.size), np.float32)
+    rows[:, 4:] = values
+    rows[:, :3] = positions
+    rows[:, 3] = 1.0
+    if normals is not None:
+        at = _normal_at(layout)
+        rows[:, at : at + 3] = normals
+    return rows
 
 
 class GluQuadricCalls:
@@ -127,15 +222,27 @@ class GluQuadricCalls:
         current, assembly = self.current, self.assembly
         if assembly.mode is not None:  # glBegin inside glBegin: GL's error, as libGLU's would get
             return self.errors.record("GL_INVALID_OPERATION", "a GLU quadric between glBegin and glEnd")
+        sink, state = assembly.sink, self.state
+        if not sink.wants_edge_flags(state):  # no edge flags to keep per strip: one add for the shape
+            joined = joined_arrays(state.shade_model, shape, *args)
+            if joined is not None:
+                kind, positions, normals, indices, last = joined
+                layout = sink.layout_for(state)
+                # glBegin's choice of what each vertex carries (app/gl/current.py), then glEnd's
+                current.start(layout not in LIT_LAYOUTS, TEXCOORD_UNITS.get(layout, 0))
+                rows = self._joined_rows(joined, current.values, layout)
+                current.take()
+                if shape == "sphere" and args[-1] == "fill":
+                    indices = self._front_of(joined, indices)
+                sink.add(kind, layout, rows, indices)
+                if last is not None:
+                    current.set_normal(last)
+                return
         for mode, positions, normals, missing, last in primitive_arrays(shape, *args):
             if mode is not None:
                 assembly.begin(mode)
-                values = np.array(current.values, dtype=np.float32)
-                rows = np.empty((len(positions), 4 + values.size), np.float32)
-                rows[:, 4:] = values
-                rows[:, :3] = positions
-                rows[:, 3] = 1.0
-                at = 4 if assembly.layout == LIT else 8  # the normal's columns in the layout
+                rows = _rows(positions, None, current.values, assembly.layout)
+                at = _normal_at(assembly.layout)
                 if missing is None:
                     rows[:, at : at + 3] = normals
                 else:
@@ -143,6 +250,30 @@ class GluQuadricCalls:
                 assembly.end(vertices=rows)
             if last is not None:
                 current.set_normal(last)
+
+    def _front_of(self, joined: tuple, indices: np.ndarray) -> np.ndarray:
+        """The sphere's triangles less the back faces no pixel can show, as GLUT's solid sphere
+        leaves them out (app/gl/meshes.py), under the same switch (`hide_back_faces`)."""
+        if not self.meshes.hide_back_faces or not hidden_faces.state_allows(self.state):
+            return indices
+        solid = _solid(joined)
+        if solid is None:
+            return indices
+        visible = hidden_faces.visible_triangles(solid, self.state.clip_from_object(), self.state.depth_range)
+        return indices if visible is None else visible.reshape(-1)
+
+    def _joined_rows(self, joined: tuple, values: tuple, layout: str) -> np.ndarray:
+        """`_rows` for a joined shape, kept while the same shape is drawn with the same current
+        attributes (a program's gluSphere every frame, or nine of them under other matrices):
+        read-only, as the batch and the stream only read it."""
+        key = (id(joined), values, layout)
+        kept = getattr(self, "_quadric_rows", None)
+        if kept is not None and kept[0] == key and kept[1] is joined:
+            return kept[2]
+        rows = _rows(joined[1], joined[2], values, layout)
+        rows.flags.writeable = False
+        self._quadric_rows = (key, joined, rows)
+        return rows
 
     def gluSphere(self, quad, radius, slices, stacks) -> None:
         q = self._drawable("gluSphere", quad)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT, LIT_TEX
+from app.gl.batch import LIT_LAYOUTS
 from app.gl.clip_planes import CLIP_PLANE_CAPS
 from app.gl.commands import unsupported
 from app.gl.primitives import LINES, assemble
@@ -77,7 +77,7 @@ def stipple_lines(vertices: np.ndarray, indices: np.ndarray, state, layout: str,
         reset[1:] = pairs[1:, 0] != pairs[:-1, 1]
     a = vertices[pairs[:, 0]].astype(np.float64)
     b = vertices[pairs[:, 1]].astype(np.float64)
-    if state.shade_model == GL_FLAT and layout not in (LIT, LIT_TEX):
+    if state.shade_model == GL_FLAT and layout not in LIT_LAYOUTS:
         a[:, COLOR] = b[:, COLOR]  # Mesa's flatshade stage runs first: every piece has the last colour
     return _pieces(a, b, reset, state, vertices.shape[1])
 
@@ -127,7 +127,7 @@ def stipple_outlines(vertices: np.ndarray, indices: np.ndarray, flags, state, la
     if _outside_view(vertices[np.unique(triangles)], state):
         # Mesa clips the polygon before it turns it into lines: the clipped outline starts elsewhere.
         raise unsupported("glEnable", "GL_LINE_STIPPLE on polygons in GL_LINE mode crossing the view volume")
-    if state.shade_model == GL_FLAT and layout not in (LIT, LIT_TEX):
+    if state.shade_model == GL_FLAT and layout not in LIT_LAYOUTS:
         corners[:, :2, COLOR] = corners[:, 2:3, COLOR]
     mvp = state.clip_from_object().astype(np.float32)
     window = _window(corners[:, :, :4].astype(np.float32).reshape(-1, 4) @ mvp.T, state).reshape(-1, 3, 2)

@@ -34,7 +34,13 @@ import numpy as np
 
 from app.enums import GL
 from app.gl import feedback_lighting
-from app.gl.batch import LIT, LIT_TEX, MATERIAL_TEX, TEXTURED, WITH_MATERIAL, to_array
+from app.gl.batch import (
+    LIT_LAYOUTS,
+    MATERIAL_LAYOUTS,
+    TEXTURED,
+    texcoord_columns,
+    to_array,
+)
 from app.gl.clip_planes import enabled_planes
 from app.gl.commands import unsupported
 from app.gl.primitives import LINES, POINTS, TRIANGLES, assemble
@@ -233,12 +239,12 @@ class RenderModePipeline:
         n = len(rows)
         out = np.empty((n, 12), dtype=f4)
         out[:, :4] = clip
-        colored = layout not in (LIT, LIT_TEX)  # the layouts that carry a colour (app/gl/batch.py)
+        colored = layout not in LIT_LAYOUTS  # the layouts that carry a colour (app/gl/batch.py)
         out[:, 4:8] = np.clip(rows[:, 4:8], 0.0, 1.0) if colored else s.current.color
         if rm.wants_color and GL["GL_LIGHTING"] in s.enabled:
             feedback_lighting.refuse_unlit_cases(s)
             normals = rows[:, 8:11] if colored else rows[:, 4:7]
-            per_vertex = rows[:, 11:45] if layout in (WITH_MATERIAL, MATERIAL_TEX) else None
+            per_vertex = rows[:, 11:45] if layout in MATERIAL_LAYOUTS else None
             vertex_colors = out[:, 4:8].copy()
             out[:, 4:8] = feedback_lighting.lit_colors(s, positions, normals, vertex_colors, per_vertex)
             if s.lighting.two_side:  # the back face's colour, for the faces that turn out back-facing
@@ -249,7 +255,7 @@ class RenderModePipeline:
         if not rm.wants_texture:
             return out
         if layout in TEXTURED:  # each vertex's own (the batch carries them while feedback wants them)
-            out[:, 8:12] = rows[:, -4:]
+            out[:, 8:12] = rows[:, texcoord_columns(layout)]
         else:  # a GLUT solid's: none of its own
             out[:, 8:12] = s.current.texcoord if self._texcoord is None else self._texcoord
         if GL["GL_TEXTURE_2D"] in s.enabled and s.textures.current.complete():

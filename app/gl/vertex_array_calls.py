@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
-from app.gl.batch import LIT, TEXCOORD_UNITS
+from app.gl.batch import LIT_LAYOUTS, TEXCOORD_UNITS
 from app.gl.client_arrays import (
     ARRAYS,
     COLOR_ARRAY,
@@ -28,6 +28,7 @@ from app.gl.client_arrays import (
 )
 from app.gl.commands import IMMEDIATE, command, unsupported
 from app.gl.interleaved_formats import INTERLEAVED
+from app.gl.line_stipple import stipple_on
 from app.gl.texture_units import UNITS
 
 BYTE, SHORT, INT = GL["GL_BYTE"], GL["GL_SHORT"], GL["GL_INT"]
@@ -122,7 +123,9 @@ class VertexArrayCalls:
             return False
         return True
 
-    def _draw_elements_of(self, function: str, mode, indices: np.ndarray, indexed: bool = False) -> None:
+    def _draw_elements_of(
+        self, function: str, mode, indices: np.ndarray | range, indexed: bool = False
+    ) -> None:
         """One primitive of `mode` whose vertices are the arrays' elements at `indices`. `indexed`
         (glDrawElements, glDrawRangeElements): Mesa splits their smooth quads along the 1–3
         diagonal even where the draw is not clipped, unlike glDrawArrays' 0–2 (measured with
@@ -132,36 +135,57 @@ class VertexArrayCalls:
         assembly.begin(mode)
         if assembly.mode is None:  # refused: an invalid mode
             return
-        vertices = None
+        vertices = remap = None
         try:
-            if vertex is not None and indices.size:
-                vertices = self._vertices(function, vertex, indices)
+            if vertex is not None and len(indices):
+                elements = indices
+                if indexed and int(indices.max()) + 1 < indices.size and not stipple_on(self.state):
+                    # Elements repeat (a mesh's shared corners): each is read, transformed and lit
+                    # once, and the triangles index them, as Mesa's index buffer does (not under the
+                    # line stipple, which tells a GL_LINES segment from a strip's next one by whether
+                    # their indices repeat: app/gl/line_stipple.py)
+                    elements, remap = np.unique(indices, return_inverse=True)
+                    remap = remap.reshape(-1).astype(np.uint32)
+                vertices = self._vertices(function, vertex, elements)
         finally:  # an array too short raises with the primitive closed and empty
-            assembly.end(split_as_clipped=indexed, vertices=vertices)
+            assembly.end(split_as_clipped=indexed, vertices=vertices, remap=remap)
 
-    def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray) -> np.ndarray:
+    def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray | range) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled
-        arrays' values in their place."""
-        values = np.array(self.current.values, dtype=np.float64)
-        out = np.empty((indices.size, 4 + values.size), np.float32)
-        out[:, 4:] = values
-        out[:, 2:4] = (0.0, 1.0)
+        arrays' values in their place. Each column is written once (a 6144-vertex lit draw: about
+        half the time of filling the current attributes first and the arrays over them)."""
+        values = self.current.values  # (colour,) normal, texture coordinate: as the layout carries them
+        layout = self.assembly.layout
+        out = np.empty((len(indices), 4 + len(values)), np.float32)
         out[:, : vertex.size] = vertex.read(indices, function)
-        normal_at = 4
-        if self.assembly.layout != LIT:  # the vertices carry the colour
+        if vertex.size < 4:  # z 0, w 1 where the array gives fewer
+            out[:, vertex.size : 4] = (0.0, 1.0)[vertex.size - 2 :]
+        at = 4
+        if layout not in LIT_LAYOUTS:  # the vertices carry the colour
             color = self.client_arrays.active(COLOR_ARRAY)
-            if color is not None:
-                out[:, 7] = 1.0
+            if color is None:
+                out[:, 4:8] = values[:4]
+            else:
                 out[:, 4 : 4 + color.size] = color.normalised(indices, function)
-            normal_at = 8
+                if color.size == 3:
+                    out[:, 7] = 1.0
+            at = 8
         normal = self.client_arrays.active(NORMAL_ARRAY)
-        if normal is not None:
-            out[:, normal_at : normal_at + 3] = normal.normalised(indices, function)
-        units = TEXCOORD_UNITS.get(self.assembly.layout, 0)  # each unit's s, t, r, q: the last floats
+        at_values = at - 4  # where the normal starts in `values`
+        if normal is None:
+            out[:, at : at + 3] = values[at_values : at_values + 3]
+        else:
+            out[:, at : at + 3] = normal.normalised(indices, function)
+        units = TEXCOORD_UNITS.get(layout, 0)  # each unit's s, t, r, q: the last floats
+        texcoords_at = out.shape[1] - 4 * units
+        if texcoords_at > at + 3:  # a material between (the layouts of glMaterial in glBegin)
+            out[:, at + 3 : texcoords_at] = values[at_values + 3 : texcoords_at - 4]
         for unit in range(units):
+            at = texcoords_at + 4 * unit
             texcoord = self.client_arrays.active(slot(TEXTURE_COORD_ARRAY, unit))
-            if texcoord is not None:
-                at = out.shape[1] - 4 * (units - unit)
+            if texcoord is None:
+                out[:, at : at + 4] = values[at - 4 : at]
+            else:
                 out[:, at : at + 4] = (0.0, 0.0, 0.0, 1.0)
                 out[:, at : at + texcoord.size] = texcoord.read(indices, function)
         return out
@@ -171,7 +195,7 @@ class VertexArrayCalls:
             return
         if first < 0 or count < 0:
             return self.errors.record("GL_INVALID_VALUE", f"glDrawArrays: first {first}, count {count}")
-        self._draw_elements_of("glDrawArrays", mode, np.arange(int(first), int(first) + int(count)))
+        self._draw_elements_of("glDrawArrays", mode, range(int(first), int(first) + int(count)))
 
     def _indices(self, function: str, count, type_, indices) -> np.ndarray | None:
         if count < 0:
@@ -182,7 +206,7 @@ class VertexArrayCalls:
             return None
         if indices is None or isinstance(indices, int):
             raise unsupported(function, "a buffer-object offset as the indices")
-        read = Pointer(1, int(type_), 0, indices).read(np.arange(int(count)), function)
+        read = Pointer(1, int(type_), 0, indices).read(range(int(count)), function)  # one slice
         return read[:, 0].astype(np.int64)
 
     def glDrawElements(self, mode, count, type, indices) -> None:  # noqa: A002

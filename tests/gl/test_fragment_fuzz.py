@@ -6,16 +6,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.context.shared import shared_contexts
 from tests.gl.test_lighting_fuzz import random_program
-from tests.lighting_harness import match
+from tests.lighting_harness import match, sphere
 
 STATES = 60
 SEED = 20261217
 FACTORS = ("GL_ONE", "GL_ZERO", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DST_COLOR", "GL_CONSTANT_COLOR")
 
 
-def mixed_program(rng: np.random.Generator):
-    lit = random_program(rng)
+def mixed_program(rng: np.random.Generator, shape=sphere):
+    lit = random_program(rng, shape)
     fog = str(rng.choice(["none", "GL_LINEAR", "GL_EXP", "GL_EXP2"]))
     fog_values = tuple(float(v) for v in rng.uniform(0.1, 1.0, 4))
     planes = [tuple(float(v) for v in rng.uniform(-1, 1, 3)) + (float(rng.uniform(0.0, 1.0)),)]
@@ -54,6 +55,7 @@ def mixed_program(rng: np.random.Generator):
 
 def test_random_mixed_states_match_native():
     rng = np.random.default_rng(SEED)
-    fractions = np.array([match(mixed_program(rng), size=(32, 32))[0] for _ in range(STATES)])
+    with shared_contexts():  # one EGL context for every emulated render (app/context/shared.py)
+        fractions = np.array([match(mixed_program(rng), size=(32, 32))[0] for _ in range(STATES)])
     bad = np.nonzero(fractions < 0.995)[0]
     assert not len(bad), f"states {bad.tolist()} match only {fractions[bad].round(4).tolist()}"

@@ -7,13 +7,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.context.shared import shared_contexts
 from tests.lighting_harness import camera, match, sphere
 
 STATES = 220
 SEED = 20050301
 
 
-def random_program(rng: np.random.Generator):
+def random_program(rng: np.random.Generator, shape=sphere):
+    """One random lighting state drawing `shape(gl, radius, slices, stacks)` (the harness's
+    quad-strip sphere unless given: the texture fuzz gives one with texture coordinates)."""
+
     def colour(low=0.0, high=1.0):
         return tuple(float(v) for v in rng.uniform(low, high, 3)) + (1.0,)
 
@@ -103,7 +107,7 @@ def random_program(rng: np.random.Generator):
         gl.glRotatef(options["angles"][0], 1.0, 0.0, 0.0)
         gl.glRotatef(options["angles"][1], 0.0, 1.0, 0.0)
         gl.glScalef(*options["scale"])
-        sphere(gl, 1.0, options["slices"], max(options["slices"] - 2, 4))
+        shape(gl, 1.0, options["slices"], max(options["slices"] - 2, 4))
 
     program.description = {"lights": lights, "materials": materials, "options": options}
     return program
@@ -112,9 +116,10 @@ def random_program(rng: np.random.Generator):
 def test_random_states_match_native():
     rng = np.random.default_rng(SEED)
     fractions = []
-    for _ in range(STATES):
-        fraction, _, _ = match(random_program(rng), size=(32, 32))
-        fractions.append(fraction)
+    with shared_contexts():  # one EGL context for every emulated render: half the time per state
+        for _ in range(STATES):
+            fraction, _, _ = match(random_program(rng), size=(32, 32))
+            fractions.append(fraction)
     fractions = np.array(fractions)
     bad = np.nonzero(fractions < 0.995)[0]
     assert len(fractions) >= 200
