@@ -39,6 +39,7 @@ class PrimitiveAssembly:
         self.layout = BASIC  # the primitive's vertex layout, chosen at glBegin
         self._material_start: int | None = None  # where the first vertex after a glMaterial starts
         self._material_pad: tuple = ()
+        self._remap_memo: tuple | None = None  # `_remapped`'s last arguments and results
 
     # --- glBegin / glEnd ---------------------------------------------------------------
     def begin(self, mode) -> None:
@@ -89,9 +90,23 @@ class PrimitiveAssembly:
                 indices, clipped = clipped, None
                 edges = None if edges is None else (edges[1], None)
             if remap is not None:  # positions in the primitive -> rows of the stored elements
-                indices = remap[indices]
-                clipped = None if clipped is None else remap[clipped]
+                indices, clipped = self._remapped(remap, indices, clipped)
             self.sink.add(kind, layout, vertices, indices, clipped, edges)
+
+    def _remapped(self, remap: np.ndarray, indices: np.ndarray, clipped):
+        """remap[indices] and remap[clipped], read-only: the same arrays again while an unchanged array
+        draw hands the same remap (app/gl/array_draw_cache.py), so the vertex stream sees the same
+        objects and keeps its buffers (app/gl/vertex_stream.py)."""
+        memo = self._remap_memo
+        if memo is not None and memo[0] is remap and memo[1] is indices and memo[2] is clipped:
+            return memo[3], memo[4]
+        mapped = remap[indices]
+        mapped_clipped = None if clipped is None else remap[clipped]
+        for array in (mapped, mapped_clipped):
+            if array is not None:
+                array.flags.writeable = False
+        self._remap_memo = (remap, indices, clipped, mapped, mapped_clipped)
+        return mapped, mapped_clipped
 
     def _edge_flags(self, mode: int, count: int, shade_model: int, has_clipped: bool):
         """The polygon's edge flags for its triangles (and for the clipped ones), only where the sink

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from app.enums import GL
+from app.gl.array_draw_cache import ArrayDrawCache
 from app.gl.current import SIGNED_SCALE, UNSIGNED_SCALE
 
 # GL's data types and the numpy type and glColor suffix (for normalisation) of each.
@@ -109,6 +110,9 @@ class ClientArrays:
 
     pointers: dict[int, Pointer] = field(default_factory=dict)
     enabled: set[int] = field(default_factory=set)
+    # What the last draws built from the arrays (app/gl/array_draw_cache.py); not client state, so
+    # glPushClientAttrib leaves it alone.
+    built: ArrayDrawCache = field(default_factory=ArrayDrawCache)
 
     def active(self, array: int) -> Pointer | None:
         """The array's pointer where it is enabled and given; None otherwise (`array`: an enum, or

@@ -138,17 +138,54 @@ class VertexArrayCalls:
         vertices = remap = None
         try:
             if vertex is not None and len(indices):
-                elements = indices
-                if indexed and int(indices.max()) + 1 < indices.size and not stipple_on(self.state):
-                    # Elements repeat (a mesh's shared corners): each is read, transformed and lit
-                    # once, and the triangles index them, as Mesa's index buffer does (not under the
-                    # line stipple, which tells a GL_LINES segment from a strip's next one by whether
-                    # their indices repeat: app/gl/line_stipple.py)
-                    elements, remap = np.unique(indices, return_inverse=True)
-                    remap = remap.reshape(-1).astype(np.uint32)
-                vertices = self._vertices(function, vertex, elements)
+                vertices, remap = self._built(function, vertex, indices, indexed)
         finally:  # an array too short raises with the primitive closed and empty
             assembly.end(split_as_clipped=indexed, vertices=vertices, remap=remap)
+
+    def _built(self, function: str, vertex: Pointer, indices: np.ndarray | range, indexed: bool):
+        """(vertices, remap or None) for `assembly.end`, both read-only: as the last draw with the
+        same arrays' bytes, indices and current attributes built them (app/gl/array_draw_cache.py),
+        or read now."""
+        layout = self.assembly.layout
+        pointers = self._pointers_read(layout)
+        unique = indexed and not stipple_on(self.state)
+        span = isinstance(indices, range)
+        key = (
+            layout,
+            unique,
+            (indices.start, indices.stop) if span else len(indices),
+            tuple(self.current.values),
+            tuple((k, p.size, p.type, p.stride, p.offset, p.as_bytes) for k, p in pointers),
+        )
+        sources = [p.raw() for _, p in pointers]
+        if not span:
+            sources.append(indices.view(np.uint8))
+        cache = self.client_arrays.built
+        found = cache.find(key, sources)
+        if found is not None:
+            return found
+        elements, remap = indices, None
+        if unique and int(indices.max()) + 1 < indices.size:
+            # Elements repeat (a mesh's shared corners): each is read, transformed and lit once, and
+            # the triangles index them, as Mesa's index buffer does (not under the line stipple,
+            # which tells a GL_LINES segment from a strip's next one by whether their indices
+            # repeat: app/gl/line_stipple.py)
+            elements, remap = np.unique(indices, return_inverse=True)
+            remap = remap.reshape(-1).astype(np.uint32)
+            remap.flags.writeable = False
+        vertices = self._vertices(function, vertex, elements)
+        vertices.flags.writeable = False
+        cache.store(key, sources, (vertices, remap))
+        return vertices, remap
+
+    def _pointers_read(self, layout: str) -> list[tuple[object, Pointer]]:
+        """The enabled arrays a draw in `layout` reads, with their `slot` keys."""
+        arrays = self.client_arrays
+        keys = [VERTEX_ARRAY, NORMAL_ARRAY]
+        if layout not in LIT_LAYOUTS:
+            keys.append(COLOR_ARRAY)
+        keys += [slot(TEXTURE_COORD_ARRAY, unit) for unit in range(TEXCOORD_UNITS.get(layout, 0))]
+        return [(k, p) for k in keys if (p := arrays.active(k)) is not None]
 
     def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray | range) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled

@@ -23,6 +23,9 @@ class VertexStream:
         self._buffers: dict[str, moderngl.Buffer] = {}
         self._index_buffer: moderngl.Buffer | None = None
         self._arrays: dict[tuple[int, str, int], moderngl.VertexArray] = {}
+        # (layout, vertices, indices, index size) of the last upload: the same read-only arrays
+        # again (an unchanged vertex-array draw, app/gl/array_draw_cache.py) are in the buffers already.
+        self._resident: tuple | None = None
 
     def _write(self, buffer: moderngl.Buffer, raw: np.ndarray) -> None:
         buffer.orphan(raw.nbytes)
@@ -30,6 +33,16 @@ class VertexStream:
 
     def upload(self, vertices: np.ndarray, indices: np.ndarray, layout: str) -> int:
         """Write the batch; returns the index size in bytes that `array_for` needs with it."""
+        resident = self._resident
+        if (
+            resident is not None
+            and resident[1] is vertices
+            and resident[2] is indices
+            and resident[0] == layout
+            and not vertices.flags.writeable
+            and not indices.flags.writeable
+        ):
+            return resident[3]
         raw = np.ascontiguousarray(vertices, dtype=np.float32)
         buffer = self._buffers.get(layout)
         if buffer is None:
@@ -41,6 +54,7 @@ class VertexStream:
             self._index_buffer = self.ctx.buffer(reserve=max(indices.nbytes, 4 * 3 * 4096), dynamic=True)
         packed = np.ascontiguousarray(indices, dtype=index_dtype(len(raw)))
         self._write(self._index_buffer, packed)
+        self._resident = (layout, vertices, indices, packed.itemsize)
         return packed.itemsize
 
     def release(self) -> None:
@@ -52,6 +66,7 @@ class VertexStream:
         self._arrays.clear()
         self._buffers.clear()
         self._index_buffer = None
+        self._resident = None
 
     def array_for(self, program: moderngl.Program, layout: str, index_size: int = 4) -> moderngl.VertexArray:
         key = (program.glo, layout, index_size)

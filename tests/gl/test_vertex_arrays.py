@@ -345,3 +345,41 @@ def test_is_enabled_reports_the_client_arrays():
         assert not gl.glIsEnabled(gl.GL_COLOR_ARRAY)
         gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
         assert not gl.glIsEnabled(gl.GL_VERTEX_ARRAY)
+
+
+@pytest.mark.parametrize("call", ["glDrawArrays", "glDrawElements"])
+def test_arrays_changed_in_place_between_draws_draw_their_new_values(call):
+    """The emulation reuses what a draw built while the arrays' bytes are unchanged
+    (app/gl/array_draw_cache.py): the same objects changed in place, an index array rewritten and
+    the current colour standing in for a disabled colour array must each draw anew."""
+
+    def program(gl):
+        positions = (POSITIONS * 0.4).copy()  # made here: each pipeline runs the program afresh
+        colors = COLORS.copy()
+        indices = np.arange(len(positions), dtype=np.uint16)
+
+        def draw(gl):
+            if call == "glDrawArrays":
+                gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(positions))
+            else:
+                gl.glDrawElements(gl.GL_TRIANGLES, len(indices), gl.GL_UNSIGNED_SHORT, indices)
+
+        unlit(gl)
+        arrays_on(gl, positions, None, colors)
+        positions[:, 0] -= 0.5
+        draw(gl)
+        draw(gl)  # unchanged: the same picture again
+        positions[:, 0] += 1.0  # the same object, moved right
+        colors[:, 1] = 1.0 - colors[:, 1]
+        draw(gl)
+        positions[:, 1] -= 0.55
+        indices[: len(indices) // 2] = indices[len(indices) // 2 :]  # half the grid, twice
+        draw(gl)
+        gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+        for colour in ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)):  # the current colour changes
+            gl.glColor3f(*colour)
+            positions[:, 1] += 0.5
+            draw(gl)
+        arrays_off(gl)
+
+    assert_matches(program, (32, 32))
