@@ -16,6 +16,7 @@ feedback) reads them without writing, and the next draw may hand the same array 
 from __future__ import annotations
 
 from collections import OrderedDict
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -32,14 +33,28 @@ def same_bytes(a: np.ndarray, b: np.ndarray) -> bool:
     return bool(np.array_equal(a, b))
 
 
+@dataclass
+class Built:
+    """What one array draw built: its vertices and index remap (read-only), how often a later draw
+    found them unchanged, and whether its triangles are a closed convex solid
+    (app/gl/array_solids.py), checked once for the indices `solid_for`."""
+
+    vertices: np.ndarray
+    remap: np.ndarray | None
+    hits: int = 0
+    solid_for: np.ndarray | None = None
+    solid: object = None
+    visible_for: tuple | None = None  # ((matrix bytes, depth range), the triangles kept under them)
+
+
 class ArrayDrawCache:
     def __init__(self, entries: int = ENTRIES) -> None:
-        self._entries: OrderedDict[tuple, tuple[list[np.ndarray], tuple]] = OrderedDict()
+        self._entries: OrderedDict[tuple, tuple[list[np.ndarray], Built]] = OrderedDict()
         self._limit = entries
 
-    def find(self, key: tuple, sources: list[np.ndarray]) -> tuple | None:
-        """The value stored under `key` if every one of `sources` (uint8 arrays) has the bytes it had
-        then; None otherwise."""
+    def find(self, key: tuple, sources: list[np.ndarray]) -> Built | None:
+        """What was stored under `key` if every one of `sources` (uint8 arrays) has the bytes it had
+        then (its `hits` counted); None otherwise."""
         found = self._entries.get(key)
         if found is None:
             return None
@@ -48,10 +63,11 @@ class ArrayDrawCache:
             del self._entries[key]
             return None
         self._entries.move_to_end(key)
+        value.hits += 1
         return value
 
-    def store(self, key: tuple, sources: list[np.ndarray], value: tuple) -> None:
-        """Keep `value` (read-only arrays) with copies of `sources`' bytes."""
+    def store(self, key: tuple, sources: list[np.ndarray], value: Built) -> None:
+        """Keep `value` with copies of `sources`' bytes."""
         self._entries[key] = ([source.copy() for source in sources], value)
         self._entries.move_to_end(key)
         while len(self._entries) > self._limit:

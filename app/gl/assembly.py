@@ -22,7 +22,7 @@ import numpy as np
 from app.enums import GL
 from app.gl.batch import BASIC, FLOATS, LIT_LAYOUTS, MATERIAL_OF, TEXCOORD_UNITS, WITH_COLOR
 from app.gl.polygon_edges import POLYGON_PRIMITIVES
-from app.gl.primitives import ASSEMBLY, IndexCache
+from app.gl.primitives import ASSEMBLY, TRIANGLES, IndexCache
 
 GL_QUADS, GL_FLAT = GL["GL_QUADS"], GL["GL_FLAT"]
 
@@ -52,12 +52,14 @@ class PrimitiveAssembly:
         self.layout = self.sink.layout_for(self.state)
         self.current.start(self.layout not in LIT_LAYOUTS, TEXCOORD_UNITS.get(self.layout, 0))
 
-    def end(self, split_as_clipped: bool = False, vertices=None, remap=None) -> None:
+    def end(self, split_as_clipped: bool = False, vertices=None, remap=None, visible=None) -> None:
         """`split_as_clipped`: smooth GL_QUADS take the clipped draw's diagonal whether or not the
         draw is clipped, as Mesa splits glDrawElements' quads; `vertices`: the primitive's vertices
         as one (n, floats of the layout) float32 array instead of the glVertex calls' list (both from
         the vertex-array draws, app/gl/vertex_array_calls.py); `remap`: with `vertices`, the row of
-        each of the primitive's vertices in them (an indexed draw's elements, each stored once)."""
+        each of the primitive's vertices in them (an indexed draw's elements, each stored once);
+        `visible(indices) -> indices`: the triangles to draw of the filled triangles' `indices` (an
+        array draw's front faces, app/gl/array_solids.py)."""
         if self.mode is None:
             return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
         mode, taken = self.mode, self.current.take()
@@ -91,6 +93,8 @@ class PrimitiveAssembly:
                 edges = None if edges is None else (edges[1], None)
             if remap is not None:  # positions in the primitive -> rows of the stored elements
                 indices, clipped = self._remapped(remap, indices, clipped)
+            if visible is not None and kind == TRIANGLES and clipped is None and edges is None:
+                indices = visible(indices)
             self.sink.add(kind, layout, vertices, indices, clipped, edges)
 
     def _remapped(self, remap: np.ndarray, indices: np.ndarray, clipped):

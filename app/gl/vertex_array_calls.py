@@ -14,6 +14,9 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
+from app.gl import hidden_faces
+from app.gl.array_draw_cache import Built
+from app.gl.array_solids import closed_convex_solid
 from app.gl.batch import LIT_LAYOUTS, TEXCOORD_UNITS
 from app.gl.client_arrays import (
     ARRAYS,
@@ -135,17 +138,58 @@ class VertexArrayCalls:
         assembly.begin(mode)
         if assembly.mode is None:  # refused: an invalid mode
             return
-        vertices = remap = None
+        built = None
         try:
             if vertex is not None and len(indices):
-                vertices, remap = self._built(function, vertex, indices, indexed)
+                built = self._built(function, vertex, indices, indexed)
         finally:  # an array too short raises with the primitive closed and empty
-            assembly.end(split_as_clipped=indexed, vertices=vertices, remap=remap)
+            if built is None:
+                assembly.end(split_as_clipped=indexed)
+            else:
+                visible = self._front_faces(built)
+                assembly.end(indexed, built.vertices, built.remap, visible)
 
-    def _built(self, function: str, vertex: Pointer, indices: np.ndarray | range, indexed: bool):
-        """(vertices, remap or None) for `assembly.end`, both read-only: as the last draw with the
-        same arrays' bytes, indices and current attributes built them (app/gl/array_draw_cache.py),
-        or read now."""
+    def _front_faces(self, built: Built):
+        """Where the draw's triangles may lose the back faces the depth test must hide
+        (app/gl/array_solids.py): a function from its triangles' indices to those it must keep;
+        None where every face is drawn: a content not yet found unchanged twice, hidden-face removal
+        switched off (`hide_back_faces`), a display list compiling, selection or feedback, or
+        fragment state under which a hidden face could show."""
+        if (
+            built.hits < 2
+            or not self.meshes.hide_back_faces
+            or self.assembly.sink is not self.batch
+            or self.batch.divert is not None
+            or not hidden_faces.state_allows(self.state)
+        ):
+            return None
+        state = self.state
+
+        def visible(indices: np.ndarray) -> np.ndarray:
+            if built.solid_for is not indices:
+                built.solid_for, built.visible_for, vertices = indices, None, built.vertices
+                homogeneous = bool((vertices[:, 3] == 1.0).all())  # positions with w = 1 only
+                triangles = indices.reshape(-1, 3)
+                built.solid = closed_convex_solid(vertices[:, :3], triangles) if homogeneous else None
+            if built.solid is None:
+                return indices
+            # The same matrix and depth range as the last draw (a still camera): the same triangles,
+            # and the same object, which the vertex stream then need not upload again.
+            clip = state.clip_from_object()
+            view = (clip.tobytes(), tuple(state.depth_range))
+            if built.visible_for is None or built.visible_for[0] != view:
+                kept = hidden_faces.visible_triangles(built.solid, clip, state.depth_range)
+                kept = indices if kept is None else kept.reshape(-1)
+                kept.flags.writeable = False
+                built.visible_for = (view, kept)
+            return built.visible_for[1]
+
+        return visible
+
+    def _built(self, function: str, vertex: Pointer, indices: np.ndarray | range, indexed: bool) -> Built:
+        """The vertices and remap (or None) for `assembly.end`, both read-only: as the last draw with
+        the same arrays' bytes, indices and current attributes built them
+        (app/gl/array_draw_cache.py), or read now."""
         layout = self.assembly.layout
         pointers = self._pointers_read(layout)
         unique = indexed and not stipple_on(self.state)
@@ -175,8 +219,9 @@ class VertexArrayCalls:
             remap.flags.writeable = False
         vertices = self._vertices(function, vertex, elements)
         vertices.flags.writeable = False
-        cache.store(key, sources, (vertices, remap))
-        return vertices, remap
+        built = Built(vertices, remap)
+        cache.store(key, sources, built)
+        return built
 
     def _pointers_read(self, layout: str) -> list[tuple[object, Pointer]]:
         """The enabled arrays a draw in `layout` reads, with their `slot` keys."""

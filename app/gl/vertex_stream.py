@@ -23,9 +23,11 @@ class VertexStream:
         self._buffers: dict[str, moderngl.Buffer] = {}
         self._index_buffer: moderngl.Buffer | None = None
         self._arrays: dict[tuple[int, str, int], moderngl.VertexArray] = {}
-        # (layout, vertices, indices, index size) of the last upload: the same read-only arrays
-        # again (an unchanged vertex-array draw, app/gl/array_draw_cache.py) are in the buffers already.
-        self._resident: tuple | None = None
+        # The read-only arrays last written to each layout's buffer and to the index buffer (with the
+        # index type): the same objects again (an unchanged vertex-array draw,
+        # app/gl/array_draw_cache.py) are in the buffers already.
+        self._resident_vertices: dict[str, np.ndarray | None] = {}
+        self._resident_indices: tuple | None = None
 
     def _write(self, buffer: moderngl.Buffer, raw: np.ndarray) -> None:
         buffer.orphan(raw.nbytes)
@@ -33,29 +35,30 @@ class VertexStream:
 
     def upload(self, vertices: np.ndarray, indices: np.ndarray, layout: str) -> int:
         """Write the batch; returns the index size in bytes that `array_for` needs with it."""
-        resident = self._resident
+        raw = vertices
+        if vertices.flags.writeable or self._resident_vertices.get(layout) is not vertices:
+            raw = np.ascontiguousarray(vertices, dtype=np.float32)
+            buffer = self._buffers.get(layout)
+            if buffer is None:
+                buffer = self._buffers[layout] = self.ctx.buffer(
+                    reserve=max(raw.nbytes, FLOATS[layout] * 4 * 4096), dynamic=True
+                )
+            self._write(buffer, raw)
+            self._resident_vertices[layout] = vertices if not vertices.flags.writeable else None
+        dtype = index_dtype(len(raw))
+        resident = self._resident_indices
         if (
-            resident is not None
-            and resident[1] is vertices
-            and resident[2] is indices
-            and resident[0] == layout
-            and not vertices.flags.writeable
-            and not indices.flags.writeable
+            indices.flags.writeable
+            or resident is None
+            or resident[0] is not indices
+            or resident[1] is not dtype
         ):
-            return resident[3]
-        raw = np.ascontiguousarray(vertices, dtype=np.float32)
-        buffer = self._buffers.get(layout)
-        if buffer is None:
-            buffer = self._buffers[layout] = self.ctx.buffer(
-                reserve=max(raw.nbytes, FLOATS[layout] * 4 * 4096), dynamic=True
-            )
-        self._write(buffer, raw)
-        if self._index_buffer is None:
-            self._index_buffer = self.ctx.buffer(reserve=max(indices.nbytes, 4 * 3 * 4096), dynamic=True)
-        packed = np.ascontiguousarray(indices, dtype=index_dtype(len(raw)))
-        self._write(self._index_buffer, packed)
-        self._resident = (layout, vertices, indices, packed.itemsize)
-        return packed.itemsize
+            if self._index_buffer is None:
+                self._index_buffer = self.ctx.buffer(reserve=max(indices.nbytes, 4 * 3 * 4096), dynamic=True)
+            packed = np.ascontiguousarray(indices, dtype=dtype)
+            self._write(self._index_buffer, packed)
+            self._resident_indices = (indices, dtype) if not indices.flags.writeable else None
+        return np.dtype(dtype).itemsize
 
     def release(self) -> None:
         for vao in self._arrays.values():
@@ -66,7 +69,8 @@ class VertexStream:
         self._arrays.clear()
         self._buffers.clear()
         self._index_buffer = None
-        self._resident = None
+        self._resident_vertices.clear()
+        self._resident_indices = None
 
     def array_for(self, program: moderngl.Program, layout: str, index_size: int = 4) -> moderngl.VertexArray:
         key = (program.glo, layout, index_size)
