@@ -1,0 +1,119 @@
+"""Array draws of a closed convex mesh leave out the back faces no pixel can show once the same
+content has been drawn unchanged (app/gl/array_solids.py, app/gl/hidden_faces.py): the picture is
+Mesa's and, pixel for pixel, the emulation's own with every face drawn — from outside, close up with
+the near plane cutting it, and from inside; faces are really left out where the view allows, and
+open or dented meshes keep them all."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import app
+import app.gl.hidden_faces as hidden_faces
+from app.bench.geometry import sphere_grid, sphere_triangles
+from app.gl.array_solids import closed_convex_solid
+from tests.lighting_harness import assert_matches
+
+VIEWS = {  # distance, near plane, whether faces must be left out
+    "outside": (4.0, 1.0, True),
+    "close, near plane cutting it": (1.3, 0.5, False),
+    "from inside": (0.0, 0.1, False),
+}
+POSITIONS, _ = sphere_triangles()
+GRID, GRID_INDICES = sphere_grid()
+
+
+def sphere_view(distance: float, near: float, call: str, draws: int = 3):
+    def program(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-0.5 * near, 0.5 * near, -0.5 * near, 0.5 * near, near, 20.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0.0, 0.0, -distance)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glRotatef(35.0, 1.0, 0.3, 0.0)
+        points = GRID if call == "glDrawElements" else POSITIONS
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, points)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, points)
+        for _ in range(draws):  # the third draw of unchanged arrays is the first to leave faces out
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+            if call == "glDrawElements":
+                gl.glDrawElements(gl.GL_TRIANGLES, len(GRID_INDICES), gl.GL_UNSIGNED_SHORT, GRID_INDICES)
+            else:
+                gl.glDrawArrays(gl.GL_TRIANGLES, 0, len(POSITIONS))
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    return program
+
+
+def render(program, hide: bool):
+    with app.headless((48, 48), fixed_function="emulated") as gl:
+        gl.hide_back_faces = hide
+        program(gl)
+        image = gl.read_image()
+        assert gl.glGetError() == 0
+        return image
+
+
+@pytest.mark.parametrize("call", ["glDrawArrays", "glDrawElements"])
+@pytest.mark.parametrize("view", list(VIEWS))
+def test_a_sphere_from_arrays_without_its_hidden_back_faces_is_mesas_picture(view, call, monkeypatch):
+    distance, near, some_left_out = VIEWS[view]
+    program = sphere_view(distance, near, call)
+    assert_matches(program, (48, 48))
+    assert np.array_equal(render(program, True), render(program, False))
+
+    shares = []
+    original = hidden_faces.visible_triangles
+
+    def counted(solid, clip_from_object, depth_range):
+        kept = original(solid, clip_from_object, depth_range)
+        shares.append(0.0 if kept is None else 1.0 - len(kept) / len(solid.triangles))
+        return kept
+
+    monkeypatch.setattr(hidden_faces, "visible_triangles", counted)
+    render(program, True)
+    assert len(shares) == 1, shares  # the third draw only: the first two build and confirm
+    assert (shares[0] > 0.3) if some_left_out else (shares[0] == 0.0), shares
+
+
+def test_only_closed_convex_meshes_count_as_solids():
+    triangles = GRID_INDICES.astype(np.int64).reshape(-1, 3)
+    assert closed_convex_solid(GRID, triangles) is not None
+    assert closed_convex_solid(POSITIONS, np.arange(len(POSITIONS)).reshape(-1, 3)) is not None
+    assert closed_convex_solid(GRID, triangles[: len(triangles) // 2]) is None  # open: a bowl
+    dented = GRID * (1.0 + 0.05 * np.sin(5.0 * GRID[:, :1]))
+    assert closed_convex_solid(dented, triangles) is None
+    assert closed_convex_solid(GRID, triangles[:1000]) is None  # too few triangles to pay
+    twice = np.concatenate([triangles, triangles])  # every edge in four faces
+    assert closed_convex_solid(GRID, twice) is None
+
+
+def test_a_changed_mesh_draws_every_face_again():
+    """Dented in place after it was found convex: the next draw checks the new content."""
+
+    def program(gl):
+        points = GRID.copy()
+        camera = sphere_view(4.0, 1.0, "glDrawElements", draws=0)
+        camera(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, points)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, GRID)
+        for dent in (0.0, 0.0, 0.0, 0.3, 0.3, 0.3):
+            points[:] = GRID * (1.0 + dent * np.sin(5.0 * GRID[:, :1]))
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+            gl.glDrawElements(gl.GL_TRIANGLES, len(GRID_INDICES), gl.GL_UNSIGNED_SHORT, GRID_INDICES)
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    assert_matches(program, (48, 48))
+    assert np.array_equal(render(program, True), render(program, False))
