@@ -117,3 +117,38 @@ def test_a_changed_mesh_draws_every_face_again():
 
     assert_matches(program, (48, 48))
     assert np.array_equal(render(program, True), render(program, False))
+
+
+@pytest.mark.parametrize("feature", ["stencil", "blend"])
+def test_back_faces_are_drawn_where_a_fragment_operation_could_show_them(feature):
+    """The third unchanged draw under the stencil test counting every face, or additive blending:
+    the back faces leave their trace as on Mesa."""
+
+    def program(gl):
+        sphere_view(4.0, 1.0, "glDrawElements", draws=0)(gl)
+        gl.glEnable(gl.GL_BLEND if feature == "blend" else gl.GL_STENCIL_TEST)
+        gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
+        gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+        gl.glStencilOp(gl.GL_KEEP, gl.GL_INCR, gl.GL_INCR)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, GRID)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, GRID)
+        for _ in range(3):
+            gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+            gl.glDrawElements(gl.GL_TRIANGLES, len(GRID_INDICES), gl.GL_UNSIGNED_SHORT, GRID_INDICES)
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        if feature == "stencil":  # green where exactly one face was drawn
+            gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
+            gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+            gl.glDisable(gl.GL_DEPTH_TEST)
+            gl.glDisable(gl.GL_LIGHTING)
+            gl.glColor3f(0.0, 1.0, 0.0)
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glLoadIdentity()
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glLoadIdentity()
+            gl.glRectf(-1.0, -1.0, 1.0, 1.0)
+
+    assert_matches(program, (48, 48))
