@@ -41,7 +41,9 @@ _DEPTH_FUNCS = (GL["GL_LESS"], GL["GL_LEQUAL"])
 # shows where the front's do not: blending and logic ops (a back face drawn before the front is mixed
 # into the colour), the stencil test (its depth-fail and depth-pass ops count the back faces), and
 # what discards front fragments or cuts the front away: the alpha test, the polygon stipple and the
-# user's clip planes. Measured: a stencil-counted glutSolidSphere matched Mesa on 69% of pixels with
+# user's clip planes; and the polygon offset, which moves each face's depth by its own slope, so a
+# steep back face can come forward past the front (glPolygonOffset(-50, 0): 2% of a sphere's pixels
+# changed with its back faces left out, tests/gl/test_array_hidden_faces.py). Measured: a stencil-counted glutSolidSphere matched Mesa on 69% of pixels with
 # the back faces left out, on all of them drawn (tests/gl/test_hidden_faces_state.py).
 _REVEALING_CAPS = tuple(
     GL[name]
@@ -51,6 +53,7 @@ _REVEALING_CAPS = tuple(
         "GL_STENCIL_TEST",
         "GL_ALPHA_TEST",
         "GL_POLYGON_STIPPLE",
+        "GL_POLYGON_OFFSET_FILL",
         *(f"GL_CLIP_PLANE{i}" for i in range(6)),
     )
 )

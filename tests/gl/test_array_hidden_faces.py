@@ -119,14 +119,20 @@ def test_a_changed_mesh_draws_every_face_again():
     assert np.array_equal(render(program, True), render(program, False))
 
 
-@pytest.mark.parametrize("feature", ["stencil", "blend"])
+@pytest.mark.parametrize("feature", ["stencil", "blend", "polygon offset"])
 def test_back_faces_are_drawn_where_a_fragment_operation_could_show_them(feature):
-    """The third unchanged draw under the stencil test counting every face, or additive blending:
-    the back faces leave their trace as on Mesa."""
+    """The third unchanged draw under the stencil test counting every face, additive blending, or a
+    polygon offset that brings steep back faces forward: the back faces leave their trace as on Mesa."""
 
     def program(gl):
         sphere_view(4.0, 1.0, "glDrawElements", draws=0)(gl)
-        gl.glEnable(gl.GL_BLEND if feature == "blend" else gl.GL_STENCIL_TEST)
+        caps = {
+            "blend": gl.GL_BLEND,
+            "stencil": gl.GL_STENCIL_TEST,
+            "polygon offset": gl.GL_POLYGON_OFFSET_FILL,
+        }
+        gl.glEnable(caps[feature])
+        gl.glPolygonOffset(-50.0, 0.0)
         gl.glBlendFunc(gl.GL_ONE, gl.GL_ONE)
         gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
         gl.glStencilOp(gl.GL_KEEP, gl.GL_INCR, gl.GL_INCR)
@@ -152,3 +158,4 @@ def test_back_faces_are_drawn_where_a_fragment_operation_could_show_them(feature
             gl.glRectf(-1.0, -1.0, 1.0, 1.0)
 
     assert_matches(program, (48, 48))
+    assert np.array_equal(render(program, True), render(program, False))
