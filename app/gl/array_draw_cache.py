@@ -16,7 +16,7 @@ feedback) reads them without writing, and the next draw may hand the same array 
 from __future__ import annotations
 
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -42,9 +42,9 @@ class Built:
     vertices: np.ndarray
     remap: np.ndarray | None
     hits: int = 0
-    solid_for: np.ndarray | None = None
-    solid: object = None
-    visible_for: tuple | None = None  # ((matrix bytes, depth range), the triangles kept under them)
+    # Per triangle list drawn from these vertices (one per mode, by the id of its read-only index
+    # array): [the indices, the solid or None, ((matrix bytes, depth range), the triangles kept)].
+    solids: dict = field(default_factory=dict)
 
 
 class ArrayDrawCache:

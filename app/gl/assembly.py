@@ -25,6 +25,7 @@ from app.gl.polygon_edges import POLYGON_PRIMITIVES
 from app.gl.primitives import ASSEMBLY, TRIANGLES, IndexCache
 
 GL_QUADS, GL_FLAT = GL["GL_QUADS"], GL["GL_FLAT"]
+REMAP_MEMO = 16  # as many as the array-draw cache keeps (app/gl/array_draw_cache.py)
 
 
 class PrimitiveAssembly:
@@ -39,7 +40,9 @@ class PrimitiveAssembly:
         self.layout = BASIC  # the primitive's vertex layout, chosen at glBegin
         self._material_start: int | None = None  # where the first vertex after a glMaterial starts
         self._material_pad: tuple = ()
-        self._remap_memo: tuple | None = None  # `_remapped`'s last arguments and results
+        # `_remapped`'s arguments (by id, kept alive here) and results, for the few array draws a
+        # frame repeats
+        self._remap_memo: dict[tuple[int, int, int], tuple] = {}
 
     # --- glBegin / glEnd ---------------------------------------------------------------
     def begin(self, mode) -> None:
@@ -102,14 +105,18 @@ class PrimitiveAssembly:
         draw hands the same remap (app/gl/array_draw_cache.py), so the vertex stream sees the same
         objects and keeps its buffers (app/gl/vertex_stream.py)."""
         memo = self._remap_memo
-        if memo is not None and memo[0] is remap and memo[1] is indices and memo[2] is clipped:
-            return memo[3], memo[4]
+        key = (id(remap), id(indices), id(clipped))
+        found = memo.get(key)
+        if found is not None and found[0] is remap and found[1] is indices and found[2] is clipped:
+            return found[3], found[4]
         mapped = remap[indices]
         mapped_clipped = None if clipped is None else remap[clipped]
         for array in (mapped, mapped_clipped):
             if array is not None:
                 array.flags.writeable = False
-        self._remap_memo = (remap, indices, clipped, mapped, mapped_clipped)
+        if len(memo) >= REMAP_MEMO:
+            memo.clear()
+        memo[key] = (remap, indices, clipped, mapped, mapped_clipped)
         return mapped, mapped_clipped
 
     def _edge_flags(self, mode: int, count: int, shade_model: int, has_clipped: bool):

@@ -166,23 +166,28 @@ class VertexArrayCalls:
         state = self.state
 
         def visible(indices: np.ndarray) -> np.ndarray:
-            if built.solid_for is not indices:
-                built.solid_for, built.visible_for, vertices = indices, None, built.vertices
+            kept = built.solids.get(id(indices))
+            if kept is None or kept[0] is not indices:
+                vertices = built.vertices
                 homogeneous = bool((vertices[:, 3] == 1.0).all())  # positions with w = 1 only
                 triangles = indices.reshape(-1, 3)
-                built.solid = closed_convex_solid(vertices[:, :3], triangles) if homogeneous else None
-            if built.solid is None:
+                solid = closed_convex_solid(vertices[:, :3], triangles) if homogeneous else None
+                if len(built.solids) >= 4:  # one list a shade model: a few at most
+                    built.solids.clear()
+                kept = built.solids[id(indices)] = [indices, solid, None]
+            solid = kept[1]
+            if solid is None:
                 return indices
             # The same matrix and depth range as the last draw (a still camera): the same triangles,
             # and the same object, which the vertex stream then need not upload again.
             clip = state.clip_from_object()
             view = (clip.tobytes(), tuple(state.depth_range))
-            if built.visible_for is None or built.visible_for[0] != view:
-                kept = hidden_faces.visible_triangles(built.solid, clip, state.depth_range)
-                kept = indices if kept is None else kept.reshape(-1)
-                kept.flags.writeable = False
-                built.visible_for = (view, kept)
-            return built.visible_for[1]
+            if kept[2] is None or kept[2][0] != view:
+                front = hidden_faces.visible_triangles(solid, clip, state.depth_range)
+                front = indices if front is None else front.reshape(-1)
+                front.flags.writeable = False
+                kept[2] = (view, front)
+            return kept[2][1]
 
         return visible
 
@@ -196,6 +201,7 @@ class VertexArrayCalls:
         span = isinstance(indices, range)
         key = (
             layout,
+            self.assembly.mode,  # not read here, but each mode's triangles have their own solid
             unique,
             (indices.start, indices.stop) if span else len(indices),
             tuple(self.current.values),

@@ -159,3 +159,28 @@ def test_back_faces_are_drawn_where_a_fragment_operation_could_show_them(feature
 
     assert_matches(program, (48, 48))
     assert np.array_equal(render(program, True), render(program, False))
+
+
+def test_the_solid_is_checked_once_while_draws_of_other_modes_come_between(monkeypatch):
+    """The same element array drawn filled and as points in turn, frame after frame: one check."""
+    import app.gl.vertex_array_calls as calls
+
+    checks = []
+    original = calls.closed_convex_solid
+
+    def counted(positions, triangles):
+        checks.append(len(triangles))
+        return original(positions, triangles)
+
+    monkeypatch.setattr(calls, "closed_convex_solid", counted)
+    with app.headless((32, 32), fixed_function="emulated") as gl:
+        sphere_view(4.0, 1.0, "glDrawElements", draws=0)(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, GRID)
+        for _ in range(6):
+            for mode in (gl.GL_TRIANGLES, gl.GL_POINTS):
+                gl.glDrawElements(mode, len(GRID_INDICES), gl.GL_UNSIGNED_SHORT, GRID_INDICES)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glFinish()
+        assert gl.glGetError() == 0
+    assert checks == [len(GRID_INDICES) // 3]
