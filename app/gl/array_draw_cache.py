@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 ENTRIES = 16  # a scene's distinct array draws per frame kept at once (least recently used dropped)
+# Draws reading more bytes than this are not kept: the copy would double a large model's memory.
+MAX_BYTES = 32 << 20
 
 
 def same_bytes(a: np.ndarray, b: np.ndarray) -> bool:
@@ -67,7 +69,9 @@ class ArrayDrawCache:
         return value
 
     def store(self, key: tuple, sources: list[np.ndarray], value: Built) -> None:
-        """Keep `value` with copies of `sources`' bytes."""
+        """Keep `value` with copies of `sources`' bytes (not where they exceed MAX_BYTES)."""
+        if sum(source.nbytes for source in sources) > MAX_BYTES:
+            return
         self._entries[key] = ([source.copy() for source in sources], value)
         self._entries.move_to_end(key)
         while len(self._entries) > self._limit:
