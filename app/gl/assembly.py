@@ -22,9 +22,10 @@ import numpy as np
 from app.enums import GL
 from app.gl.batch import BASIC, FLOATS, LIT_LAYOUTS, MATERIAL_OF, TEXCOORD_UNITS, WITH_COLOR
 from app.gl.polygon_edges import POLYGON_PRIMITIVES
-from app.gl.primitives import ASSEMBLY, IndexCache
+from app.gl.primitives import ASSEMBLY, TRIANGLES, IndexCache
 
 GL_QUADS, GL_FLAT = GL["GL_QUADS"], GL["GL_FLAT"]
+REMAP_MEMO = 16  # as many as the array-draw cache keeps (app/gl/array_draw_cache.py)
 
 
 class PrimitiveAssembly:
@@ -39,6 +40,9 @@ class PrimitiveAssembly:
         self.layout = BASIC  # the primitive's vertex layout, chosen at glBegin
         self._material_start: int | None = None  # where the first vertex after a glMaterial starts
         self._material_pad: tuple = ()
+        # `_remapped`'s arguments (by id, kept alive here) and results, for the few array draws a
+        # frame repeats
+        self._remap_memo: dict[tuple[int, int, int], tuple] = {}
 
     # --- glBegin / glEnd ---------------------------------------------------------------
     def begin(self, mode) -> None:
@@ -51,12 +55,14 @@ class PrimitiveAssembly:
         self.layout = self.sink.layout_for(self.state)
         self.current.start(self.layout not in LIT_LAYOUTS, TEXCOORD_UNITS.get(self.layout, 0))
 
-    def end(self, split_as_clipped: bool = False, vertices=None, remap=None) -> None:
+    def end(self, split_as_clipped: bool = False, vertices=None, remap=None, visible=None) -> None:
         """`split_as_clipped`: smooth GL_QUADS take the clipped draw's diagonal whether or not the
         draw is clipped, as Mesa splits glDrawElements' quads; `vertices`: the primitive's vertices
         as one (n, floats of the layout) float32 array instead of the glVertex calls' list (both from
         the vertex-array draws, app/gl/vertex_array_calls.py); `remap`: with `vertices`, the row of
-        each of the primitive's vertices in them (an indexed draw's elements, each stored once)."""
+        each of the primitive's vertices in them (an indexed draw's elements, each stored once);
+        `visible(indices) -> indices`: the triangles to draw of the filled triangles' `indices` (an
+        array draw's front faces, app/gl/array_solids.py)."""
         if self.mode is None:
             return self.errors.record("GL_INVALID_OPERATION", "glEnd without glBegin")
         mode, taken = self.mode, self.current.take()
@@ -89,9 +95,29 @@ class PrimitiveAssembly:
                 indices, clipped = clipped, None
                 edges = None if edges is None else (edges[1], None)
             if remap is not None:  # positions in the primitive -> rows of the stored elements
-                indices = remap[indices]
-                clipped = None if clipped is None else remap[clipped]
+                indices, clipped = self._remapped(remap, indices, clipped)
+            if visible is not None and kind == TRIANGLES and clipped is None and edges is None:
+                indices = visible(indices)
             self.sink.add(kind, layout, vertices, indices, clipped, edges)
+
+    def _remapped(self, remap: np.ndarray, indices: np.ndarray, clipped):
+        """remap[indices] and remap[clipped], read-only: the same arrays again while an unchanged array
+        draw hands the same remap (app/gl/array_draw_cache.py), so the vertex stream sees the same
+        objects and keeps its buffers (app/gl/vertex_stream.py)."""
+        memo = self._remap_memo
+        key = (id(remap), id(indices), id(clipped))
+        found = memo.get(key)
+        if found is not None and found[0] is remap and found[1] is indices and found[2] is clipped:
+            return found[3], found[4]
+        mapped = remap[indices]
+        mapped_clipped = None if clipped is None else remap[clipped]
+        for array in (mapped, mapped_clipped):
+            if array is not None:
+                array.flags.writeable = False
+        if len(memo) >= REMAP_MEMO:
+            memo.clear()
+        memo[key] = (remap, indices, clipped, mapped, mapped_clipped)
+        return mapped, mapped_clipped
 
     def _edge_flags(self, mode: int, count: int, shade_model: int, has_clipped: bool):
         """The polygon's edge flags for its triangles (and for the clipped ones), only where the sink

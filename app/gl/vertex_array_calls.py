@@ -14,6 +14,9 @@ from __future__ import annotations
 import numpy as np
 
 from app.enums import GL
+from app.gl import hidden_faces
+from app.gl.array_draw_cache import Built
+from app.gl.array_solids import closed_convex_solid
 from app.gl.batch import LIT_LAYOUTS, TEXCOORD_UNITS
 from app.gl.client_arrays import (
     ARRAYS,
@@ -135,20 +138,105 @@ class VertexArrayCalls:
         assembly.begin(mode)
         if assembly.mode is None:  # refused: an invalid mode
             return
-        vertices = remap = None
+        built = None
         try:
             if vertex is not None and len(indices):
-                elements = indices
-                if indexed and int(indices.max()) + 1 < indices.size and not stipple_on(self.state):
-                    # Elements repeat (a mesh's shared corners): each is read, transformed and lit
-                    # once, and the triangles index them, as Mesa's index buffer does (not under the
-                    # line stipple, which tells a GL_LINES segment from a strip's next one by whether
-                    # their indices repeat: app/gl/line_stipple.py)
-                    elements, remap = np.unique(indices, return_inverse=True)
-                    remap = remap.reshape(-1).astype(np.uint32)
-                vertices = self._vertices(function, vertex, elements)
+                built = self._built(function, vertex, indices, indexed)
         finally:  # an array too short raises with the primitive closed and empty
-            assembly.end(split_as_clipped=indexed, vertices=vertices, remap=remap)
+            if built is None:
+                assembly.end(split_as_clipped=indexed)
+            else:
+                visible = self._front_faces(built)
+                assembly.end(indexed, built.vertices, built.remap, visible)
+
+    def _front_faces(self, built: Built):
+        """Where the draw's triangles may lose the back faces the depth test must hide
+        (app/gl/array_solids.py): a function from its triangles' indices to those it must keep;
+        None where every face is drawn: a content not yet found unchanged twice, hidden-face removal
+        switched off (`hide_back_faces`), a display list compiling, selection or feedback, or
+        fragment state under which a hidden face could show."""
+        if (
+            built.hits < 2
+            or not self.meshes.hide_back_faces
+            or self.assembly.sink is not self.batch
+            or self.batch.divert is not None
+            or not hidden_faces.state_allows(self.state)
+        ):
+            return None
+        state = self.state
+
+        def visible(indices: np.ndarray) -> np.ndarray:
+            kept = built.solids.get(id(indices))
+            if kept is None or kept[0] is not indices:
+                vertices = built.vertices
+                homogeneous = bool((vertices[:, 3] == 1.0).all())  # positions with w = 1 only
+                triangles = indices.reshape(-1, 3)
+                solid = closed_convex_solid(vertices[:, :3], triangles) if homogeneous else None
+                if len(built.solids) >= 4:  # one list a shade model: a few at most
+                    built.solids.clear()
+                kept = built.solids[id(indices)] = [indices, solid, None]
+            solid = kept[1]
+            if solid is None:
+                return indices
+            # The same matrix and depth range as the last draw (a still camera): the same triangles,
+            # and the same object, which the vertex stream then need not upload again.
+            clip = state.clip_from_object()
+            view = (clip.tobytes(), tuple(state.depth_range))
+            if kept[2] is None or kept[2][0] != view:
+                front = hidden_faces.visible_triangles(solid, clip, state.depth_range)
+                front = indices if front is None else front.reshape(-1)
+                front.flags.writeable = False
+                kept[2] = (view, front)
+            return kept[2][1]
+
+        return visible
+
+    def _built(self, function: str, vertex: Pointer, indices: np.ndarray | range, indexed: bool) -> Built:
+        """The vertices and remap (or None) for `assembly.end`, both read-only: as the last draw with
+        the same arrays' bytes, indices and current attributes built them
+        (app/gl/array_draw_cache.py), or read now."""
+        layout = self.assembly.layout
+        pointers = self._pointers_read(layout)
+        unique = indexed and not stipple_on(self.state)
+        span = isinstance(indices, range)
+        key = (
+            layout,
+            self.assembly.mode,  # not read here, but each mode's triangles have their own solid
+            unique,
+            (indices.start, indices.stop) if span else len(indices),
+            tuple(self.current.values),
+            tuple((k, p.size, p.type, p.stride, p.offset, p.as_bytes) for k, p in pointers),
+        )
+        sources = [p.raw() for _, p in pointers]
+        if not span:
+            sources.append(indices.view(np.uint8))
+        cache = self.client_arrays.built
+        found = cache.find(key, sources)
+        if found is not None:
+            return found
+        elements, remap = indices, None
+        if unique and int(indices.max()) + 1 < indices.size:
+            # Elements repeat (a mesh's shared corners): each is read, transformed and lit once, and
+            # the triangles index them, as Mesa's index buffer does (not under the line stipple,
+            # which tells a GL_LINES segment from a strip's next one by whether their indices
+            # repeat: app/gl/line_stipple.py)
+            elements, remap = np.unique(indices, return_inverse=True)
+            remap = remap.reshape(-1).astype(np.uint32)
+            remap.flags.writeable = False
+        vertices = self._vertices(function, vertex, elements)
+        vertices.flags.writeable = False
+        built = Built(vertices, remap)
+        cache.store(key, sources, built)
+        return built
+
+    def _pointers_read(self, layout: str) -> list[tuple[object, Pointer]]:
+        """The enabled arrays a draw in `layout` reads, with their `slot` keys."""
+        arrays = self.client_arrays
+        keys = [VERTEX_ARRAY, NORMAL_ARRAY]
+        if layout not in LIT_LAYOUTS:
+            keys.append(COLOR_ARRAY)
+        keys += [slot(TEXTURE_COORD_ARRAY, unit) for unit in range(TEXCOORD_UNITS.get(layout, 0))]
+        return [(k, p) for k in keys if (p := arrays.active(k)) is not None]
 
     def _vertices(self, function: str, vertex: Pointer, indices: np.ndarray | range) -> np.ndarray:
         """(n, floats of the layout): position, then the current attributes with the enabled
