@@ -124,7 +124,7 @@ class Draw:
         if kind != TRIANGLES or front == back:
             self.fragment_state(polygons=True)
             if kind == TRIANGLES:
-                self.driver.glPolygonMode(GL_FRONT_AND_BACK, front)
+                self.fragment_ops.polygon_mode(front)
             vao.render(MODES[kind], vertices=count)
             return
         for mode, keep in ((front, GL_FRONT), (back, GL_BACK)):
@@ -133,9 +133,9 @@ class Draw:
             self.fragment_state(polygons=True)
             self.ctx.enable(moderngl.CULL_FACE)
             self.ctx.cull_face = "back" if keep == GL_FRONT else "front"
-            self.driver.glPolygonMode(GL_FRONT_AND_BACK, mode)
+            self.fragment_ops.polygon_mode(mode)
             vao.render(MODES[kind], vertices=count)
-        self.driver.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)
+        self.fragment_ops.polygon_mode(GL_FILL)
 
     def _draw_outlined(self, vao: moderngl.VertexArray, count: int, drawn: Outlines) -> None:
         """The faces in line mode as their polygons' outlines (one geometry-stage pass for both), the
@@ -152,9 +152,9 @@ class Draw:
             self.fragment_state(polygons=True)
             self.ctx.enable(moderngl.CULL_FACE)
             self.ctx.cull_face = "back" if keep == GL_FRONT else "front"
-            self.driver.glPolygonMode(GL_FRONT_AND_BACK, mode)
+            self.fragment_ops.polygon_mode(mode)
             vao.render(moderngl.TRIANGLES, vertices=count)
-        self.driver.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)
+        self.fragment_ops.polygon_mode(GL_FILL)
         if line_faces:
             drawn.program["u_line_faces"].value = line_faces
             drawn.program["u_front_ccw"].value = s.front_face == GL["GL_CCW"]
@@ -182,9 +182,9 @@ class Draw:
         ctx.enable_only(flags | self.fragment_ops.flags(s))
         self.fragment_ops.apply(s, polygons)
         if polygons:
-            self.driver.glLineWidth(s.line_width)
+            self.fragment_ops.line_width(s.line_width)
         else:
-            self.driver.glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)
+            self.fragment_ops.polygon_mode(GL_FILL)
 
     def release(self) -> None:
         self.uniforms.clear()

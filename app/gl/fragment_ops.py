@@ -2,7 +2,14 @@
 Blending goes through moderngl's enable flags; the scissor box and the write masks are kept on the
 moderngl framebuffer (which the window's compositor does not share) and given to the driver per
 draw; polygon offset and the blend colour, which moderngl does not model as GL 1.x has them (one
-offset switch per polygon mode), are raw calls, made only when their values change."""
+offset switch per polygon mode), are raw calls, made only when their values change.
+
+Per draw the inputs are one tuple compared with the last draw's (`_inputs`): consecutive draws of a
+scene mostly share every value, and then no moderngl or driver call is made at all (a gluSphere per
+object under its own matrix paid about 6 µs of such calls, measured). The tuple holds the bound
+framebuffer's own scissor and masks too, so whatever re-binds or clears it (moderngl applies a
+framebuffer's values when it is bound) makes the next draw set everything again. Line width and
+polygon mode are the driver's alone and kept here likewise; `forget` and `leave` drop it all."""
 
 from __future__ import annotations
 
@@ -23,6 +30,8 @@ FRAGMENT_CAPS = {
     GL_COLOR_LOGIC_OP,
     *OFFSET_CAPS,
 }
+APPLIED_CAPS = frozenset({*FRAGMENT_CAPS, *CLIP_PLANE_CAPS})  # the switches `apply` reads
+GL_FRONT_AND_BACK = GL["GL_FRONT_AND_BACK"]
 
 
 def changes_fragments(state) -> bool:
@@ -45,6 +54,20 @@ class FragmentOpsDriver:
         self.driver = driver
         self._raw: tuple | None = None  # the offset and blend colour last given to the driver
         self._depth_range: tuple | None = None  # glDepthRange as last given to the driver
+        self._inputs: tuple | None = None  # what `apply` last read (module docstring)
+        self._line_width: float | None = None
+        self._polygon_mode: int | None = None
+
+    def line_width(self, width: float) -> None:
+        if width != self._line_width:
+            self.driver.glLineWidth(width)
+            self._line_width = width
+
+    def polygon_mode(self, mode: int) -> None:
+        """glPolygonMode for both faces (core profiles accept no other)."""
+        if mode != self._polygon_mode:
+            self.driver.glPolygonMode(GL_FRONT_AND_BACK, mode)
+            self._polygon_mode = mode
 
     def flags(self, state) -> int:
         """The moderngl enable flag the state adds (blending)."""
@@ -52,6 +75,38 @@ class FragmentOpsDriver:
 
     def apply(self, state, polygons: bool) -> None:
         """After `enable_only`: the blend functions, scissor, masks and (for `polygons`) offset."""
+        ops, ctx, enabled = state.fragment, self.ctx, state.enabled
+        fbo = ctx.fbo
+        mglo = fbo.mglo
+        inputs = (
+            polygons,
+            fbo,
+            mglo.scissor,
+            mglo.color_mask,
+            mglo.depth_mask,
+            enabled & APPLIED_CAPS,
+            ops.blend_src,
+            ops.blend_dst,
+            ops.blend_equation,
+            ops.blend_color,
+            ops.scissor,
+            ops.color_mask,
+            ops.depth_mask,
+            ops.polygon_offset,
+            ops.logic_op,
+            ops.stencil_func,
+            ops.stencil_ops,
+            ops.stencil_write_mask,
+            state.depth_range,
+            state.width,
+            state.height,
+        )
+        if inputs == self._inputs:
+            return
+        self._apply(state, polygons)
+        self._inputs = (*inputs[:2], mglo.scissor, mglo.color_mask, mglo.depth_mask, *inputs[5:])
+
+    def _apply(self, state, polygons: bool) -> None:
         ops, ctx, enabled = state.fragment, self.ctx, state.enabled
         if GL_BLEND in enabled:
             (src_rgb, src_alpha), (dst_rgb, dst_alpha) = ops.blend_src, ops.blend_dst
@@ -112,6 +167,8 @@ class FragmentOpsDriver:
     def forget(self) -> None:
         self._raw = None
         self._depth_range = None
+        self._inputs = None
+        self._line_width = self._polygon_mode = None
 
     def leave(self, fbo) -> None:
         """The driver's state back to what other drawing on the context expects (the window's
@@ -130,3 +187,5 @@ class FragmentOpsDriver:
         for cap in (*OFFSET_CAPS, *CLIP_PLANE_CAPS, GL_COLOR_LOGIC_OP, GL_STENCIL_TEST):
             d.glDisable(cap)
         self._raw = None
+        self._inputs = None
+        self._line_width = self._polygon_mode = None  # the compositor draws filled lines of its own
