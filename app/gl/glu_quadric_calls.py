@@ -254,10 +254,10 @@ class GluQuadricCalls:
     def _front_of(self, joined: tuple, indices: np.ndarray) -> np.ndarray:
         """The sphere's triangles less the back faces no pixel can show, as GLUT's solid sphere
         leaves them out (app/gl/meshes.py), under the same switch (`hide_back_faces`)."""
-        if not self.meshes.hide_back_faces or not hidden_faces.state_allows(self.state):
+        if not self.meshes.hide_back_faces:
             return indices
-        solid = _solid(joined)
-        if solid is None:
+        solid = _solid(joined)  # None for a small sphere: asked first, as it is cheaper
+        if solid is None or not hidden_faces.state_allows(self.state):
             return indices
         visible = hidden_faces.visible_triangles(solid, self.state.clip_from_object(), self.state.depth_range)
         return indices if visible is None else visible.reshape(-1)
