@@ -153,7 +153,7 @@ def key_inputs(state, shape: DrawShape, lighting_part=None) -> tuple:
         and not shape.polygon_lines
         and state.polygon_mode == FILLED
     )
-    fragment = (texture, fog, alpha, sum(cap in enabled for cap in CLIP_PLANE_CAPS), stipple)
+    fragment = (texture, fog, alpha, len(enabled.intersection(CLIP_PLANE_CAPS)), stipple)
     if GL_LIGHTING not in enabled:
         return (shape, state.shade_model, None, False, False, *fragment)
     lit = state.lighting

@@ -18,6 +18,8 @@ from app.gl.matrix_stack import MatrixStack
 from app.gl.pixel_store import PixelStore
 from app.gl.texture_state import TextureState
 
+_GL_PROJECTION, _GL_TEXTURE = GL["GL_PROJECTION"], GL["GL_TEXTURE"]  # read per matrix call
+
 
 @dataclass
 class RasterPosition:
@@ -85,9 +87,9 @@ class State:
 
     @property
     def current_stack(self) -> MatrixStack:
-        if self.matrix_mode == GL["GL_PROJECTION"]:
+        if self.matrix_mode == _GL_PROJECTION:
             return self.projection
-        if self.matrix_mode == GL["GL_TEXTURE"]:
+        if self.matrix_mode == _GL_TEXTURE:
             return self.texture
         return self.modelview
 
