@@ -188,4 +188,4 @@ class FragmentOpsDriver:
             d.glDisable(cap)
         self._raw = None
         self._inputs = None
-        self._line_width = self._polygon_mode = None  # the compositor draws filled lines of its own
+        self._line_width = self._polygon_mode = None  # the compositor sets its own (ctx.wireframe)
