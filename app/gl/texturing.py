@@ -24,6 +24,7 @@ from app.gl.texture_units import UNITS, unit_enables
 
 GL_TEXTURE_2D, GL_CLAMP, GL_LINEAR = GL["GL_TEXTURE_2D"], GL["GL_CLAMP"], GL["GL_LINEAR"]
 GL_TEXTURE_1D = GL["GL_TEXTURE_1D"]
+TEXTURE_TARGETS = frozenset((GL_TEXTURE_1D, GL_TEXTURE_2D))  # what makes a unit texture at all
 GL_NORMALIZE, GL_RESCALE_NORMAL = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
 # The shader's constants for modes, base formats and glTexGen modes (ENV_*, BASE_*, GEN_* there).
 ENV_NUMBERS = {"replace": 1, "modulate": 2, "decal": 3, "blend": 4, "add": 5, "combine": 6}
@@ -76,7 +77,14 @@ def unit_inputs(state, unit: int) -> tuple | None:
 
 
 def texture_inputs(state) -> tuple | None:
-    """Each unit's `unit_inputs`, or None where no unit textures."""
+    """Each unit's `unit_inputs`, or None where no unit textures. Read per draw: with no texture
+    target enabled on any unit (most draws) the answer is None without asking each unit."""
+    if state.enabled.isdisjoint(TEXTURE_TARGETS):
+        for settings in state.textures.units[1:]:
+            if not settings.enabled.isdisjoint(TEXTURE_TARGETS):
+                break
+        else:
+            return None
     units = tuple(unit_inputs(state, unit) for unit in range(UNITS))
     return units if any(u is not None for u in units) else None
 
