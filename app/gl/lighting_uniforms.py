@@ -138,6 +138,8 @@ class UniformCache:
         self._lights: tuple[bytes, bytes] = (b"", b"")
         self._material_stamp: object = None
         self._material: bytes = b""
+        self._point_size: float | None = None  # glPointSize's value and its bytes, packed once
+        self._point_size_bytes = b""
 
     def forget(self, program: moderngl.Program) -> None:
         self._programs.pop(program.glo, None)
@@ -184,17 +186,22 @@ class UniformCache:
         if uniforms is None:
             uniforms = self._programs[program.glo] = ProgramUniforms(program)
         stamps = uniforms.stamps
-        clip, eye, normals, scale = self._matrix_bytes(state)
-        if stamps.get("matrices") is not self._matrices:
-            stamps["matrices"] = self._matrices
+        matrices = self._matrix_bytes(state)
+        given = stamps.get("matrices")
+        if given is not matrices:
+            stamps["matrices"] = matrices
+            clip, eye, normals, scale = matrices
             uniforms.write("u_clip_from_object", clip)
             uniforms.write("u_eye_from_object", eye)  # lighting's, or fog's eye z (absent otherwise)
-            if lit:
+            # the same bytes object while the upper 3x3 stays (a glTranslate between draws)
+            if lit and (given is None or given[2] is not normals):
                 uniforms.write("u_normal_matrix", normals)
                 uniforms.write("u_normal_scale", scale)
         slots = uniforms.slots
         if "u_point_size" in slots:
-            uniforms.write("u_point_size", _f32(state.point_size))
+            if state.point_size != self._point_size:
+                self._point_size, self._point_size_bytes = state.point_size, _f32(state.point_size)
+            uniforms.write("u_point_size", self._point_size_bytes)
         if "u_viewport" in slots:
             uniforms.write("u_viewport", _f32(*state.viewport))
         if color is not None and "u_color" in slots:
