@@ -12,11 +12,16 @@ from app.gl.batch import FLOATS, index_dtype, vertex_array
 class VertexStream:
     """One growing vertex buffer per layout, one index buffer, and a vertex array per program.
 
-    Each upload orphans the buffer's storage first: the previous draw may still be reading it
-    (llvmpipe rasterises in threads), and fresh storage lets the write go ahead without waiting.
-    The fresh storage is just the batch's size: a scene's small batches (a label's quad, a few
-    lines) then cost an allocation of bytes, not of the buffer's largest size (0.5 against 3.8 µs
-    for a quad, measured with nothing pending; more while the rasteriser holds the old storage)."""
+        Each upload orphans the buffer's storage first: the previous draw may still be reading it
+        (llvmpipe rasterises in threads), and fresh storage lets the write go ahead without waiting.
+        The fresh storage is just the batch's size: a scene's small batches (a label's quad, a few
+        lines) then cost an allocation of bytes, not of the buffer's largest size (0.5 against 3.8 µs
+        for a quad, measured with nothing pending; more while the rasteriser holds the old storage).
+
+    A read-only array (a GLU quadric's cached rows and indices, drawn again under another matrix) that
+    is the very one the buffer last received is not written again: read-only, it cannot have changed,
+    and the earlier draw read what is still there (nine gluSpheres a frame: 5 of their 7 µs of upload
+    a draw, measured, and no fresh storage for llvmpipe to allocate)."""
 
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
