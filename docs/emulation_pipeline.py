@@ -68,6 +68,15 @@ STAGES = {
     "pixels": (4.7, 0.6, 3.2, 1.4, "pixel rectangles", "pixel_rectangles.py", "#e8e0f3"),
     "framebuffer": (8.6, 0.4, 3.2, 1.2, "framebuffer", "framebuffer.py", "#eeeeee"),
     "glsl": (12.5, 6.1, 3.2, 1.1, "shaders/fixed_function.glsl", "one #if block a feature", "#ffffff"),
+    "render_mode": (
+        0.3,
+        0.4,
+        3.6,
+        1.5,
+        "render mode (sink)",
+        "GL_SELECT, GL_FEEDBACK on the CPU:\nrender_mode_pipeline.py",
+        "#e8e0f3",
+    ),
 }
 # (from, to, label, from point, to point, label offset): points are sides (n, s, e, w) or (dx, dy)
 # fractions of the box.
@@ -89,6 +98,7 @@ ARROWS = [
     ("draw", "framebuffer", "", "s", "n", (0.0, 0.0)),
     ("entry", "pixels", "glDrawPixels, glCopyPixels, glReadPixels", (0.9, 0.0), "w", (2.2, -2.0)),
     ("pixels", "framebuffer", "", "e", "w", (0.0, 0.0)),
+    ("batch", "render_mode", "outside GL_RENDER", (0.0, 0.2), (0.8, 1.0), (0.4, -0.6)),
 ]
 
 

@@ -153,7 +153,7 @@ def cases():
     }
 
 
-def bench_fragments(repeats: int = 15, rounds: int = 3, names=None) -> list[dict]:
+def bench_fragments(repeats: int = 15, rounds: int = 9, names=None) -> list[dict]:
     chosen = {k: v for k, v in cases().items() if not names or k in names}
     """Rows as the module docstring says, each with `match`: the fraction of pixels of the two
     pipelines' last frames within 2/255 (the timed frames draw what Mesa draws)."""

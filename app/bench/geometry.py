@@ -141,7 +141,7 @@ def quadric(gl):
     return _QUADRICS[key]
 
 
-def bench_geometry(repeats: int = 20, rounds: int = 3) -> list[dict]:
+def bench_geometry(repeats: int = 20, rounds: int = 9) -> list[dict]:
     """The two pipelines take turns `rounds` times (a slow spell of the shared machine then falls on
     both); each row pools its `repeats` × `rounds` frames per pipeline."""
     positions, normals = sphere_triangles()
