@@ -692,12 +692,16 @@ vec4 texture_environment(vec4 f, vec4 t, int mode, int base, int unit) {
 // A mipmapped texture's level of detail as llvmpipe finds it for Mesa's own pipeline. Mesa's OSMesa
 // framebuffer is upside down, and llvmpipe takes each 2x2 quad's x derivative from the quad's first
 // row in memory: there the upper row, here the lower one (tests/gl/test_texture_lod.py). So the LOD
-// is queried of the coordinates with the quad's two rows swapped, and the draw's own LOD is moved
-// onto it by a bias (none where they agree: a biased lookup is another code path in llvmpipe).
-float texture_lod_bias(sampler2D sampler, vec2 st) {
+// is queried of the coordinates with the quad's two rows swapped and the texel looked up at that
+// LOD explicitly: one query and an explicit-LOD lookup, which skips the implicit lookup's own
+// derivatives and LOD (cheaper than querying the draw's own LOD too and biasing the lookup by the
+// difference; an explicit gradient instead rounds differently in llvmpipe, tests/gl/test_texture_lod.py).
+// The query's LOD is before the sampler's LOD bias, which an explicit LOD also gets: none is set here
+// (app/gl/texture_calls.py sets only the filters, wraps and GL_TEXTURE_MAX_LEVEL).
+float texture_lod(sampler2D sampler, vec2 st) {
     vec2 step_up = dFdyFine(st);
     vec2 swapped = (int(floor(gl_FragCoord.y)) & 1) == 0 ? st + step_up : st - step_up;
-    return textureQueryLOD(sampler, swapped).y - textureQueryLOD(sampler, st).y;
+    return textureQueryLOD(sampler, swapped).y;
 }
 #endif
 // A unit's texel at its interpolated coordinate; clamp_s/t: GL_CLAMP under GL_LINEAR, where the
@@ -710,8 +714,7 @@ vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t, bool one_d, b
     if (clamp_t) st.y = clamp(st.y, 0.0, 1.0);
 #if defined TEXTURE_LOD
     if (lod) {
-        float bias = texture_lod_bias(sampler, st);
-        return bias == 0.0 ? texture(sampler, st) : texture(sampler, st, bias);
+        return textureLod(sampler, st, texture_lod(sampler, st));
     }
 #endif
     return texture(sampler, st);
