@@ -25,8 +25,8 @@
 //   solids' vertices carry no coordinate: the current ones), see app/gl/texturing.py; a unit under
 //   GL_COMBINE also has TEXTUREn_COMBINE_RGB/ALPHA and TEXTUREn_OPERANDS_RGB/ALPHA
 //   (shaders/texture_combine.glsl, included below); TEXTUREn_1D (a 1D texture: its one row at
-//   t = 0.5) and TEXTUREn_LOD (a mipmap filter: the LOD as in Mesa's upside-down framebuffer), with
-//   TEXTURE_LOD where some unit has it.
+//   t = 0.5) and TEXTUREn_LOD (a mipmap filter: the LOD as in Mesa's upside-down framebuffer, how
+//   as LOD_* below, or 0), with TEXTURE_LOD where some unit has it.
 //   FOG with FOG_LINEAR, FOG_EXP or FOG_EXP2 (GL_FOG: blended towards the fog colour per fragment),
 //   ALPHA_TEST with ALPHA_<FUNC> (GL_ALPHA_TEST: a fragment failing the comparison is discarded),
 //   CLIP_PLANES (how many glClipPlane planes are enabled: gl_ClipDistance against the eye position),
@@ -692,13 +692,15 @@ vec4 texture_environment(vec4 f, vec4 t, int mode, int base, int unit) {
 // A mipmapped texture's level of detail as llvmpipe finds it for Mesa's own pipeline. Mesa's OSMesa
 // framebuffer is upside down, and llvmpipe takes each 2x2 quad's x derivative from the quad's first
 // row in memory: there the upper row, here the lower one (tests/gl/test_texture_lod.py). So the LOD
-// is queried of the coordinates with the quad's two rows swapped and the texel looked up at that
-// LOD explicitly: one query and an explicit-LOD lookup, which skips the implicit lookup's own
-// derivatives and LOD (cheaper than querying the draw's own LOD too and biasing the lookup by the
-// difference; an explicit gradient instead rounds differently in llvmpipe, tests/gl/test_texture_lod.py).
-// The query's LOD is before the sampler's LOD bias, which an explicit LOD also gets: none is set here
-// (app/gl/texture_calls.py sets only the filters, wraps and GL_TEXTURE_MAX_LEVEL).
-float texture_lod(sampler2D sampler, vec2 st) {
+// is queried of the coordinates with the quad's two rows swapped. LOD_EXPLICIT looks the texel up
+// at that LOD (one query; the lookup computes no LOD of its own); LOD_BIASED moves the draw's own
+// LOD onto it by a bias, none where they agree (GL_NEAREST_MIPMAP_LINEAR, whose explicit-LOD blend
+// rounds differently in llvmpipe: app/gl/texturing.py). An explicit gradient rounds differently
+// under every filter. The query's LOD is before the sampler's LOD bias, which an explicit LOD also
+// gets: none is set (app/gl/texture_calls.py sets only filters, wraps and GL_TEXTURE_MAX_LEVEL).
+#define LOD_EXPLICIT 1
+#define LOD_BIASED 2
+float swapped_rows_lod(sampler2D sampler, vec2 st) {
     vec2 step_up = dFdyFine(st);
     vec2 swapped = (int(floor(gl_FragCoord.y)) & 1) == 0 ? st + step_up : st - step_up;
     return textureQueryLOD(sampler, swapped).y;
@@ -706,15 +708,18 @@ float texture_lod(sampler2D sampler, vec2 st) {
 #endif
 // A unit's texel at its interpolated coordinate; clamp_s/t: GL_CLAMP under GL_LINEAR, where the
 // coordinate is clamped to [0, 1] and the sampler then blends the border in at the edge; one_d: a
-// 1D texture, its one row whatever t is (app/gl/texturing.py); lod: Mesa's level of detail.
-vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t, bool one_d, bool lod) {
+// 1D texture, its one row whatever t is (app/gl/texturing.py); lod: how Mesa's level of detail is taken
+// (0: as the sampler finds it).
+vec4 texel(sampler2D sampler, vec4 tc, bool clamp_s, bool clamp_t, bool one_d, int lod) {
     vec2 st = tc.xy / tc.w;
     if (one_d) st.y = 0.5;
     if (clamp_s) st.x = clamp(st.x, 0.0, 1.0);
     if (clamp_t) st.y = clamp(st.y, 0.0, 1.0);
 #if defined TEXTURE_LOD
-    if (lod) {
-        return textureLod(sampler, st, texture_lod(sampler, st));
+    if (lod == LOD_EXPLICIT) return textureLod(sampler, st, swapped_rows_lod(sampler, st));
+    if (lod == LOD_BIASED) {
+        float bias = swapped_rows_lod(sampler, st) - textureQueryLOD(sampler, st).y;
+        return bias == 0.0 ? texture(sampler, st) : texture(sampler, st, bias);
     }
 #endif
     return texture(sampler, st);

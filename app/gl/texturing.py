@@ -24,6 +24,7 @@ from app.gl.texture_units import UNITS, unit_enables
 
 GL_TEXTURE_2D, GL_CLAMP, GL_LINEAR = GL["GL_TEXTURE_2D"], GL["GL_CLAMP"], GL["GL_LINEAR"]
 GL_TEXTURE_1D = GL["GL_TEXTURE_1D"]
+GL_NEAREST_MIPMAP_LINEAR = GL["GL_NEAREST_MIPMAP_LINEAR"]
 TEXTURE_TARGETS = frozenset((GL_TEXTURE_1D, GL_TEXTURE_2D))  # what makes a unit texture at all
 GL_NORMALIZE, GL_RESCALE_NORMAL = GL["GL_NORMALIZE"], GL["GL_RESCALE_NORMAL"]
 # The shader's constants for modes, base formats and glTexGen modes (ENV_*, BASE_*, GEN_* there).
@@ -72,8 +73,22 @@ def unit_inputs(state, unit: int) -> tuple | None:
         settings.combine.inputs() if mode == "combine" else None,
         one_d,
         # Mesa's rows pair into quads as the emulation's do only in a window of even height
-        texture.min_filter in MIPMAP_FILTERS and state.height % 2 == 0,
+        lod_path(texture.min_filter) if state.height % 2 == 0 else 0,
     )
+
+
+# How the shader takes Mesa's level of detail (the TEXTURE_LOD block of shaders/fixed_function.glsl):
+# 0 not at all (no mipmap filter), LOD_EXPLICIT a lookup at the LOD queried, LOD_BIASED the lookup's
+# own LOD biased onto it. An explicit LOD is the cheaper (one query, not two) and gives Mesa's pixels
+# under three filters; under GL_NEAREST_MIPMAP_LINEAR its blend of the two levels rounds 1/255 apart
+# from Mesa's on every quad, the biased lookup only where the two rows' LODs differ.
+LOD_EXPLICIT, LOD_BIASED = 1, 2
+
+
+def lod_path(min_filter: int) -> int:
+    if min_filter not in MIPMAP_FILTERS:
+        return 0
+    return LOD_BIASED if min_filter == GL_NEAREST_MIPMAP_LINEAR else LOD_EXPLICIT
 
 
 def texture_inputs(state) -> tuple | None:
@@ -121,7 +136,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
             (f"TEXGEN{n}_S", str(GEN_NUMBERS[gen_s])),
             (f"TEXGEN{n}_T", str(GEN_NUMBERS[gen_t])),
             (f"TEXTURE{n}_1D", "true" if one_d else "false"),
-            (f"TEXTURE{n}_LOD", "true" if mipmapped else "false"),
+            (f"TEXTURE{n}_LOD", str(mipmapped)),
         ]
         if combine is not None:
             out += combine_defines(n, combine)
@@ -129,7 +144,7 @@ def texture_defines(field: tuple) -> list[tuple[str, str]]:
         flags["TEXGEN"] = flags.get("TEXGEN", False) or (gen_s, gen_t) != (None, None)
         flags["TEXGEN_SPHERE"] = flags.get("TEXGEN_SPHERE", False) or "sphere" in (gen_s, gen_t)
         flags["TEXGEN_NORMALIZE"] = flags.get("TEXGEN_NORMALIZE", False) or normalize
-        flags["TEXTURE_LOD"] = flags.get("TEXTURE_LOD", False) or mipmapped
+        flags["TEXTURE_LOD"] = flags.get("TEXTURE_LOD", False) or bool(mipmapped)
     out += [(f"TEXTURE_{mode.upper()}", "1") for mode in dict.fromkeys(modes)]
     return out + [(name, "1") for name, on in flags.items() if on]
 

@@ -92,3 +92,14 @@ def test_in_a_window_of_odd_height_the_levels_differ():
     emulated = render("emulated", 16, 16, size=(32, 31))
     native = render("native", 16, 16, size=(32, 31))
     assert np.abs(emulated.astype(int) - native.astype(int)).max() > 2
+
+
+@pytest.mark.parametrize("shape", [(16, 16), (4, 16), (1, 32)], ids=lambda s: f"{s[0]}x{s[1]}")
+def test_nearest_mipmap_linear_exact_where_the_rows_agree(shape):
+    """Under GL_NEAREST_MIPMAP_LINEAR these floors need no bias, and the lookup is the sampler's own:
+    Mesa's pixels exactly (a lookup at an explicit LOD would round 1/255 apart on every quad;
+    app/gl/texturing.py keeps the biased path for this filter)."""
+    assert np.array_equal(
+        render("emulated", *shape, min_filter="GL_NEAREST_MIPMAP_LINEAR"),
+        render("native", *shape, min_filter="GL_NEAREST_MIPMAP_LINEAR"),
+    )
