@@ -375,8 +375,8 @@ vec4 generated_texcoord(vec4 tc, int unit, int s_mode, int t_mode) {
 #endif
 #endif
 uniform mat4 u_clip_from_object;
-uniform float u_point_size;
 #if defined POINT_SNAP
+uniform float u_point_size;
 uniform vec4 u_viewport;
 #endif
 
@@ -414,7 +414,11 @@ SHADE out vec4 v_back_secondary;
 
 void main() {
     gl_Position = u_clip_from_object * in_position;
+#if defined POINT_SNAP
+    // Only points read it: written for triangles it is one more output per vertex for llvmpipe
+    // (polygons in GL_POINT mode take glPointSize's fixed size instead, app/gl/drawing.py).
     gl_PointSize = u_point_size;
+#endif
 #if defined POLYGON_LINES
     vs_edge_flag = in_edge_flag;
 #endif

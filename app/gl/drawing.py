@@ -40,7 +40,7 @@ DEPTH_FUNC_BY_ENUM = {GL[f"GL_{name}"]: symbol for name, symbol in DEPTH_FUNCS.i
 CULL_FACES = {GL["GL_FRONT"]: "front", GL["GL_BACK"]: "back", GL["GL_FRONT_AND_BACK"]: "front_and_back"}
 GL_FRONT, GL_BACK, GL_LINE, GL_FILL = GL["GL_FRONT"], GL["GL_BACK"], GL["GL_LINE"], GL["GL_FILL"]
 GL_FRONT_AND_BACK, GL_CULL_FACE = GL["GL_FRONT_AND_BACK"], GL["GL_CULL_FACE"]
-GL_POLYGON_STIPPLE = GL["GL_POLYGON_STIPPLE"]
+GL_POLYGON_STIPPLE, GL_POINT = GL["GL_POLYGON_STIPPLE"], GL["GL_POINT"]
 
 
 @dataclass
@@ -170,6 +170,10 @@ class Draw:
         if s.glsl_program is not None and polygons:
             # A GLSL program's points have glPointSize's size: GL ignores the program's gl_PointSize
             # without GL_VERTEX_PROGRAM_POINT_SIZE (which the emulation does not offer).
+            flags, ctx.point_size = 0, s.point_size
+        elif polygons and GL_POINT in s.polygon_mode:
+            # The fixed-function shader writes gl_PointSize for points only (its POINT_SNAP); polygons
+            # rasterised as points take glPointSize's size from the context instead.
             flags, ctx.point_size = 0, s.point_size
         if GL["GL_DEPTH_TEST"] in s.enabled:
             flags |= moderngl.DEPTH_TEST

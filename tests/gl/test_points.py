@@ -29,3 +29,25 @@ def test_points_land_where_mesa_puts_them(where, size):
     emulated, native = both(program)
     assert_images_equal(emulated.image, native.image)
     assert (native.image != native.image[0, 1]).any()  # the points were drawn
+
+
+@pytest.mark.parametrize("size", [1.0, 3.0])
+def test_polygons_in_point_mode_take_the_point_size(size):
+    """Polygons in GL_POINT mode are drawn as triangles whose corners the rasteriser makes points:
+    the fixed-function shader writes no gl_PointSize for them (only GL_POINTS need it), so their
+    size is glPointSize's, set on the context (app/gl/drawing.py)."""
+
+    def program(gl):
+        gl.glPointSize(size)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+        gl.glBegin(gl.GL_TRIANGLES)
+        gl.glColor3f(1.0, 0.5, 0.2)
+        for x, y in ((4.5, 4.5), (20.5, 6.5), (12.5, 25.5)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+
+    emulated, native = both(program)
+    assert_images_equal(emulated.image, native.image)
+    lit = (native.image != native.image[0, 1]).any(axis=-1).sum()
+    assert lit == 3 * size * size  # three points of the size asked, nothing of the triangle between
