@@ -55,6 +55,7 @@ from app.gl.glu_image_calls import GluImageCalls
 from app.gl.glu_nurbs_calls import NURBS_CONSTANTS, GluNurbsCalls
 from app.gl.glu_quadric_calls import GLU_CONSTANTS, GluQuadricCalls
 from app.gl.glut_calls import GlutCalls
+from app.gl.heap_top import keep_heap_top
 from app.gl.immediate import ImmediateCalls
 from app.gl.lighting_calls import LightingCalls
 from app.gl.line_stipple_calls import LineStippleCalls
@@ -110,6 +111,7 @@ class EmulatedGL(
     RenderModeCalls,
 ):
     def __init__(self, core: CoreContext, size: tuple[int, int], checked: bool = False):
+        keep_heap_top()  # llvmpipe's per-frame memory stays mapped (app/gl/heap_top.py)
         self.core = core
         self.ctx: moderngl.Context = core.ctx
         self.driver = Driver(core.get_proc_address)
