@@ -13,6 +13,7 @@ import app
 import app.gl.hidden_faces as hidden_faces
 from app.bench.geometry import sphere_grid, sphere_triangles
 from app.gl.array_solids import closed_convex_solid
+from tests.hidden_faces_harness import render_hiding, show_stencil_count, sphere_view_state
 from tests.lighting_harness import assert_matches
 
 VIEWS = {  # distance, near plane, whether faces must be left out
@@ -26,16 +27,7 @@ GRID, GRID_INDICES = sphere_grid()
 
 def sphere_view(distance: float, near: float, call: str, draws: int = 3):
     def program(gl):
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glFrustum(-0.5 * near, 0.5 * near, -0.5 * near, 0.5 * near, near, 20.0)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glTranslatef(0.0, 0.0, -distance)
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
-        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
-        gl.glEnable(gl.GL_DEPTH_TEST)
+        sphere_view_state(gl, distance, near)
         gl.glRotatef(35.0, 1.0, 0.3, 0.0)
         points = GRID if call == "glDrawElements" else POSITIONS
         gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
@@ -54,22 +46,13 @@ def sphere_view(distance: float, near: float, call: str, draws: int = 3):
     return program
 
 
-def render(program, hide: bool):
-    with app.headless((48, 48), fixed_function="emulated") as gl:
-        gl.hide_back_faces = hide
-        program(gl)
-        image = gl.read_image()
-        assert gl.glGetError() == 0
-        return image
-
-
 @pytest.mark.parametrize("call", ["glDrawArrays", "glDrawElements"])
 @pytest.mark.parametrize("view", list(VIEWS))
 def test_a_sphere_from_arrays_without_its_hidden_back_faces_is_mesas_picture(view, call, monkeypatch):
     distance, near, some_left_out = VIEWS[view]
     program = sphere_view(distance, near, call)
     assert_matches(program, (48, 48))
-    assert np.array_equal(render(program, True), render(program, False))
+    assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
 
     shares = []
     original = hidden_faces.visible_triangles
@@ -80,7 +63,7 @@ def test_a_sphere_from_arrays_without_its_hidden_back_faces_is_mesas_picture(vie
         return kept
 
     monkeypatch.setattr(hidden_faces, "visible_triangles", counted)
-    render(program, True)
+    render_hiding(program, True)
     assert len(shares) == 1, shares  # the third draw only: the first two build and confirm
     assert (shares[0] > 0.3) if some_left_out else (shares[0] == 0.0), shares
 
@@ -116,7 +99,7 @@ def test_a_changed_mesh_draws_every_face_again():
         gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
 
     assert_matches(program, (48, 48))
-    assert np.array_equal(render(program, True), render(program, False))
+    assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
 
 
 @pytest.mark.parametrize("feature", ["stencil", "blend", "polygon offset"])
@@ -145,20 +128,11 @@ def test_back_faces_are_drawn_where_a_fragment_operation_could_show_them(feature
             gl.glDrawElements(gl.GL_TRIANGLES, len(GRID_INDICES), gl.GL_UNSIGNED_SHORT, GRID_INDICES)
         gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
         gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
-        if feature == "stencil":  # green where exactly one face was drawn
-            gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
-            gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
-            gl.glDisable(gl.GL_DEPTH_TEST)
-            gl.glDisable(gl.GL_LIGHTING)
-            gl.glColor3f(0.0, 1.0, 0.0)
-            gl.glMatrixMode(gl.GL_PROJECTION)
-            gl.glLoadIdentity()
-            gl.glMatrixMode(gl.GL_MODELVIEW)
-            gl.glLoadIdentity()
-            gl.glRectf(-1.0, -1.0, 1.0, 1.0)
+        if feature == "stencil":
+            show_stencil_count(gl)
 
     assert_matches(program, (48, 48))
-    assert np.array_equal(render(program, True), render(program, False))
+    assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
 
 
 def test_the_solid_is_checked_once_while_draws_of_other_modes_come_between(monkeypatch):

@@ -8,6 +8,7 @@ from __future__ import annotations
 import pytest
 
 import app
+from tests.hidden_faces_harness import show_stencil_count
 from tests.lighting_harness import assert_matches, camera
 
 
@@ -37,17 +38,8 @@ def sphere_under(feature: str):
             gl.glPolygonStipple(bytes([0xAA, 0xAA, 0xAA, 0xAA, 0x55, 0x55, 0x55, 0x55] * 16))
         gl.glRotatef(30.0, 1.0, 0.0, 0.0)
         gl.glutSolidSphere(1.2, 64, 64)
-        if feature == "stencil":  # the stencil counts shown: green where exactly one face was drawn
-            gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
-            gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
-            gl.glDisable(gl.GL_DEPTH_TEST)
-            gl.glDisable(gl.GL_LIGHTING)
-            gl.glColor3f(0.0, 1.0, 0.0)
-            gl.glMatrixMode(gl.GL_PROJECTION)
-            gl.glLoadIdentity()
-            gl.glMatrixMode(gl.GL_MODELVIEW)
-            gl.glLoadIdentity()
-            gl.glRectf(-1.0, -1.0, 1.0, 1.0)
+        if feature == "stencil":
+            show_stencil_count(gl)
 
     return program
 

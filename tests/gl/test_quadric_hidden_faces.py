@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import app
+from tests.hidden_faces_harness import render_hiding, sphere_view_state
 from tests.lighting_harness import assert_matches
 
 VIEWS = {
@@ -21,16 +21,7 @@ VIEWS = {
 
 def sphere_view(distance: float, near: float, orientation: str):
     def program(gl):
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glFrustum(-0.5 * near, 0.5 * near, -0.5 * near, 0.5 * near, near, 20.0)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glTranslatef(0.0, 0.0, -distance)
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
-        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
-        gl.glEnable(gl.GL_DEPTH_TEST)
+        sphere_view_state(gl, distance, near)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         gl.glRotatef(35.0, 1.0, 0.3, 0.0)
         q = gl.gluNewQuadric()
@@ -41,21 +32,12 @@ def sphere_view(distance: float, near: float, orientation: str):
     return program
 
 
-def render(program, hide: bool):
-    with app.headless((48, 48), fixed_function="emulated") as gl:
-        gl.hide_back_faces = hide
-        program(gl)
-        image = gl.read_image()
-        assert gl.glGetError() == 0
-        return image
-
-
 @pytest.mark.parametrize("view", list(VIEWS))
 def test_a_large_sphere_without_its_hidden_back_faces_is_mesas_picture(view, monkeypatch):
     distance, near, orientation, some_left_out = VIEWS[view]
     program = sphere_view(distance, near, orientation)
     assert_matches(program, (48, 48))
-    assert np.array_equal(render(program, True), render(program, False))
+    assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
     import app.gl.glu_quadric_calls as calls
 
     shares = []
@@ -67,5 +49,5 @@ def test_a_large_sphere_without_its_hidden_back_faces_is_mesas_picture(view, mon
         return kept
 
     monkeypatch.setattr(calls.GluQuadricCalls, "_front_of", counted)
-    render(program, True)
+    render_hiding(program, True)
     assert (shares[0] > 0.3) if some_left_out else (shares[0] == 0.0), shares
