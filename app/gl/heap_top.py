@@ -15,15 +15,10 @@ import ctypes
 M_TOP_PAD = -2  # glibc's <malloc.h>
 TOP_PAD = 4 << 20  # several frames' worth; the most the heap keeps unused at its top
 
-_tuned = False
-
 
 def keep_heap_top() -> None:
-    """Once per process: mallopt(M_TOP_PAD, TOP_PAD) where the C library has it."""
-    global _tuned
-    if _tuned:
-        return
-    _tuned = True
+    """mallopt(M_TOP_PAD, TOP_PAD) where the C library has it: a process-wide setting, and setting it
+    again (each emulation made) changes nothing, so no flag is kept."""
     try:
         mallopt = ctypes.CDLL(None).mallopt
     except (OSError, AttributeError, TypeError):  # not glibc (or no C library by that name)
