@@ -481,6 +481,8 @@ class RenderModePipeline:
         d0, d1 = self._dists[i], self._dists[j]
         t0 = t1 = f4(0.0)
         for k in range(len(d0)):
+            if d0[k] < 0 and d1[k] < 0:  # both ends outside one plane: nothing of it is left
+                return
             if d1[k] < 0:
                 t1 = max(t1, f4(d1[k] / (d1[k] - d0[k])))
             if d0[k] < 0:

@@ -431,3 +431,19 @@ def test_glut_solids_with_back_faces_outlined_and_zero_area_pole_triangles(offse
         gl.glutSolidCube(1.0)
 
     assert_feedback_matches(program, _enum("GL_3D"))
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+def test_a_line_wholly_outside_one_plane_leaves_nothing_and_no_warning():
+    """A line parallel to the view volume's top plane, both ends equally far outside it, is clipped
+    away (no division by its zero-length crossing); the line across the view is reported as Mesa does."""
+
+    def program(gl):
+        gl.glBegin(gl.GL_LINES)
+        for y in (5.0, -0.2):
+            gl.glVertex3f(-1.0, y, 0.0)
+            gl.glVertex3f(1.0, y, 0.0)
+        gl.glEnd()
+
+    records = assert_feedback_matches(program, _enum("GL_3D"))
+    assert len(records) == 1
