@@ -10,6 +10,8 @@
 //   LIGHTING           the lighting equation; without it the current colour passes through
 //   FLAT_SHADING       glShadeModel(GL_FLAT): the provoking vertex's colour (the emulation puts it last)
 //   PHONG_SHADING      glShadeModel(PHONG): the same equation per fragment with interpolated normals
+//   CONSTANT_COLOR     unlit, each primitive's vertices of one colour: the colour is a flat input too
+//                      (the same value, without llvmpipe's per-fragment interpolation of it)
 //   LIGHTS_<KIND>      how many enabled lights of each kind (directional or positional, spot or not,
 //                      attenuated or not); the lights are uploaded grouped by kind in that order
 //   TWO_SIDE, LOCAL_VIEWER, SEPARATE_SPECULAR, SPECULAR_REFLECT (the lecture's (R·V)^n),
@@ -37,7 +39,7 @@
 // terms only for lights of those kinds, and a directional light seen by an infinite viewer takes
 // its half vector from a uniform (Mesa's STATE_LIGHT_HALF_VECTOR) instead of normalising per vertex.
 
-#if defined FLAT_SHADING
+#if defined FLAT_SHADING || defined CONSTANT_COLOR
 #define SHADE flat
 #else
 #define SHADE

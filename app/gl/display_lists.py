@@ -45,11 +45,13 @@ from app.gl.batch import (
     to_array,
     vertex_array,
 )
-from app.gl.draw_batch import SHAPES, takes_pipeline
+from app.gl.constant_color import may_gain, primitives_share_color
+from app.gl.draw_batch import CONSTANT_COLOR_SHAPES, SHAPES, takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES
 from app.gl.line_stipple import stipple_on
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES
+from app.gl.shader_key import DrawShape
 from app.gl.texture_units import UNITS
 from app.models.materials import MaterialState
 
@@ -87,6 +89,19 @@ class ListDraw:
     written: bytes | None = None  # the current values the buffer last received for `inherited`
     drawn: np.ndarray | None = None  # the vertices as the buffer holds them
     modes: tuple = ()  # per primitive: (its glBegin mode, its primitives), for selection and feedback
+    # (the drawn vertices and indices looked at, whether their primitives share one colour each)
+    _shares_color: tuple | None = None
+
+    def shape(self, state, indices: np.ndarray) -> DrawShape:
+        """The draw's shape: with a flat colour where each primitive's vertices share one (looked at
+        once per drawn vertices, which change only with an inherited current value)."""
+        if not may_gain(state, self.layout):
+            return SHAPES[self.kind, self.layout]
+        seen = self._shares_color
+        if seen is None or seen[0] is not self.drawn or seen[1] is not indices:
+            seen = (self.drawn, indices, primitives_share_color(self.kind, self.drawn, indices))
+            self._shares_color = seen
+        return (CONSTANT_COLOR_SHAPES if seen[2] else SHAPES)[self.kind, self.layout]
 
     def bring_up_to_date(self, row: np.ndarray) -> None:
         """Write `row` (the current values, a whole vertex's worth) into the inherited entries, if it
@@ -383,7 +398,7 @@ class DisplayLists:
             return self.divert.primitives(run.kind, run.layout, run.drawn, indices, edges, run.modes)
         if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
             which, (indices, flags) = 1, run.unclipped
-        shape = SHAPES[run.kind, run.layout]
+        shape = run.shape(self.state, indices)
         program = self.draw.program(shape)
         vao = display_list.arrays.get((index, which, program.glo))
         if vao is None:

@@ -28,6 +28,7 @@ from app.gl.batch import (
     Batch,
 )
 from app.gl.clip_planes import enabled_planes
+from app.gl.constant_color import may_gain, primitives_share_color
 from app.gl.line_stipple import stipple_lines, stipple_on, stipple_outlines
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES, POINTS, TRIANGLES
@@ -44,6 +45,8 @@ SHAPES = {
     for kind in (TRIANGLES, LINES, POINTS)
     for layout in LAYOUTS
 }
+# The same where each primitive's vertices share one colour (app/gl/constant_color.py).
+CONSTANT_COLOR_SHAPES = {where: shape._replace(constant_color=True) for where, shape in SHAPES.items()}
 GL_LIGHTING, GL_COLOR_MATERIAL = GL["GL_LIGHTING"], GL["GL_COLOR_MATERIAL"]
 GL_TEXTURE_2D, GL_TEXTURE_1D = GL["GL_TEXTURE_2D"], GL["GL_TEXTURE_1D"]
 GL_FILL, GL_LINE, GL_POINT = GL["GL_FILL"], GL["GL_LINE"], GL["GL_POINT"]
@@ -119,7 +122,7 @@ class DrawBatch:
         if kind == TRIANGLES and stipple_on(self.state) and GL_LINE in self.state.polygon_mode:
             flags = None if edges is None else corner_flags(edges)
             return self.draw_stippled(layout, vertices, indices, flags)
-        shape = SHAPES[kind, layout]
+        shape = draw_shape(kind, layout, vertices, indices, self.state)
         program = self.draw.program(shape)
         index_size = self.stream.upload(vertices, indices, layout)
         outlines = None
@@ -145,14 +148,22 @@ class DrawBatch:
             pieces = stipple_outlines(vertices, indices, outline, self.state, layout)
         if not len(pieces):
             return
-        program = self.draw.program(SHAPES[LINES, layout])
         order = np.arange(len(pieces), dtype=np.uint32)
+        program = self.draw.program(draw_shape(LINES, layout, pieces, order, self.state))
         index_size = self.stream.upload(pieces, order, layout)
         vao = self.stream.array_for(program, layout, index_size)
         self.draw.draw(LINES, vao, len(order), stippled=True)
 
     def release(self) -> None:
         self.stream.release()
+
+
+def draw_shape(kind: str, layout: str, vertices: np.ndarray, indices: np.ndarray, state) -> DrawShape:
+    """The shape of a draw of `vertices` by `indices`: with a flat colour where each primitive's
+    vertices share one and the state would interpolate it."""
+    if may_gain(state, layout) and primitives_share_color(kind, vertices, indices):
+        return CONSTANT_COLOR_SHAPES[kind, layout]
+    return SHAPES[kind, layout]
 
 
 def takes_pipeline(vertices: np.ndarray, state) -> bool:

@@ -281,7 +281,9 @@ def test_each_shaping_state_selects_another_program(change):
         assert program_after is not program_before
         assert getattr(key_after, field) != getattr(key_before, field), (key_before, key_after)
         if draw is None:  # the key the cache handed out is the one the state makes
-            assert key_after == shader_key(gl.state, DrawShape("triangles"))
+            # the triangle's vertices share the current colour: unlit, the draw says so
+            one_color = gl.GL_LIGHTING not in gl.state.enabled
+            assert key_after == shader_key(gl.state, DrawShape("triangles", constant_color=one_color))
         setup(gl)  # the same change again: nothing new to select
         assert drawn_with(gl, draw)[1] is program_after
         assert gl.glGetError() == 0
