@@ -33,7 +33,7 @@ def closed_convex_solid(positions: np.ndarray, triangles: np.ndarray) -> hidden_
     or None where they are too few to pay, too many to check, open, or not convex. The solid's
     vertices are the welded corners (a glDrawArrays sphere's 6144 rows are 1057 corners, so each
     draw's test looks at those), its triangles the given rows."""
-    if len(triangles) < hidden_faces.MIN_TRIANGLES:
+    if len(triangles) < hidden_faces.MIN_REMEMBERED_TRIANGLES:
         return None
     points = np.asarray(positions, np.float64)
     low = points.min(axis=0)

@@ -104,6 +104,7 @@ class DrawBatch:
             batch.add((kind, layout), vertices, indices, clipped, edges)
         if batch.count >= EARLY_DRAW_VERTICES and batch.divisible:
             self.flush()
+            self.draw.flushed()
             self.driver.glFlush()
 
     # --- the draw -----------------------------------------------------------------------

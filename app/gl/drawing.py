@@ -26,6 +26,14 @@ from app.gl.program_selection import ProgramSelection
 from app.gl.shader_key import DrawShape
 from app.gl.texturing import prepare_draw
 
+# With this many vertices drawn since the last flush (draws' index counts), the next draw first
+# hands the queued work to llvmpipe's rasteriser threads (glFlush): they fill in the frame's first
+# objects while the program's Python issues the next, instead of after all of them. Measured, nine
+# lit fogged gluSpheres of 720 triangles (1,230–2,160 indices a draw once their hidden faces are
+# left out): 0.99 -> 0.68 × Mesa's time at 2,048, 0.82 × at 4,096, 0.90 × at 8,192. A flush costs
+# a wake-up of the threads, so it waits for this much work, and it comes before a draw, never
+# after the frame's last one, where nothing would overlap it.
+FLUSH_AFTER_VERTICES = 2048
 DEPTH_FUNCS = {
     "NEVER": "0",
     "LESS": "<",
@@ -66,6 +74,7 @@ class Draw:
         self.selection = selection
         self.uniforms = UniformCache()
         self.fragment_ops = FragmentOpsDriver(ctx, driver)
+        self.queued = 0  # vertices drawn since the work last went to the rasteriser
 
     def program(self, shape: DrawShape) -> moderngl.Program:
         """The program for `shape` in the current state, its uniforms brought up to date."""
@@ -96,6 +105,17 @@ class Draw:
         """`outlines() -> Outlines`, given where the triangles are polygons' (quads, quad
         strips, polygons): what draws the line-mode faces without the triangulation's diagonals.
         `stippled`: the lines are already GL_LINE_STIPPLE's pieces (app/gl/line_stipple.py)."""
+        if self.queued >= FLUSH_AFTER_VERTICES:
+            self.flushed()
+            self.driver.glFlush()
+        self._draw(kind, vao, count, outlines, stippled)
+        self.queued += count
+
+    def flushed(self) -> None:
+        """The queued draws went to the rasteriser (a glFlush, or the frame's end)."""
+        self.queued = 0
+
+    def _draw(self, kind: str, vao: moderngl.VertexArray, count: int, outlines, stippled: bool) -> None:
         s = self.state
         front, back = s.polygon_mode
         if (

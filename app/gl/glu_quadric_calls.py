@@ -152,7 +152,7 @@ def _solid(joined: tuple) -> hidden_faces.ConvexSolid | None:
         return kept[1]
     kind, positions, _, indices, _ = joined
     solid = None
-    if kind == TRIANGLES and len(indices) // 3 >= hidden_faces.MIN_TRIANGLES:
+    if kind == TRIANGLES and len(indices) // 3 >= hidden_faces.MIN_REMEMBERED_TRIANGLES:
         solid = hidden_faces.convex_solid(positions, indices.reshape(-1, 3))
     if len(_SOLIDS) >= 64:  # as many as joined_arrays keeps
         _SOLIDS.clear()
@@ -259,8 +259,8 @@ class GluQuadricCalls:
         solid = _solid(joined)  # None for a small sphere: asked first, as it is cheaper
         if solid is None or not hidden_faces.state_allows(self.state):
             return indices
-        visible = hidden_faces.visible_triangles(solid, self.state.clip_from_object(), self.state.depth_range)
-        return indices if visible is None else visible.reshape(-1)
+        visible = hidden_faces.front_triangles(solid, self.state.clip_from_object(), self.state.depth_range)
+        return indices if visible is None else visible
 
     def _joined_rows(self, joined: tuple, values: tuple, layout: str) -> np.ndarray:
         """`_rows` for a joined shape, kept while the same shape is drawn with the same current

@@ -23,7 +23,7 @@ modes other than fill, face culling, or other depth functions turn the saving of
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -34,9 +34,23 @@ from app.enums import GL
 DEPTH_MARGIN = 2.0**-14
 # Below this many triangles the test (about 50 µs of numpy) costs more than drawing the back faces
 # saves: measured, the materials scene's 29 spheres of 702 triangles drew 3–7% slower with it, and
-# gl-ljus's of 1332 and 2162 9% faster.
+# gl-ljus's of 1332 and 2162 9% faster. So a smaller solid is tested only when a view comes back
+# (`front_triangles`): a still camera's frames after the first then pay a lookup (about 1 µs)
+# instead — nine lit gluSpheres of 720 triangles in fog, 1.22 -> 0.9 × Mesa's time — while a
+# moving one pays nothing but the lookup. Below MIN_REMEMBERED_TRIANGLES the back faces cost too
+# little to look for.
 MIN_TRIANGLES = 1024
+MIN_REMEMBERED_TRIANGLES = 256
+# The index arrays one solid keeps for the views it has seen, in bytes, before it starts over: a
+# 720-triangle sphere's views are 4.3 kB each at most, so a scene's dozens of still copies fit.
+VIEW_BYTES = 1 << 20
+VIEWS_KEPT = 256  # views of one solid remembered, tested or seen once
 _DEPTH_FUNCS = (GL["GL_LESS"], GL["GL_LEQUAL"])
+_GL_DEPTH_TEST, _GL_CULL_FACE, _FILLED = (
+    GL["GL_DEPTH_TEST"],
+    GL["GL_CULL_FACE"],
+    (GL["GL_FILL"], GL["GL_FILL"]),
+)
 # Per-fragment work under which a back face leaves a trace although its fragments are hidden, or
 # shows where the front's do not: blending and logic ops (a back face drawn before the front is mixed
 # into the colour), the stencil test (its depth-fail and depth-pass ops count the back faces), and
@@ -45,7 +59,7 @@ _DEPTH_FUNCS = (GL["GL_LESS"], GL["GL_LEQUAL"])
 # steep back face can come forward past the front (glPolygonOffset(-50, 0): 2% of a sphere's pixels
 # changed with its back faces left out, tests/gl/test_array_hidden_faces.py). Measured: a stencil-counted glutSolidSphere matched Mesa on 69% of pixels with
 # the back faces left out, on all of them drawn (tests/gl/test_hidden_faces_state.py).
-_REVEALING_CAPS = tuple(
+_REVEALING_CAPS = frozenset(
     GL[name]
     for name in (
         "GL_BLEND",
@@ -73,6 +87,47 @@ class ConvexSolid:
     constant: np.ndarray  # (n,): |offset|^2 - radius^2
     triangles: np.ndarray  # (m, 3), the draw's index type
     corners: tuple[np.ndarray, np.ndarray, np.ndarray]  # triangles[:, k] as index arrays
+    views: ViewMemo = field(default_factory=lambda: ViewMemo(), init=False, compare=False, repr=False)
+
+
+class ViewMemo:
+    """The triangles a solid keeps under each view it was drawn in (the view: clip_from_object's
+    bytes and the depth range), and the views seen once where the solid is too small to test at
+    first sight."""
+
+    SEEN_ONCE = object()
+
+    def __init__(self) -> None:
+        self.kept: dict[tuple, object] = {}
+        self.bytes = 0
+
+    def remember(self, view: tuple, front) -> None:
+        size = 0 if front is None or front is self.SEEN_ONCE else front.nbytes
+        if self.bytes + size > VIEW_BYTES or len(self.kept) >= VIEWS_KEPT:
+            self.kept.clear()
+            self.bytes = 0
+        self.kept[view] = front
+        self.bytes += size
+
+
+def front_triangles(solid: ConvexSolid, clip_from_object: np.ndarray, depth_range) -> np.ndarray | None:
+    """`visible_triangles` as flat, read-only indices, remembered per view: the same view gives the
+    same object again (which the vertex stream need not upload again); None to draw every face. A
+    solid of fewer than MIN_TRIANGLES triangles is tested only at a view's second draw."""
+    view = (clip_from_object.tobytes(), tuple(depth_range))
+    memo = solid.views
+    front = memo.kept.get(view, memo)  # the memo itself: never seen
+    if front is not memo and front is not ViewMemo.SEEN_ONCE:
+        return front
+    if front is memo and len(solid.triangles) < MIN_TRIANGLES:
+        memo.remember(view, ViewMemo.SEEN_ONCE)
+        return None
+    front = visible_triangles(solid, clip_from_object, depth_range)
+    if front is not None:
+        front = front.reshape(-1)
+        front.flags.writeable = False
+    memo.remember(view, front)
+    return front
 
 
 def convex_solid(positions: np.ndarray, triangles: np.ndarray) -> ConvexSolid | None:
@@ -111,13 +166,13 @@ def state_allows(state) -> bool:
     enabled = state.enabled
     near, far = state.depth_range
     return (
-        GL["GL_DEPTH_TEST"] in enabled
+        _GL_DEPTH_TEST in enabled
         and state.depth_func in _DEPTH_FUNCS
         and state.fragment.depth_mask
-        and GL["GL_CULL_FACE"] not in enabled
-        and state.polygon_mode == (GL["GL_FILL"], GL["GL_FILL"])
+        and _GL_CULL_FACE not in enabled
+        and state.polygon_mode == _FILLED
         and far > near
-        and not any(cap in enabled for cap in _REVEALING_CAPS)
+        and enabled.isdisjoint(_REVEALING_CAPS)
     )
 
 

@@ -58,7 +58,7 @@ def upload_mesh(ctx, mesh) -> MeshBuffers:
     buffers = {kind: (ctx.buffer(indices.tobytes()), len(indices)) for kind, indices in joined.items()}
     result = MeshBuffers(ctx.buffer(data.tobytes()), buffers, np.dtype(dtype).itemsize)
     triangles = joined.get(TRIANGLES)
-    if mesh.convex and triangles is not None and len(triangles) // 3 >= hidden_faces.MIN_TRIANGLES:
+    if mesh.convex and triangles is not None and len(triangles) // 3 >= hidden_faces.MIN_REMEMBERED_TRIANGLES:
         result.solid = hidden_faces.convex_solid(mesh.positions, triangles.reshape(-1, 3))
     return result
 
@@ -67,7 +67,7 @@ def _visible_indices(buffers: MeshBuffers, state) -> np.ndarray | None:
     """The triangles this draw must keep, or None to draw them all."""
     if buffers.solid is None or not hidden_faces.state_allows(state):
         return None
-    return hidden_faces.visible_triangles(buffers.solid, state.clip_from_object(), state.depth_range)
+    return hidden_faces.front_triangles(buffers.solid, state.clip_from_object(), state.depth_range)
 
 
 class MeshCache:
@@ -95,7 +95,7 @@ class MeshCache:
         visible = _visible_indices(buffers, self.state) if self.hide_back_faces else None
         if visible is None:
             return 0.0
-        return 1.0 - len(visible) / len(buffers.solid.triangles)
+        return 1.0 - visible.size / buffers.solid.triangles.size
 
     def draw_mesh(self, mesh) -> None:
         if self.divert is not None:

@@ -267,10 +267,12 @@ class StateCalls:
     @command(compiled=IMMEDIATE)
     def glFlush(self) -> None:
         self.driver.glFlush()  # moderngl has no flush of its own
+        self.draw.flushed()
 
     @command(compiled=IMMEDIATE)
     def glFinish(self) -> None:
         self.ctx.finish()
+        self.draw.flushed()
 
     def glGetError(self) -> int:
         # Between glBegin and glEnd Mesa answers 0 and records GL_INVALID_OPERATION for the call

@@ -174,20 +174,12 @@ class VertexArrayCalls:
                 solid = closed_convex_solid(vertices[:, :3], triangles) if homogeneous else None
                 if len(built.solids) >= 4:  # one list a shade model: a few at most
                     built.solids.clear()
-                kept = built.solids[id(indices)] = [indices, solid, None]
+                kept = built.solids[id(indices)] = (indices, solid)
             solid = kept[1]
             if solid is None:
                 return indices
-            # The same matrix and depth range as the last draw (a still camera): the same triangles,
-            # and the same object, which the vertex stream then need not upload again.
-            clip = state.clip_from_object()
-            view = (clip.tobytes(), tuple(state.depth_range))
-            if kept[2] is None or kept[2][0] != view:
-                front = hidden_faces.visible_triangles(solid, clip, state.depth_range)
-                front = indices if front is None else front.reshape(-1)
-                front.flags.writeable = False
-                kept[2] = (view, front)
-            return kept[2][1]
+            front = hidden_faces.front_triangles(solid, state.clip_from_object(), state.depth_range)
+            return indices if front is None else front
 
         return visible
 

@@ -21,7 +21,12 @@ class VertexStream:
     A read-only array (a GLU quadric's cached rows and indices, drawn again under another matrix) that
     is the very one the buffer last received is not written again: read-only, it cannot have changed,
     and the earlier draw read what is still there (nine gluSpheres a frame: 5 of their 7 µs of upload
-    a draw, measured, and no fresh storage for llvmpipe to allocate)."""
+    a draw, measured, and no fresh storage for llvmpipe to allocate). Read-only indices keep a buffer
+    of their own while they are drawn (the last `KEPT_INDICES` of them): nine still spheres each
+    leaving out their own back faces (app/gl/hidden_faces.py) draw nine index arrays a frame, each
+    the same object every frame, and none is written again."""
+
+    KEPT_INDICES = 16
 
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
@@ -33,6 +38,9 @@ class VertexStream:
         # app/gl/array_draw_cache.py) are in the buffers already.
         self._resident_vertices: dict[str, np.ndarray | None] = {}
         self._resident_indices: tuple | None = None
+        # id(read-only indices) -> (the indices, their index type, their buffer), oldest first
+        self._kept_indices: dict[int, tuple] = {}
+        self._draw_indices: moderngl.Buffer | None = None  # the index buffer of the next draw
 
     def _write(self, buffer: moderngl.Buffer, raw: np.ndarray) -> None:
         buffer.orphan(raw.nbytes)
@@ -51,19 +59,33 @@ class VertexStream:
             self._write(buffer, raw)
             self._resident_vertices[layout] = vertices if not vertices.flags.writeable else None
         dtype = index_dtype(len(raw))
-        resident = self._resident_indices
-        if (
-            indices.flags.writeable
-            or resident is None
-            or resident[0] is not indices
-            or resident[1] is not dtype
-        ):
-            if self._index_buffer is None:
-                self._index_buffer = self.ctx.buffer(reserve=max(indices.nbytes, 4 * 3 * 4096), dynamic=True)
-            packed = np.ascontiguousarray(indices, dtype=dtype)
-            self._write(self._index_buffer, packed)
-            self._resident_indices = (indices, dtype) if not indices.flags.writeable else None
+        if not indices.flags.writeable:
+            self._draw_indices = self._kept(indices, dtype)
+            return np.dtype(dtype).itemsize
+        if self._index_buffer is None:
+            self._index_buffer = self.ctx.buffer(reserve=max(indices.nbytes, 4 * 3 * 4096), dynamic=True)
+        self._write(self._index_buffer, np.ascontiguousarray(indices, dtype=dtype))
+        self._draw_indices = self._index_buffer
         return np.dtype(dtype).itemsize
+
+    def _kept(self, indices: np.ndarray, dtype) -> moderngl.Buffer:
+        """The buffer holding read-only `indices` as `dtype`, written once while they are kept."""
+        kept = self._kept_indices.get(id(indices))
+        if kept is not None and kept[0] is indices and kept[1] is dtype:
+            return kept[2]
+        if kept is not None:
+            self._forget_indices(id(indices))
+        if len(self._kept_indices) >= self.KEPT_INDICES:
+            self._forget_indices(next(iter(self._kept_indices)))
+        buffer = self.ctx.buffer(np.ascontiguousarray(indices, dtype=dtype))
+        self._kept_indices[id(indices)] = (indices, dtype, buffer)
+        return buffer
+
+    def _forget_indices(self, key: int) -> None:
+        _, _, buffer = self._kept_indices.pop(key)
+        for array_key in [k for k in self._arrays if k[3] == buffer.glo]:
+            self._arrays.pop(array_key).release()
+        buffer.release()
 
     def release(self) -> None:
         for vao in self._arrays.values():
@@ -71,17 +93,21 @@ class VertexStream:
         for buffer in (*self._buffers.values(), self._index_buffer):
             if buffer is not None:
                 buffer.release()
+        for _, _, buffer in self._kept_indices.values():
+            buffer.release()
         self._arrays.clear()
         self._buffers.clear()
-        self._index_buffer = None
+        self._kept_indices.clear()
+        self._index_buffer = self._draw_indices = None
         self._resident_vertices.clear()
-        self._resident_indices = None
 
     def array_for(self, program: moderngl.Program, layout: str, index_size: int = 4) -> moderngl.VertexArray:
-        key = (program.glo, layout, index_size)
+        """The vertex array over `layout`'s buffer and the indices of the last upload."""
+        indices = self._draw_indices
+        key = (program.glo, layout, index_size, indices.glo)
         vao = self._arrays.get(key)
         if vao is None:
             vao = self._arrays[key] = vertex_array(
-                self.ctx, program, self._buffers[layout], layout, self._index_buffer, index_size
+                self.ctx, program, self._buffers[layout], layout, indices, index_size
             )
         return vao

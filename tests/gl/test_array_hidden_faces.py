@@ -75,7 +75,7 @@ def test_only_closed_convex_meshes_count_as_solids():
     assert closed_convex_solid(GRID, triangles[: len(triangles) // 2]) is None  # open: a bowl
     dented = GRID * (1.0 + 0.05 * np.sin(5.0 * GRID[:, :1]))
     assert closed_convex_solid(dented, triangles) is None
-    assert closed_convex_solid(GRID, triangles[:1000]) is None  # too few triangles to pay
+    assert closed_convex_solid(GRID, triangles[:200]) is None  # too few triangles to pay
     twice = np.concatenate([triangles, triangles])  # every edge in four faces
     assert closed_convex_solid(GRID, twice) is None
 

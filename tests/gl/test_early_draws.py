@@ -72,3 +72,53 @@ def test_smooth_quads_stay_one_draw(monkeypatch):
         gl.finish()
     assert max(draws) == 1600  # all 400 quads in one draw despite the low threshold of 64
     assert_matches(lambda gl: lit_spheres(gl, mode_quads=True), size=(96, 96), at_least=1.0)
+
+
+def nine_spheres(gl) -> None:
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    camera(gl, distance=6.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    quadric = gl.gluNewQuadric()
+    for i in range(9):
+        gl.glPushMatrix()
+        gl.glTranslatef(0.9 * (i % 3 - 1), 0.9 * (i // 3 - 1), -0.3 * i)
+        gl.gluSphere(quadric, 0.4, 24, 16)  # 720 triangles, 2,160 indices a draw
+        gl.glPopMatrix()
+    gl.gluDeleteQuadric(quadric)
+
+
+def test_queued_work_goes_to_the_rasteriser_before_the_next_draw(monkeypatch):
+    """Once FLUSH_AFTER_VERTICES are queued the next draw flushes first; the frame's last draw is
+    followed by no flush of its own (nothing would overlap it), and the picture is Mesa's."""
+    from app.gl import drawing
+
+    events = []
+    with app.headless((96, 96)) as gl:
+        gl.hide_back_faces = False  # every draw 2,160 indices, whatever the view
+        driver_flush, draw = gl.driver.glFlush, drawing.Draw._draw
+        monkeypatch.setattr(gl.driver, "glFlush", lambda: (events.append("flush"), driver_flush()))
+        monkeypatch.setattr(drawing.Draw, "_draw", lambda self, *a: (events.append("draw"), draw(self, *a)))
+        nine_spheres(gl)
+        assert events == ["draw"] + ["flush", "draw"] * 8, events  # each draw passes 2,048 alone
+        events.clear()
+        gl.glFinish()  # the frame's end: the count starts again
+        nine_spheres(gl)
+        assert events[:3] == ["draw", "flush", "draw"]
+    monkeypatch.undo()
+    assert_matches(nine_spheres, size=(96, 96), at_least=1.0)
+
+
+def test_small_draws_are_flushed_only_once_enough_is_queued(monkeypatch):
+    from app.gl import drawing
+
+    events = []
+    monkeypatch.setattr(drawing, "FLUSH_AFTER_VERTICES", 3 * 2160)
+    with app.headless((96, 96)) as gl:
+        gl.hide_back_faces = False
+        driver_flush, draw = gl.driver.glFlush, drawing.Draw._draw
+        monkeypatch.setattr(gl.driver, "glFlush", lambda: (events.append("flush"), driver_flush()))
+        monkeypatch.setattr(drawing.Draw, "_draw", lambda self, *a: (events.append("draw"), draw(self, *a)))
+        nine_spheres(gl)
+    assert events == ["draw"] * 3 + ["flush"] + ["draw"] * 3 + ["flush"] + ["draw"] * 3, events

@@ -337,7 +337,7 @@ def test_most_random_scenes_leave_faces_out():
     def counting(buffers, state):
         visible = original(buffers, state)
         calls["draws"] += 1
-        calls["left out"] += visible is not None and len(visible) < len(buffers.solid.triangles)
+        calls["left out"] += visible is not None and visible.size < buffers.solid.triangles.size
         return visible
 
     meshes._visible_indices = counting

@@ -51,3 +51,91 @@ def test_a_large_sphere_without_its_hidden_back_faces_is_mesas_picture(view, mon
     monkeypatch.setattr(calls.GluQuadricCalls, "_front_of", counted)
     render_hiding(program, True)
     assert (shares[0] > 0.3) if some_left_out else (shares[0] == 0.0), shares
+
+
+def small_sphere_frames(frames: int, angle: float, slices=24, stacks=16):
+    """`frames` frames of a 24 × 16 gluSphere (720 triangles, fewer than MIN_TRIANGLES) under one
+    still view, turned by `angle` (one no other test uses: a solid's views are remembered for the
+    process); each frame's picture and the share of its triangles left out."""
+    import app
+    import app.gl.glu_quadric_calls as calls
+
+    shares, images = [], []
+    original = calls.GluQuadricCalls._front_of
+
+    def counted(self, joined, indices):
+        kept = original(self, joined, indices)
+        shares.append(1.0 - len(kept) / len(indices))
+        return kept
+
+    calls.GluQuadricCalls._front_of = counted
+    try:
+        with app.headless((48, 48), fixed_function="emulated") as gl:
+            q = gl.gluNewQuadric()
+            for _ in range(frames):
+                sphere_view_state(gl, 4.0, 1.0)
+                gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+                gl.glRotatef(angle, 1.0, 0.3, 0.0)
+                gl.gluSphere(q, 1.0, slices, stacks)
+                images.append(gl.read_image())
+    finally:
+        calls.GluQuadricCalls._front_of = original
+    return shares, images
+
+
+def test_a_small_sphere_leaves_faces_out_when_its_view_comes_back():
+    """Under MIN_TRIANGLES the test costs more than one draw's back faces: a view's first draw keeps
+    every face, its later draws (a still camera) the front alone, with the same picture."""
+    from app.gl import hidden_faces
+
+    assert 24 * 14 * 2 + 2 * 24 < hidden_faces.MIN_TRIANGLES
+    shares, images = small_sphere_frames(3, 37.0)
+    assert shares[0] == 0.0 and shares[1] > 0.3 and shares[2] == shares[1], shares
+    assert np.array_equal(images[0], images[1]) and np.array_equal(images[1], images[2])
+
+
+def test_a_view_is_tested_once(monkeypatch):
+    from app.gl import hidden_faces
+
+    calls = []
+    original = hidden_faces.visible_triangles
+
+    def counted(solid, clip_from_object, depth_range):
+        calls.append(len(solid.triangles))
+        return original(solid, clip_from_object, depth_range)
+
+    monkeypatch.setattr(hidden_faces, "visible_triangles", counted)
+    shares, _ = small_sphere_frames(5, 51.0)
+    assert len(calls) == 1 and shares[1:] == [shares[1]] * 4, (calls, shares)
+    calls.clear()
+    shares, _ = small_sphere_frames(4, 53.0, slices=48, stacks=32)  # 2,976 triangles: tested at once
+    assert len(calls) == 1 and shares[0] > 0.3, (calls, shares)
+
+
+def test_the_views_a_solid_remembers_are_bounded():
+    from app.enums import GL
+    from app.gl import hidden_faces
+    from app.gl.glu_quadric_calls import joined_arrays
+    from app.models import quadrics
+
+    _, positions, _, indices, _ = joined_arrays(
+        GL["GL_SMOOTH"], "sphere", 1.0, 24, 16, quadrics.SMOOTH, quadrics.OUTSIDE, False, "fill"
+    )
+    solid = hidden_faces.convex_solid(positions, indices.reshape(-1, 3))
+    frustum = np.array([[2.0, 0, 0, 0], [0, 2.0, 0, 0], [0, 0, -1.1, -2.1], [0, 0, -1.0, 0]])
+    for step in range(2 * hidden_faces.VIEWS_KEPT):
+        angle = np.radians(step * 0.5)
+        turn = np.eye(4)
+        turn[0, 0], turn[0, 2], turn[2, 0], turn[2, 2] = (
+            np.cos(angle),
+            np.sin(angle),
+            -np.sin(angle),
+            np.cos(angle),
+        )
+        view = frustum @ np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -4.0], [0, 0, 0, 1]]) @ turn
+        for _ in range(2):
+            front = hidden_faces.front_triangles(solid, view, (0.0, 1.0))
+        assert front is not None and not front.flags.writeable
+        assert front is hidden_faces.front_triangles(solid, view, (0.0, 1.0))  # the same object again
+        memo = solid.views
+        assert len(memo.kept) <= hidden_faces.VIEWS_KEPT and memo.bytes <= hidden_faces.VIEW_BYTES
