@@ -10,17 +10,13 @@ import pytest
 
 import app
 from app.gl.constant_color import PER_PRIMITIVE_LIMIT
-from tests.lighting_harness import assert_matches, render
+from tests.lighting_harness import assert_matches, camera, render
 
 SIZE = (64, 64)
 
 
 def perspective(gl) -> None:
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 30.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    camera(gl, distance=0.0)  # the frustum alone: the eye at the origin
 
 
 def random_triangles(seed: int, count: int = 24):

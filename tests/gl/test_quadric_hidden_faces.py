@@ -114,7 +114,7 @@ def test_a_view_is_tested_once(monkeypatch):
 
 def test_the_views_a_solid_remembers_are_bounded():
     from app.enums import GL
-    from app.gl import hidden_faces
+    from app.gl import hidden_faces, transforms
     from app.gl.glu_quadric_calls import joined_arrays
     from app.models import quadrics
 
@@ -122,17 +122,9 @@ def test_the_views_a_solid_remembers_are_bounded():
         GL["GL_SMOOTH"], "sphere", 1.0, 24, 16, quadrics.SMOOTH, quadrics.OUTSIDE, False, "fill"
     )
     solid = hidden_faces.convex_solid(positions, indices.reshape(-1, 3))
-    frustum = np.array([[2.0, 0, 0, 0], [0, 2.0, 0, 0], [0, 0, -1.1, -2.1], [0, 0, -1.0, 0]])
+    camera = transforms.frustum(-0.5, 0.5, -0.5, 0.5, 1.0, 20.0) @ transforms.translation(0.0, 0.0, -4.0)
     for step in range(2 * hidden_faces.VIEWS_KEPT):
-        angle = np.radians(step * 0.5)
-        turn = np.eye(4)
-        turn[0, 0], turn[0, 2], turn[2, 0], turn[2, 2] = (
-            np.cos(angle),
-            np.sin(angle),
-            -np.sin(angle),
-            np.cos(angle),
-        )
-        view = frustum @ np.array([[1.0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, -4.0], [0, 0, 0, 1]]) @ turn
+        view = camera @ transforms.rotation(step * 0.5, 0.0, 1.0, 0.0)
         for _ in range(2):
             front = hidden_faces.front_triangles(solid, view, (0.0, 1.0))
         assert front is not None and not front.flags.writeable
