@@ -48,9 +48,10 @@ def camera(gl, distance=4.0) -> None:
     gl.glTranslatef(0.0, 0.0, -distance)
 
 
-def sphere(gl, radius=1.0, slices=16, stacks=12) -> None:
-    """A quad-strip sphere with unit normals, in immediate mode (the lecture's way)."""
-    for i in range(stacks):
+def sphere(gl, radius=1.0, slices=16, stacks=12, stacks_drawn=None) -> None:
+    """A quad-strip sphere with unit normals, in immediate mode (the lecture's way); with
+    `stacks_drawn`, only that many strips from the bottom (an open bowl)."""
+    for i in range(stacks if stacks_drawn is None else stacks_drawn):
         lat0 = math.pi * (-0.5 + i / stacks)
         lat1 = math.pi * (-0.5 + (i + 1) / stacks)
         gl.glBegin(gl.GL_QUAD_STRIP)

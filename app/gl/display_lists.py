@@ -49,6 +49,7 @@ from app.gl.constant_color import may_gain, primitives_share_color
 from app.gl.draw_batch import CONSTANT_COLOR_SHAPES, SHAPES, takes_pipeline
 from app.gl.lighting_state import MATERIAL_PROPERTIES
 from app.gl.line_stipple import stipple_on
+from app.gl.list_front_faces import ListFrontFaces
 from app.gl.polygon_edges import corner_flags
 from app.gl.primitives import LINES
 from app.gl.shader_key import DrawShape
@@ -91,6 +92,7 @@ class ListDraw:
     modes: tuple = ()  # per primitive: (its glBegin mode, its primitives), for selection and feedback
     # (the drawn vertices and indices looked at, whether their primitives share one colour each)
     _shares_color: tuple | None = None
+    front_faces: ListFrontFaces = field(default_factory=ListFrontFaces)  # its hidden faces left out
 
     def shape(self, state, indices: np.ndarray) -> DrawShape:
         """The draw's shape: with a flat colour where each primitive's vertices share one (looked at
@@ -126,6 +128,9 @@ class DisplayList:
             vao.release()
         for buffer in self.buffers:
             buffer.release()
+        for op in self.ops:
+            if op[0] == "draw":
+                op[1].front_faces.release()
 
 
 @dataclass
@@ -156,6 +161,7 @@ class DisplayLists:
         # The list being compiled while a command runs outside it (glGet's GL_LIST_INDEX sees it).
         self.suspended: Compiling | None = None
         self.divert = None  # the render-mode pipeline outside GL_RENDER (app/gl/render_mode_pipeline.py)
+        self.meshes = None  # the GLUT meshes' stage, whose `hide_back_faces` switch covers lists too
 
     def release(self) -> None:
         """Every list's buffers and vertex arrays (the context is going away)."""
@@ -398,8 +404,13 @@ class DisplayLists:
             return self.divert.primitives(run.kind, run.layout, run.drawn, indices, edges, run.modes)
         if run.unclipped is not None and not takes_pipeline(run.drawn, self.state):
             which, (indices, flags) = 1, run.unclipped
+        hiding = self.meshes is not None and self.meshes.hide_back_faces
+        front = run.front_faces.front(run, indices, self.state) if hiding else None
         shape = run.shape(self.state, indices)
         program = self.draw.program(shape)
+        if front is not None:  # filled faces only (hidden_faces.state_allows): no outlines to draw
+            vao = run.front_faces.vertex_array(self.ctx, program, run, front)
+            return self.draw.draw(run.kind, vao, front.size)
         vao = display_list.arrays.get((index, which, program.glo))
         if vao is None:
             vao = display_list.arrays[(index, which, program.glo)] = vertex_array(

@@ -131,6 +131,7 @@ class EmulatedGL(
         self.assembly.sink = self.batch  # display lists take its place while they compile
         self.lists = DisplayLists(self.ctx, self.state, self.assembly, self.batch, self.draw)
         self.meshes = MeshCache(self.ctx, self.state, self.draw, self.batch.draw_stippled)
+        self.lists.meshes = self.meshes
         self.framebuffer = Framebuffer(self.ctx, size, self.driver)
         self.pixels = PixelRectangles(
             self.ctx, self.driver, self.state, self.programs, self.draw, self.framebuffer
