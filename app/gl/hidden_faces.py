@@ -4,9 +4,14 @@ draw changes no pixel and saves their vertex, set-up and raster work, about 40% 
 frame on llvmpipe (`python -m app bench lighting` has a row that draws every face for comparison).
 
 Why a left-out triangle B is never seen, for a convex solid P drawn with the depth test on:
-- With every vertex inside the clip volume, P lies in front of the eye and is not clipped, and its
-  image in window space (x, y, depth) is again convex: the projection maps planes to planes. Along
-  the line of sight through a sample, P's front surface comes first and its back surface last.
+- With every vertex in front of the eye and of the near plane (clip w > 0 and z ≥ −w), P lies in
+  front of the eye, the near plane does not cut it, and its image in window space (x, y, depth) is
+  again convex: the projection maps planes to planes. Along the line of sight through a sample,
+  P's front surface comes first and its back surface last.
+- The side planes and the far plane may still trim P, but only where neither face can show: inside
+  the viewport a trimmed triangle's samples are its untrimmed ones (the new corners lie on the
+  viewport's edges, their depths interpolated, far inside the margin below), and beyond the far
+  plane a back face is clipped with or without the front before it.
 - Every sample of B that is inside P's outline is covered by exactly one front triangle (shared
   edges are rasterised once), so what B could show there is decided by the depth test alone.
 - Over B the gap between P's back surface (B's own plane) and its front surface is a concave
@@ -191,12 +196,12 @@ def visible_triangles(solid: ConvexSolid, clip_from_object: np.ndarray, depth_ra
 
 def hidden_vertices(solid: ConvexSolid, clip_from_object: np.ndarray, depth_range) -> np.ndarray | None:
     """For each vertex, whether the solid's front lies at least DEPTH_MARGIN in front of it along its
-    line of sight; None where every face must be drawn (a vertex outside the clip volume, a
-    degenerate projection, the eye inside the ball)."""
+    line of sight; None where every face must be drawn (a vertex behind the eye or the near plane,
+    a degenerate projection, the eye inside the ball)."""
     m = np.asarray(clip_from_object, np.float64)
     clip = m @ solid.points
     w = clip[3]
-    if not (w > 0.0).all() or (np.abs(clip[:3]) > w).any():
+    if not (w > 0.0).all() or (clip[2] < -w).any():
         return None
     eye = _centre_of_projection(m)
     if eye is None:

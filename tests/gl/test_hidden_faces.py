@@ -192,7 +192,6 @@ def eye_looking_at(distance, scale=(1.0, 1.0, 1.0), near=0.5, projection=None):
     [
         ("the eye inside the sphere", eye_looking_at(0.3)),
         ("the near plane cuts the sphere", eye_looking_at(1.2, near=0.5)),
-        ("part of the sphere beyond the edge of the view", eye_looking_at(2.0)),
         ("behind the eye", eye_looking_at(-4.0)),
     ],
 )

@@ -131,3 +131,39 @@ def test_the_views_a_solid_remembers_are_bounded():
         assert front is hidden_faces.front_triangles(solid, view, (0.0, 1.0))  # the same object again
         memo = solid.views
         assert len(memo.kept) <= hidden_faces.VIEWS_KEPT and memo.bytes <= hidden_faces.VIEW_BYTES
+
+
+@pytest.mark.parametrize(
+    "shift, far", [(0.9, 20.0), (0.0, 4.2)], ids=["beyond the view's edge", "beyond the far plane"]
+)
+def test_a_sphere_the_side_or_far_plane_trims_still_loses_its_hidden_faces(shift, far, monkeypatch):
+    """Only the near plane can uncover a back face: the side and far planes trim both faces alike
+    (app/gl/hidden_faces.py), so a sphere half out of the view keeps Mesa's picture without them."""
+    import app.gl.glu_quadric_calls as calls
+
+    def program(gl):
+        sphere_view_state(gl, 4.0, 1.0)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, far)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glTranslatef(shift * 2.0, 0.0, 0.0)
+        gl.glRotatef(35.0, 1.0, 0.3, 0.0)
+        q = gl.gluNewQuadric()
+        gl.gluSphere(q, 1.0, 40, 32)
+        gl.gluDeleteQuadric(q)
+
+    assert_matches(program, (48, 48))
+    assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
+    shares = []
+    original = calls.GluQuadricCalls._front_of
+
+    def counted(self, joined, indices):
+        kept = original(self, joined, indices)
+        shares.append(1.0 - len(kept) / len(indices))
+        return kept
+
+    monkeypatch.setattr(calls.GluQuadricCalls, "_front_of", counted)
+    render_hiding(program, True)
+    assert shares[0] > 0.3, shares
