@@ -49,6 +49,7 @@ CULL_FACES = {GL["GL_FRONT"]: "front", GL["GL_BACK"]: "back", GL["GL_FRONT_AND_B
 GL_FRONT, GL_BACK, GL_LINE, GL_FILL = GL["GL_FRONT"], GL["GL_BACK"], GL["GL_LINE"], GL["GL_FILL"]
 GL_FRONT_AND_BACK, GL_CULL_FACE = GL["GL_FRONT_AND_BACK"], GL["GL_CULL_FACE"]
 GL_POLYGON_STIPPLE, GL_POINT = GL["GL_POLYGON_STIPPLE"], GL["GL_POINT"]
+GL_STENCIL_TEST = GL["GL_STENCIL_TEST"]
 
 
 @dataclass
@@ -75,6 +76,7 @@ class Draw:
         self.uniforms = UniformCache()
         self.fragment_ops = FragmentOpsDriver(ctx, driver)
         self.queued = 0  # vertices drawn since the work last went to the rasteriser
+        self.framebuffer = None  # whose stencil content a stencil-tested draw makes unknown
 
     def program(self, shape: DrawShape) -> moderngl.Program:
         """The program for `shape` in the current state, its uniforms brought up to date."""
@@ -198,6 +200,8 @@ class Draw:
         if GL["GL_DEPTH_TEST"] in s.enabled:
             flags |= moderngl.DEPTH_TEST
             ctx.depth_func = DEPTH_FUNC_BY_ENUM[s.depth_func]
+        if GL_STENCIL_TEST in s.enabled and self.framebuffer is not None:
+            self.framebuffer.stencil_value = None  # the draw may write it (app/gl/framebuffer.py)
         if polygons and GL_CULL_FACE in s.enabled:
             flags |= moderngl.CULL_FACE
             ctx.cull_face = CULL_FACES[s.cull_face]

@@ -46,6 +46,8 @@ SIGNATURES = {
     "glStencilMask": (None, [_u]),
     "glClearStencil": (None, [_i]),
     "glClear": (None, [_u]),
+    "glClearColor": (None, [_f, _f, _f, _f]),
+    "glClearDepth": (None, [_d]),
     "glStencilFunc": (None, [_u, _i, _u]),
     "glStencilOp": (None, [_u, _u, _u]),
     # GLSL shader objects: glCompileShader's status and info log are the driver's compiler's.

@@ -133,6 +133,7 @@ class EmulatedGL(
         self.meshes = MeshCache(self.ctx, self.state, self.draw, self.batch.draw_stippled)
         self.lists.meshes = self.meshes
         self.framebuffer = Framebuffer(self.ctx, size, self.driver)
+        self.draw.framebuffer = self.framebuffer
         self.pixels = PixelRectangles(
             self.ctx, self.driver, self.state, self.programs, self.draw, self.framebuffer
         )

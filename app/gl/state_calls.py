@@ -173,18 +173,18 @@ class StateCalls:
         if self.render_mode.mode != GL["GL_RENDER"]:  # Mesa clears in GL_RENDER only (main/clear.c)
             return
         ops = self.state.fragment
+        scissor = (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
+        depth = depth and ops.depth_mask
         if mask & GL["GL_STENCIL_BUFFER_BIT"]:
-            scissor = (
-                (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
-            )
-            self.framebuffer.clear_stencil(ops.clear_stencil, ops.stencil_write_mask, scissor)
-            self.draw.fragment_ops.forget()  # the driver's stencil write mask was the clear's
+            if depth and scissor is None and ops.stencil_write_mask & 0xFF == 0xFF:
+                # the whole stencil buffer to one value: cleared with the depth, below, in one clear
+                self.framebuffer.stencil_value = ops.clear_stencil & 0xFF
+            else:
+                self.framebuffer.clear_stencil(ops.clear_stencil, ops.stencil_write_mask, scissor)
+                self.draw.fragment_ops.forget()  # the driver's stencil write mask was the clear's
         if color or depth:
-            scissor = (
-                (ops.scissor or (0, 0, *self.size)) if GL["GL_SCISSOR_TEST"] in self.state.enabled else None
-            )
             color_mask = ops.color_mask if color else (False,) * 4
-            self.framebuffer.clear(color_mask, depth and ops.depth_mask, self.state, scissor)
+            self.framebuffer.clear(color_mask, depth, self.state, scissor)
 
     @command()
     def glEnable(self, cap) -> None:

@@ -91,3 +91,77 @@ def test_queries_and_bad_arguments():
         gl.glStencilFunc(gl.GL_LINE, 0, 0)
         assert gl.glGetError() == gl.GL_INVALID_ENUM
         assert np.all(gl.read_image() == 0)
+
+
+def show_where(gl, ref: int) -> None:
+    """A full square where the stencil equals `ref`, the depth test off, drawn over black."""
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_KEEP)
+    gl.glStencilFunc(gl.GL_EQUAL, ref, 0xFF)
+    square(gl, -1.0, -1.0, 1.0, 1.0, (0.9, 0.9, 0.2))
+
+
+def counted_then_depth_cleared(gl) -> None:
+    """Stencil written by a draw, then a clear of colour and depth only: the counts must stay."""
+    gl.glClearStencil(0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_ALWAYS, 0, 0xFF)
+    gl.glStencilOp(gl.GL_KEEP, gl.GL_KEEP, gl.GL_INCR)
+    square(gl, -0.8, -0.8, 0.3, 0.3, (0.8, 0.2, 0.2))
+    gl.glDisable(gl.GL_STENCIL_TEST)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    show_where(gl, 1)
+
+
+def cleared_to_five_then_depth_cleared(gl) -> None:
+    gl.glClearStencil(5)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+    for _ in range(2):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    show_where(gl, 5)
+
+
+def scissored_stencil_then_depth_cleared(gl) -> None:
+    gl.glClearStencil(0)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(4, 4, 12, 20)
+    gl.glClearStencil(3)
+    gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    show_where(gl, 3)
+
+
+@pytest.mark.parametrize(
+    "program",
+    [counted_then_depth_cleared, cleared_to_five_then_depth_cleared, scissored_stencil_then_depth_cleared],
+)
+def test_a_depth_clear_keeps_the_stencil_as_mesa_does(program):
+    """The depth is cleared together with the stencil while the stencil holds one known value
+    (app/gl/framebuffer.py); whatever the stencil holds survives a clear of depth and colour."""
+    assert_matches(program, (32, 32), at_least=1.0)
+
+
+def test_the_stencil_s_one_value_is_known_until_a_stencil_tested_draw():
+    with app.headless((16, 16)) as gl:
+        framebuffer = gl.framebuffer
+        assert framebuffer.stencil_value == 0  # a new buffer, cleared
+        gl.glClearStencil(7)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+        assert framebuffer.stencil_value == 7
+        square(gl, -0.5, -0.5, 0.5, 0.5, (1.0, 1.0, 1.0))  # no stencil test: nothing written
+        gl.glFinish()
+        assert framebuffer.stencil_value == 7
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        square(gl, -0.5, -0.5, 0.5, 0.5, (1.0, 1.0, 1.0))
+        gl.glFinish()
+        assert framebuffer.stencil_value is None
+        gl.glStencilMask(0x0F)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)  # part of each value: still unknown
+        assert framebuffer.stencil_value is None
+        gl.glStencilMask(0xFF)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+        assert framebuffer.stencil_value == 7
