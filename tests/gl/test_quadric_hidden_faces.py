@@ -32,12 +32,8 @@ def sphere_view(distance: float, near: float, orientation: str):
     return program
 
 
-@pytest.mark.parametrize("view", list(VIEWS))
-def test_a_large_sphere_without_its_hidden_back_faces_is_mesas_picture(view, monkeypatch):
-    distance, near, orientation, some_left_out = VIEWS[view]
-    program = sphere_view(distance, near, orientation)
-    assert_matches(program, (48, 48))
-    assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
+def left_out_shares(program, monkeypatch) -> list[float]:
+    """The share of its triangles each gluSphere draw of `program` leaves out, the saving on."""
     import app.gl.glu_quadric_calls as calls
 
     shares = []
@@ -49,7 +45,20 @@ def test_a_large_sphere_without_its_hidden_back_faces_is_mesas_picture(view, mon
         return kept
 
     monkeypatch.setattr(calls.GluQuadricCalls, "_front_of", counted)
-    render_hiding(program, True)
+    try:
+        render_hiding(program, True)
+    finally:
+        monkeypatch.undo()
+    return shares
+
+
+@pytest.mark.parametrize("view", list(VIEWS))
+def test_a_large_sphere_without_its_hidden_back_faces_is_mesas_picture(view, monkeypatch):
+    distance, near, orientation, some_left_out = VIEWS[view]
+    program = sphere_view(distance, near, orientation)
+    assert_matches(program, (48, 48))
+    assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
+    shares = left_out_shares(program, monkeypatch)
     assert (shares[0] > 0.3) if some_left_out else (shares[0] == 0.0), shares
 
 
@@ -139,7 +148,6 @@ def test_the_views_a_solid_remembers_are_bounded():
 def test_a_sphere_the_side_or_far_plane_trims_still_loses_its_hidden_faces(shift, far, monkeypatch):
     """Only the near plane can uncover a back face: the side and far planes trim both faces alike
     (app/gl/hidden_faces.py), so a sphere half out of the view keeps Mesa's picture without them."""
-    import app.gl.glu_quadric_calls as calls
 
     def program(gl):
         sphere_view_state(gl, 4.0, 1.0)
@@ -156,14 +164,5 @@ def test_a_sphere_the_side_or_far_plane_trims_still_loses_its_hidden_faces(shift
 
     assert_matches(program, (48, 48))
     assert np.array_equal(render_hiding(program, True), render_hiding(program, False))
-    shares = []
-    original = calls.GluQuadricCalls._front_of
-
-    def counted(self, joined, indices):
-        kept = original(self, joined, indices)
-        shares.append(1.0 - len(kept) / len(indices))
-        return kept
-
-    monkeypatch.setattr(calls.GluQuadricCalls, "_front_of", counted)
-    render_hiding(program, True)
+    shares = left_out_shares(program, monkeypatch)
     assert shares[0] > 0.3, shares
