@@ -21,10 +21,11 @@ class VertexStream:
     A read-only array (a GLU quadric's cached rows and indices, drawn again under another matrix) that
     is the very one the buffer last received is not written again: read-only, it cannot have changed,
     and the earlier draw read what is still there (nine gluSpheres a frame: 5 of their 7 µs of upload
-    a draw, measured, and no fresh storage for llvmpipe to allocate). Read-only indices keep a buffer
-    of their own while they are drawn (the last `KEPT_INDICES` of them): nine still spheres each
-    leaving out their own back faces (app/gl/hidden_faces.py) draw nine index arrays a frame, each
-    the same object every frame, and none is written again."""
+    a draw, measured, and no fresh storage for llvmpipe to allocate). Read-only indices drawn a second
+    time without being the index buffer's last keep a buffer of their own (the last `KEPT_INDICES`
+    of them): nine still spheres each leaving out their own back faces (app/gl/hidden_faces.py)
+    draw nine index arrays a frame, each the same object every frame, and after the first frame none
+    is written again; a moving camera's are new every frame and go to the shared buffer as before."""
 
     KEPT_INDICES = 16
 
@@ -38,8 +39,10 @@ class VertexStream:
         # app/gl/array_draw_cache.py) are in the buffers already.
         self._resident_vertices: dict[str, np.ndarray | None] = {}
         self._resident_indices: tuple | None = None
-        # id(read-only indices) -> (the indices, their index type, their buffer), oldest first
+        # id(read-only indices) -> (the indices, their index type, their buffer), oldest first; and
+        # the read-only indices drawn once from the shared buffer (kept alive, so ids stay theirs)
         self._kept_indices: dict[int, tuple] = {}
+        self._seen_indices: dict[int, np.ndarray] = {}
         self._draw_indices: moderngl.Buffer | None = None  # the index buffer of the next draw
 
     def _write(self, buffer: moderngl.Buffer, raw: np.ndarray) -> None:
@@ -59,21 +62,32 @@ class VertexStream:
             self._write(buffer, raw)
             self._resident_vertices[layout] = vertices if not vertices.flags.writeable else None
         dtype = index_dtype(len(raw))
+        size = np.dtype(dtype).itemsize
         if not indices.flags.writeable:
-            self._draw_indices = self._kept(indices, dtype)
-            return np.dtype(dtype).itemsize
+            kept = self._kept_indices.get(id(indices))
+            if kept is not None and kept[0] is indices and kept[1] is dtype:
+                self._draw_indices = kept[2]
+                return size
+            resident = self._resident_indices
+            if resident is not None and resident[0] is indices and resident[1] is dtype:
+                self._draw_indices = self._index_buffer
+                return size
+            if self._seen_indices.get(id(indices)) is indices:
+                self._draw_indices = self._keep(indices, dtype)
+                return size
+            if len(self._seen_indices) >= 4 * self.KEPT_INDICES:
+                self._seen_indices.clear()
+            self._seen_indices[id(indices)] = indices
         if self._index_buffer is None:
             self._index_buffer = self.ctx.buffer(reserve=max(indices.nbytes, 4 * 3 * 4096), dynamic=True)
         self._write(self._index_buffer, np.ascontiguousarray(indices, dtype=dtype))
+        self._resident_indices = (indices, dtype) if not indices.flags.writeable else None
         self._draw_indices = self._index_buffer
-        return np.dtype(dtype).itemsize
+        return size
 
-    def _kept(self, indices: np.ndarray, dtype) -> moderngl.Buffer:
-        """The buffer holding read-only `indices` as `dtype`, written once while they are kept."""
-        kept = self._kept_indices.get(id(indices))
-        if kept is not None and kept[0] is indices and kept[1] is dtype:
-            return kept[2]
-        if kept is not None:
+    def _keep(self, indices: np.ndarray, dtype) -> moderngl.Buffer:
+        """A buffer of their own for read-only `indices` as `dtype`, written once."""
+        if id(indices) in self._kept_indices:  # the same id for other indices or another type
             self._forget_indices(id(indices))
         if len(self._kept_indices) >= self.KEPT_INDICES:
             self._forget_indices(next(iter(self._kept_indices)))
@@ -98,8 +112,10 @@ class VertexStream:
         self._arrays.clear()
         self._buffers.clear()
         self._kept_indices.clear()
+        self._seen_indices.clear()
         self._index_buffer = self._draw_indices = None
         self._resident_vertices.clear()
+        self._resident_indices = None
 
     def array_for(self, program: moderngl.Program, layout: str, index_size: int = 4) -> moderngl.VertexArray:
         """The vertex array over `layout`'s buffer and the indices of the last upload."""
