@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+import app
 from app.gl.batch import FLOATS, LIT
 from app.gl.vertex_stream import VertexStream
 
@@ -16,10 +17,12 @@ def read_only(array: np.ndarray) -> np.ndarray:
     return array
 
 
-def test_indices_drawn_again_are_not_written_again_and_new_ones_do_not_fill_the_kept(
-    core_context, monkeypatch
-):
-    stream = VertexStream(core_context.ctx)
+def test_indices_drawn_again_are_not_written_again_and_new_ones_do_not_fill_the_kept(monkeypatch):
+    with app.headless((8, 8)) as gl:  # a context of its own, current while the stream works
+        check_the_stream(VertexStream(gl.ctx), monkeypatch)
+
+
+def check_the_stream(stream: VertexStream, monkeypatch) -> None:
     writes = []
     write = stream._write
     monkeypatch.setattr(stream, "_write", lambda buffer, raw: (writes.append(buffer), write(buffer, raw)))
