@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.bench.camera import frustum_camera
 from app.bench.harness import measure, row
 from app.scene.offscreen import open_headless
 
@@ -31,13 +32,7 @@ def checker(size: int = TEXTURE) -> bytes:
 
 
 def _camera(gl) -> None:
-    w, h = SIZE
-    gl.glViewport(0, 0, w, h)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 30.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
+    frustum_camera(gl, SIZE, far=30.0)
 
 
 def _texture(gl, filter_name: str) -> None:

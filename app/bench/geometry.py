@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from app.bench.camera import frustum_camera
 from app.bench.harness import measure, row
 from app.scene.offscreen import open_headless
 
@@ -20,22 +21,17 @@ SLICES, STACKS = 32, 32
 
 
 def sphere_triangles(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.ndarray, np.ndarray]:
-    """(positions, normals) float32, (6 · slices · stacks, 3) each: a unit sphere as triangles."""
-    lat = np.linspace(-np.pi / 2, np.pi / 2, stacks + 1)
-    lon = np.linspace(0.0, 2 * np.pi, slices + 1)
-    la, lo = np.meshgrid(lat, lon, indexing="ij")
-    points = np.stack([np.cos(la) * np.cos(lo), np.cos(la) * np.sin(lo), np.sin(la)], axis=-1)
-    i, j = np.meshgrid(np.arange(stacks), np.arange(slices), indexing="ij")
-    corners = [(i, j), (i, j + 1), (i + 1, j + 1), (i, j), (i + 1, j + 1), (i + 1, j)]
-    triangles = np.stack([points[a, b] for a, b in corners], axis=2).reshape(-1, 3)
-    triangles = triangles.astype(np.float32)
+    """(positions, normals) float32, (6 · slices · stacks, 3) each: a unit sphere as triangles, the
+    corners of `sphere_grid`'s triangles each written out."""
+    points, indices = sphere_grid(slices, stacks)
+    triangles = points[indices]
     return triangles, triangles.copy()
 
 
 def sphere_grid(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.ndarray, np.ndarray]:
-    """(points (float32, ((stacks + 1) · (slices + 1), 3)), uint16 indices of the same triangles as
-    `sphere_triangles`): each corner stored once and shared by up to six triangles, as an indexed
-    mesh is."""
+    """(points (float32, ((stacks + 1) · (slices + 1), 3)), uint16 indices, three a triangle, two
+    triangles a quad of the latitude-longitude grid): each corner stored once and shared by up to six
+    triangles, as an indexed mesh is."""
     lat = np.linspace(-np.pi / 2, np.pi / 2, stacks + 1)
     lon = np.linspace(0.0, 2 * np.pi, slices + 1)
     la, lo = np.meshgrid(lat, lon, indexing="ij")
@@ -47,14 +43,7 @@ def sphere_grid(slices: int = SLICES, stacks: int = STACKS) -> tuple[np.ndarray,
 
 
 def _setup(gl) -> None:
-    w, h = SIZE
-    gl.glViewport(0, 0, w, h)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glFrustum(-0.5, 0.5, -0.5, 0.5, 1.0, 10.0)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.glTranslatef(0.0, 0.0, -3.0)
+    frustum_camera(gl, SIZE, far=10.0, distance=3.0)
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
     gl.glEnable(gl.GL_DEPTH_TEST)
