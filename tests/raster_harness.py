@@ -168,3 +168,15 @@ def assert_same_but_ties(emulated: Outcome, native: Outcome, rectangles, whole_t
     share = (differ & ~y_ties[:, None]).mean()
     assert whole_tie_columns or share <= 0.005, f"{share:.2%} of the pixels differ on x ties"
     assert emulated.error == native.error == 0
+
+
+def tilted_solid(gl, solid: str, angle: float = 30.0, axis=(1.0, 1.0, 0.0), size=None) -> None:
+    """A GLUT solid in an orthographic view of [-1, 1]², turned `angle` degrees about `axis`, with the
+    current attributes the caller set: `size` its arguments (a 0.8 cube, or a 0.8 sphere of 12 × 8)."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1, 1, -1, 1, -2, 2)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glRotatef(angle, *axis)
+    getattr(gl, solid)(*(size or ((0.8,) if solid == "glutSolidCube" else (0.8, 12, 8))))

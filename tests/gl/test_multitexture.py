@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from raster_harness import assert_images_equal, both
+from raster_harness import assert_images_equal, both, tilted_solid
 
 SIZE = (32, 32)
 RNG = np.random.default_rng(31)
@@ -356,15 +356,9 @@ def test_glut_solids_take_both_current_coordinates(solid, xvfb):
     def program(gl):
         unit_texture(gl, 0, "GL_MODULATE")
         unit_texture(gl, 1, "GL_ADD")
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glOrtho(-1, 1, -1, 1, -2, 2)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glRotatef(30, 1, 1, 0)
         gl.glMultiTexCoord2f(gl.GL_TEXTURE0, 0.3, 0.6)
         gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.55, 0.1)
-        getattr(gl, solid)(*((0.8,) if solid == "glutSolidCube" else (0.8, 12, 8)))
+        tilted_solid(gl, solid)
 
     emulated, native = both(program, SIZE)
     assert_images_equal(emulated.image, native.image)
@@ -483,14 +477,8 @@ def test_sphere_map_on_unit_one_over_a_lit_sphere(xvfb):
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
         gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glOrtho(-1, 1, -1, 1, -2, 2)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glRotatef(25.0, 1.0, 0.5, 0.0)
         gl.glMultiTexCoord2f(gl.GL_TEXTURE0, 0.3, 0.6)
-        gl.glutSolidSphere(0.9, 16, 12)
+        tilted_solid(gl, "glutSolidSphere", 25.0, (1.0, 0.5, 0.0), (0.9, 16, 12))
 
     emulated, native = both(program, SIZE)
     fraction = match_fraction(emulated.image, native.image)

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from raster_harness import assert_images_equal, both, match_fraction
+from raster_harness import assert_images_equal, both, match_fraction, tilted_solid
 
 SIZE = (32, 32)
 RNG = np.random.default_rng(13)
@@ -325,14 +325,8 @@ def test_glut_solids_take_the_current_coordinate(solid, xvfb):
     def program(gl):
         load_texture(gl)
         gl.glEnable(gl.GL_TEXTURE_2D)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glOrtho(-1, 1, -1, 1, -2, 2)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glRotatef(30, 1, 1, 0)
         gl.glTexCoord2f(0.3, 0.6)
-        getattr(gl, solid)(*((0.8,) if solid == "glutSolidCube" else (0.8, 12, 8)))
+        tilted_solid(gl, solid)
 
     emulated, native = both(program, SIZE)
     assert_images_equal(emulated.image, native.image)
